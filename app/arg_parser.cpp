@@ -1,0 +1,77 @@
+#include "app/arg_parser.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <sstream>
+
+namespace jetddp {
+
+double parseNumber(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+    throw UsageError(what + ": '" + text + "' is not a number");
+  return v;
+}
+
+void ArgParser::parse(int argc, const char* const* argv, int first) {
+  for (int i = first; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string inline_value;
+    bool has_inline = false;
+    const auto eq = arg.find('=');
+    if (arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+      inline_value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      has_inline = true;
+    }
+    if (switches_.count(arg)) {
+      if (has_inline) throw UsageError("flag " + arg + " takes no value");
+      given_[arg] = "";
+    } else if (values_.count(arg)) {
+      if (has_inline) {
+        given_[arg] = inline_value;
+      } else {
+        if (i + 1 >= argc) throw UsageError("flag " + arg + " needs a value");
+        given_[arg] = argv[++i];
+      }
+    } else {
+      throw UsageError(arg.rfind("-", 0) == 0 ? "unknown flag '" + arg + "'"
+                                              : "unexpected argument '" + arg + "'");
+    }
+  }
+}
+
+std::string ArgParser::value(const std::string& name, const std::string& fallback) const {
+  const auto it = given_.find(name);
+  return it == given_.end() ? fallback : it->second;
+}
+
+double ArgParser::number(const std::string& name, double fallback) const {
+  const auto it = given_.find(name);
+  return it == given_.end() ? fallback : parseNumber(it->second, name);
+}
+
+int ArgParser::integer(const std::string& name, int fallback) const {
+  const auto it = given_.find(name);
+  if (it == given_.end()) return fallback;
+  const double v = parseNumber(it->second, name);
+  if (v != static_cast<double>(static_cast<int>(v)))
+    throw UsageError(name + ": '" + it->second + "' is not an integer");
+  return static_cast<int>(v);
+}
+
+std::vector<double> ArgParser::numbers(const std::string& name,
+                                       const std::vector<double>& fallback) const {
+  const auto it = given_.find(name);
+  if (it == given_.end()) return fallback;
+  std::vector<double> out;
+  std::stringstream ss(it->second);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(parseNumber(item, name));
+  if (out.empty()) throw UsageError(name + ": needs at least one number");
+  return out;
+}
+
+}  // namespace jetddp

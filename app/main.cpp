@@ -1,0 +1,48 @@
+// jetddp: the command-line front door of JetDDP.
+//
+//   jetddp solve [flags]     solve a reference problem (jetddp solve --help)
+//   jetddp --help | --version
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "app/solve_command.hpp"
+
+namespace {
+
+const char* kUsage = R"(usage: jetddp <command> [flags]
+
+Sparsity-inducing optimal control via differential dynamic programming.
+
+commands:
+  solve      solve a reference problem (cart-pole, pendulum, double integrator)
+
+  jetddp <command> --help   flags of a command
+  jetddp --version          print the version
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 2) {
+      std::cerr << "jetddp: missing command (try jetddp solve, or jetddp --help)\n";
+      return 2;
+    }
+    const std::string command = argv[1];
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (command == "--version") {
+      std::cout << "jetddp " << JETDDP_VERSION << "\n";
+      return 0;
+    }
+    if (command == "solve") return jetddp::runSolveCommand(argc, argv, 2);
+    std::cerr << "jetddp: unknown command '" << command << "' (try jetddp --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "jetddp: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,88 @@
+#include "app/summary.hpp"
+
+#include <sstream>
+
+#include "app/json_writer.hpp"
+
+namespace jetddp {
+
+std::string summaryJson(const SolveSummary& s) {
+  JsonWriter w;
+  w.field("problem", s.problem)
+      .field("solver", s.solver)
+      .field("loss", s.loss)
+      .field("beta", s.beta)
+      .field("lambda", s.lambda)
+      .field("integrator", s.integrator)
+      .field("knots", s.knots)
+      .field("dt", s.dt)
+      .field("clamp", s.clamp)
+      .field("status", s.status)
+      .field("message", s.message)
+      .field("converged", s.converged)
+      .field("iterations", s.iterations)
+      .field("cost", s.cost)
+      .field("task_cost", s.task_cost)
+      .field("control_cost", s.control_cost)
+      .field("final_state_error", s.final_state_error)
+      .field("final_state", s.final_state)
+      .field("goal", s.goal)
+      .field("zero_controls", s.zero_controls)
+      .field("zero_controls_tol", s.zero_controls_tol)
+      .field("zero_tolerance", s.zero_tolerance)
+      .field("num_controls", s.num_controls)
+      .field("max_abs_control", s.max_abs_control)
+      .field("solve_time_s", s.solve_time_s)
+      .field("time_per_iteration_s", s.time_per_iteration_s);
+  return w.str() + "\n";
+}
+
+static std::string list(const std::vector<double>& v) {
+  std::ostringstream out;
+  out.precision(6);
+  for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+  return out.str();
+}
+
+std::string summaryText(const SolveSummary& s) {
+  std::ostringstream out;
+  out.precision(6);
+  const double pct = s.num_controls ? 100.0 * s.zero_controls / s.num_controls : 0.0;
+  out << "JetDDP " << s.solver << " on " << s.problem << " (" << s.knots << " knots, dt "
+      << s.dt << " s, " << s.integrator << ")\n"
+      << "  loss           " << s.loss << ", beta [" << list(s.beta) << "], lambda ["
+      << list(s.lambda) << "]" << (s.clamp ? ", controls clamped" : "") << "\n"
+      << "  status         " << s.status << ": " << s.message << "\n"
+      << "  iterations     " << s.iterations << " in " << s.solve_time_s << " s ("
+      << s.time_per_iteration_s * 1e6 << " us per iteration)\n"
+      << "  cost           " << s.cost << " (task " << s.task_cost << ", control "
+      << s.control_cost << ")\n"
+      << "  final state    [" << list(s.final_state) << "], error " << s.final_state_error
+      << " from goal [" << list(s.goal) << "]\n"
+      << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " ("
+      << pct << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= "
+      << s.zero_tolerance << "\n"
+      << "  max |u|        " << s.max_abs_control << "\n";
+  return out.str();
+}
+
+std::string iterationsCsv(const std::vector<IterationRecord>& history) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "iteration,cost,gap,regularization,step_length,expected_improvement,stop_measure,"
+         "time_s\n";
+  for (const auto& r : history)
+    out << r.iteration << ',' << r.cost << ',' << r.gap << ',' << r.regularization << ','
+        << r.step_length << ',' << r.expected_improvement << ',' << r.stop_measure << ','
+        << r.time_s << '\n';
+  return out.str();
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream file(path);
+  require(file.good(), "cannot write ", path.string());
+  file << text;
+  require(file.good(), "error while writing ", path.string());
+}
+
+}  // namespace jetddp

@@ -1,0 +1,82 @@
+// Derivatives of a model's step, taken with ceres::Jet in the tangent space.
+//
+// With z = (dx, du), g(z) = step(x (+) dx, u + du, dt) (-) step(x, u, dt)   (NDX)
+//   firstOrder:     x_next = step(x, u, dt),  Fx = dg/ddx (NDX x NDX),  Fu = dg/ddu (NDX x NU)
+//                   one pass with Jet<double, NDX + NU>: exact, no finite differences.
+//   addSecondOrder: for a co-state lambda (NDX, in DDP the next knot's V_x),
+//                   Hxx += sum_k lambda_k d^2 g_k / ddx^2, Hux += ..., Huu += ...
+//                   the tensor contraction V'_x . f_xx that full DDP adds to Q; computed
+//                   exactly with nested Jets (autodiff/nested_jet.hpp), so the model's step
+//                   must be scalar code (rules in that header).
+// Sizes are compile-time (fixed Jets). For runtime-sized models the same seeding runs in
+// chunks of a fixed Jet width, each pass seeding a slice of z.
+//
+//   Model::State xn; Fx_t Fx; Fu_t Fu;
+//   jetddp::DynamicsDerivatives<Model>::firstOrder(model, x, u, dt, xn, Fx, Fu);
+#pragma once
+
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
+
+#include "autodiff/nested_jet.hpp"
+#include "core/model_traits.hpp"
+
+namespace jetddp {
+
+template <class Model>
+struct DynamicsDerivatives {
+  using Traits = ModelTraits<Model>;
+  using Space = typename Traits::StateSpace;
+  static constexpr int NX = Traits::NX;
+  static constexpr int NDX = Traits::NDX;
+  static constexpr int NU = Traits::NU;
+  static constexpr int NZ = NDX + NU;
+  using State = typename Traits::State;
+  using Tangent = typename Traits::Tangent;
+  using Control = typename Traits::Control;
+  using Jet = ceres::Jet<double, NZ>;
+  using Jet2 = ceres::Jet<Jet, NZ>;
+
+  static void firstOrder(const Model& model, const State& x, const Control& u, double dt,
+                         State& x_next, typename Traits::MatXX& Fx,
+                         typename Traits::MatXU& Fu) {
+    Eigen::Matrix<Jet, NDX, 1> dx;
+    for (int i = 0; i < NDX; ++i) dx[i] = Jet(0.0, i);
+    Eigen::Matrix<Jet, NU, 1> uj;
+    for (int i = 0; i < NU; ++i) uj[i] = Jet(u[i], NDX + i);
+    const Eigen::Matrix<Jet, NX, 1> xj = Space::integrate(x, dx);
+    const Eigen::Matrix<Jet, NX, 1> fj = model.step(xj, uj, dt);
+    for (int i = 0; i < NX; ++i) x_next[i] = fj[i].a;
+    // Map the perturbed successor back to the tangent space at x_next.
+    const Eigen::Matrix<Jet, NDX, 1> g = Space::difference(x_next, fj);
+    for (int i = 0; i < NDX; ++i) {
+      Fx.row(i) = g[i].v.template head<NDX>().transpose();
+      Fu.row(i) = g[i].v.template tail<NU>().transpose();
+    }
+  }
+
+  static void addSecondOrder(const Model& model, const State& x, const Control& u, double dt,
+                             const Tangent& lambda, typename Traits::MatXX& Hxx,
+                             typename Traits::MatUX& Hux, typename Traits::MatUU& Huu) {
+    const State x_next = model.step(x, u, dt);
+    // Seed each z_i on both levels: inner derivative e_i, outer derivative e_i.
+    Eigen::Matrix<Jet2, NDX, 1> dx;
+    for (int i = 0; i < NDX; ++i) dx[i] = Jet2(Jet(0.0, i), i);
+    Eigen::Matrix<Jet2, NU, 1> uj;
+    for (int i = 0; i < NU; ++i) uj[i] = Jet2(Jet(u[i], NDX + i), NDX + i);
+    const Eigen::Matrix<Jet2, NX, 1> xj = Space::integrate(x, dx);
+    const Eigen::Matrix<Jet2, NX, 1> fj = model.step(xj, uj, dt);
+    const Eigen::Matrix<Jet2, NDX, 1> g = Space::difference(x_next, fj);
+    Jet2 contraction = constant<Jet2>(0.0);
+    for (int k = 0; k < NDX; ++k) contraction += lambda[k] * g[k];
+    for (int a = 0; a < NDX; ++a)
+      for (int b = 0; b < NDX; ++b) Hxx(a, b) += contraction.v[a].v[b];
+    for (int a = 0; a < NU; ++a) {
+      for (int b = 0; b < NDX; ++b) Hux(a, b) += contraction.v[NDX + a].v[b];
+      for (int b = 0; b < NU; ++b) Huu(a, b) += contraction.v[NDX + a].v[NDX + b];
+    }
+  }
+};
+
+}  // namespace jetddp

@@ -1,0 +1,61 @@
+// One additive term of the cost, evaluated per knot, with its derivatives.
+//
+// The problem's cost is J = sum_t dt * sum_running l_i(t, x_t, u_t) + sum_terminal h_j(x_N).
+// A term reports its value and adds weight * (gradient, Hessian) to a CostDerivatives
+// block (derivatives with respect to the tangent perturbation dx at dx = 0, and u):
+//   Lx (NDX), Lu (NU), Lxx (NDX x NDX), Lux (NU x NDX), Luu (NU x NU).
+// Terminal terms are called with u = 0 and must not depend on it.
+// kind() says whether the term counts as task cost (state) or control cost, which the
+// reports keep apart.
+//
+//   struct MyTerm : jetddp::CostTerm<4, 4, 1> { ... };   // or costs/autodiff_cost.hpp
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace jetddp {
+
+enum class CostKind { Task, Control };
+
+template <int NX, int NDX, int NU>
+struct CostDerivatives {
+  Eigen::Matrix<double, NDX, 1> Lx;
+  Eigen::Matrix<double, NU, 1> Lu;
+  Eigen::Matrix<double, NDX, NDX> Lxx;
+  Eigen::Matrix<double, NU, NDX> Lux;
+  Eigen::Matrix<double, NU, NU> Luu;
+
+  void setZero() {
+    Lx.setZero();
+    Lu.setZero();
+    Lxx.setZero();
+    Lux.setZero();
+    Luu.setZero();
+  }
+};
+
+template <int NX, int NDX, int NU>
+class CostTerm {
+ public:
+  using State = Eigen::Matrix<double, NX, 1>;
+  using Control = Eigen::Matrix<double, NU, 1>;
+  using Derivatives = CostDerivatives<NX, NDX, NU>;
+
+  virtual ~CostTerm() = default;
+
+  virtual CostKind kind() const = 0;
+  virtual std::string name() const = 0;
+
+  // Throws InvalidInput when the term cannot serve a problem with `knots` knots
+  // (e.g. too few per-knot references). Called once by ShootingProblem::validate().
+  virtual void validate(int knots) const { (void)knots; }
+
+  virtual double value(int knot, const State& x, const Control& u) const = 0;
+
+  // Adds weight * gradient and weight * Hessian to `out`; returns the unweighted value.
+  virtual double addDerivatives(int knot, const State& x, const Control& u, double weight,
+                                Derivatives& out) const = 0;
+};
+
+}  // namespace jetddp

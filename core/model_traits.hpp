@@ -1,0 +1,55 @@
+// What JetDDP needs from a discrete-time model, and the sizes it derives from it.
+//
+// A model is a struct with its sizes and one templated step function:
+//
+//   struct MyModel {
+//     static constexpr int NX = 2, NU = 1;            // state coordinates, controls
+//     using StateSpace = jetddp::EuclideanSpace<2>;   // optional; this is the default
+//     template <class T>
+//     Eigen::Matrix<T, 2, 1> step(const Eigen::Matrix<T, 2, 1>& x,
+//                                 const Eigen::Matrix<T, 1, 1>& u, double dt) const;
+//   };
+//
+// x_{t+1} = step(x_t, u_t, dt). T is double for values, ceres::Jet for derivatives.
+// Continuous models (xdot(x, u)) become step models with jetddp::Discretized
+// (models/integrators.hpp). ModelTraits<M> gives NX, NDX (tangent size), NU and the
+// fixed-size vector and matrix types the solvers use.
+#pragma once
+
+#include <Eigen/Core>
+#include <type_traits>
+
+#include "core/state_space.hpp"
+
+namespace jetddp {
+
+namespace detail {
+template <class M, class = void>
+struct StateSpaceOf {
+  using type = EuclideanSpace<M::NX>;
+};
+template <class M>
+struct StateSpaceOf<M, std::void_t<typename M::StateSpace>> {
+  using type = typename M::StateSpace;
+};
+}  // namespace detail
+
+template <class Model>
+struct ModelTraits {
+  using StateSpace = typename detail::StateSpaceOf<Model>::type;
+  static constexpr int NX = Model::NX;
+  static constexpr int NU = Model::NU;
+  static constexpr int NDX = StateSpace::NDX;
+  static_assert(StateSpace::NX == NX, "the model's StateSpace::NX must equal Model::NX");
+  static_assert(NU > 0, "a model needs at least one control");
+
+  using State = Eigen::Matrix<double, NX, 1>;
+  using Tangent = Eigen::Matrix<double, NDX, 1>;
+  using Control = Eigen::Matrix<double, NU, 1>;
+  using MatXX = Eigen::Matrix<double, NDX, NDX>;
+  using MatXU = Eigen::Matrix<double, NDX, NU>;
+  using MatUX = Eigen::Matrix<double, NU, NDX>;
+  using MatUU = Eigen::Matrix<double, NU, NU>;
+};
+
+}  // namespace jetddp

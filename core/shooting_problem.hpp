@@ -1,0 +1,152 @@
+// The discrete optimal control problem that every JetDDP solver takes.
+//
+//   min_U  J = sum_{t=0}^{N-2} dt * sum_i l_i(t, x_t, u_t)  +  sum_j h_j(x_{N-1})
+//   s.t.   x_0 = x0,  x_{t+1} = model.step(x_t, u_t, dt),  lo <= u_t <= hi (optional)
+//
+// N knots (x_0 .. x_{N-1}), N-1 controls. Running terms are integrated over the step
+// (multiplied by dt), the terminal terms are not (spec section 1). Per-knot references
+// live in the cost terms that use them (costs/state_tracking_cost.hpp).
+//
+//   jetddp::ShootingProblem<Cart> p(model, 200, 0.01, x0);
+//   p.running.push_back(control_cost);
+//   p.terminal.push_back(goal_cost);
+//   p.setControlBounds(Vec1(-30), Vec1(30));
+//   p.validate();   // solvers call it too; throws InvalidInput naming the culprit
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/cost_term.hpp"
+#include "core/error.hpp"
+#include "core/model_traits.hpp"
+#include "core/trajectory.hpp"
+
+namespace jetddp {
+
+template <class Model_>
+struct ShootingProblem {
+  using Model = Model_;
+  using Traits = ModelTraits<Model>;
+  using StateSpace = typename Traits::StateSpace;
+  static constexpr int NX = Traits::NX;
+  static constexpr int NDX = Traits::NDX;
+  static constexpr int NU = Traits::NU;
+  using State = typename Traits::State;
+  using Control = typename Traits::Control;
+  using Term = CostTerm<NX, NDX, NU>;
+  using TermPtr = std::shared_ptr<const Term>;
+  using TrajectoryType = Trajectory<NX, NU>;
+
+  ShootingProblem(Model model_, int knots_, double dt_, const State& x0_)
+      : model(std::move(model_)), knots(knots_), dt(dt_), x0(x0_) {}
+
+  Model model;
+  int knots;
+  double dt;
+  State x0;
+  std::vector<TermPtr> running;
+  std::vector<TermPtr> terminal;
+  bool has_bounds = false;
+  Control lower = Control::Constant(-INFINITY);
+  Control upper = Control::Constant(INFINITY);
+
+  void setControlBounds(const Control& lo, const Control& hi) {
+    lower = lo;
+    upper = hi;
+    has_bounds = true;
+  }
+
+  // Checks everything a solver relies on, once, before solving.
+  void validate() const {
+    require(knots >= 2, "ShootingProblem: needs at least 2 knots (N >= 2), got ", knots);
+    require(std::isfinite(dt) && dt > 0.0, "ShootingProblem: dt must be finite and > 0, got ",
+            dt);
+    for (int i = 0; i < NX; ++i)
+      require(std::isfinite(x0[i]), "ShootingProblem: x0[", i, "] is not finite (", x0[i], ")");
+    require(!running.empty() || !terminal.empty(), "ShootingProblem: the cost has no terms");
+    for (const auto& term : running) {
+      require(term != nullptr, "ShootingProblem: a running cost term is null");
+      term->validate(knots);
+    }
+    for (const auto& term : terminal) {
+      require(term != nullptr, "ShootingProblem: a terminal cost term is null");
+      term->validate(knots);
+    }
+    if (has_bounds) {
+      for (int i = 0; i < NU; ++i) {
+        require(!std::isnan(lower[i]) && !std::isnan(upper[i]),
+                "ShootingProblem: control bound ", i, " is NaN");
+        require(lower[i] <= upper[i], "ShootingProblem: lower bound of control ", i,
+                " is greater than its upper bound: ", lower[i], " > ", upper[i]);
+      }
+    }
+  }
+
+  // Throws InvalidInput unless `traj` has N states and N-1 controls, all finite.
+  void validateTrajectory(const TrajectoryType& traj, const char* who) const {
+    require(traj.X.size() == static_cast<std::size_t>(knots), who, ": initial guess has ",
+            traj.X.size(), " states, expected ", knots);
+    require(traj.U.size() == static_cast<std::size_t>(knots - 1), who, ": initial guess has ",
+            traj.U.size(), " controls, expected ", knots - 1);
+    for (std::size_t t = 0; t < traj.X.size(); ++t)
+      require(traj.X[t].allFinite(), who, ": initial state guess at knot ", t, " is not finite");
+    for (std::size_t t = 0; t < traj.U.size(); ++t)
+      require(traj.U[t].allFinite(), who, ": initial control guess at knot ", t,
+              " is not finite");
+  }
+
+  Control clamp(const Control& u) const {
+    return has_bounds ? Control(u.cwiseMax(lower).cwiseMin(upper)) : u;
+  }
+
+  double runningCost(int t, const State& x, const Control& u) const {
+    double sum = 0.0;
+    for (const auto& term : running) sum += term->value(t, x, u);
+    return dt * sum;
+  }
+
+  double terminalCost(const State& x) const {
+    double sum = 0.0;
+    const Control zero = Control::Zero();
+    for (const auto& term : terminal) sum += term->value(knots - 1, x, zero);
+    return sum;
+  }
+
+  // x_0 = x0, x_{t+1} = step(x_t, u_t). Resizes nothing: traj must have the problem's sizes.
+  void rollout(TrajectoryType& traj) const {
+    traj.X[0] = x0;
+    for (int t = 0; t + 1 < knots; ++t) traj.X[t + 1] = model.step(traj.X[t], traj.U[t], dt);
+  }
+
+  double cost(const TrajectoryType& traj) const {
+    double total = terminalCost(traj.X.back());
+    for (int t = 0; t + 1 < knots; ++t) total += runningCost(t, traj.X[t], traj.U[t]);
+    return total;
+  }
+
+  // The cost split into task (state) and control parts, as the reports give them.
+  struct Breakdown {
+    double task = 0.0;
+    double control = 0.0;
+  };
+  Breakdown breakdown(const TrajectoryType& traj) const {
+    Breakdown b;
+    for (int t = 0; t + 1 < knots; ++t)
+      for (const auto& term : running) {
+        const double v = dt * term->value(t, traj.X[t], traj.U[t]);
+        (term->kind() == CostKind::Task ? b.task : b.control) += v;
+      }
+    const Control zero = Control::Zero();
+    for (const auto& term : terminal) {
+      const double v = term->value(knots - 1, traj.X.back(), zero);
+      (term->kind() == CostKind::Task ? b.task : b.control) += v;
+    }
+    return b;
+  }
+};
+
+}  // namespace jetddp

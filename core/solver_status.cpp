@@ -1,0 +1,17 @@
+#include "core/solver_status.hpp"
+
+namespace jetddp {
+
+std::string to_string(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::Converged: return "converged";
+    case SolverStatus::MaxIterations: return "max_iterations";
+    case SolverStatus::LineSearchFailed: return "line_search_failed";
+    case SolverStatus::RegularizationLimit: return "regularization_limit";
+    case SolverStatus::NonFinite: return "non_finite";
+    case SolverStatus::StoppedByCallback: return "stopped_by_callback";
+  }
+  return "unknown";
+}
+
+}  // namespace jetddp

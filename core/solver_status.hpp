@@ -1,0 +1,53 @@
+// Why a solver stopped, and what it did on the way.
+//
+// Every solver returns a SolverResult: a status (never a bare bool), a human-readable
+// message, the iteration count and one IterationRecord per iteration (cost, feasibility
+// gap, regularisation, step length, stopping measure, wall time). A solver never reports
+// Converged when its cost or trajectory holds a NaN or an infinity.
+//
+//   jetddp::SolverResult r = solver.solve();
+//   if (!r.converged()) std::cerr << to_string(r.status) << ": " << r.message << "\n";
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace jetddp {
+
+enum class SolverStatus {
+  Converged,           // a stopping rule (expected improvement or cost change) was met
+  MaxIterations,       // the iteration budget ran out first
+  LineSearchFailed,    // no step length decreased the merit with regularisation at its cap
+  RegularizationLimit, // Q_uu stayed non positive definite up to the largest regularisation
+  NonFinite,           // NaN or infinity in the cost, the rollout or the derivatives
+  StoppedByCallback,   // the user's callback asked to stop
+};
+
+// "converged", "max_iterations", "line_search_failed", "regularization_limit",
+// "non_finite", "stopped_by_callback".
+std::string to_string(SolverStatus status);
+
+struct IterationRecord {
+  int iteration = 0;
+  double cost = 0.0;                  // J after the iteration's step
+  double gap = 0.0;                   // feasibility: sum of |f(x_t, u_t) (-) x_{t+1}|_1 (+ x0 gap)
+  double regularization = 0.0;        // mu used in the backward pass
+  double step_length = 0.0;           // accepted alpha (0 when no step was taken)
+  double expected_improvement = 0.0;  // model decrease for the full step
+  double stop_measure = 0.0;          // the quantity compared with the gradient tolerance
+  double time_s = 0.0;                // wall time since the solve started
+};
+
+struct SolverResult {
+  SolverStatus status = SolverStatus::MaxIterations;
+  std::string message;
+  int iterations = 0;
+  double cost = 0.0;
+  double gap = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<IterationRecord> history;
+
+  bool converged() const { return status == SolverStatus::Converged; }
+};
+
+}  // namespace jetddp

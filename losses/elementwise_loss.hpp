@@ -1,0 +1,127 @@
+// A sparsity-inducing control loss applied elementwise, with per-control beta and lambda:
+//
+//   c(u)      = sum_i lambda_i l(u_i; beta_i)                        (NU controls)
+//   dc/du_i   = lambda_i l'(u_i; beta_i)
+//   d2c/du_i2 = max(lambda_i l''(u_i; beta_i), hessian_floor)        (diagonal)
+//
+// The Hessian floor: L1 has zero curvature everywhere, SmoothL1 and Huber outside
+// [-beta, beta]; with no other control cost Q_uu would then be singular and DDP's
+// Cholesky fails. The floor (default 1e-6, documented, settable, >= 0) replaces the
+// curvature where it is smaller. It changes the quadratic model only, never the cost value
+// nor the gradient, so the optimum is unchanged; it acts like a tiny Levenberg term.
+//
+// Parameters are validated in the constructor: beta > 0, lambda >= 0, all finite, and each
+// given either once (broadcast) or once per control.
+//
+//   jetddp::ElementwiseLoss<1> loss(jetddp::LossKind::Huber, {1e-3}, {25.0});
+//   double c = loss.value(u);  loss.gradient(u);  loss.hessianDiagonal(u);
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+#include "losses/huber.hpp"
+#include "losses/l1.hpp"
+#include "losses/l2.hpp"
+#include "losses/loss_kind.hpp"
+#include "losses/pseudo_huber.hpp"
+#include "losses/smooth_l1.hpp"
+
+namespace jetddp {
+
+inline constexpr double kDefaultHessianFloor = 1e-6;
+
+template <int NU>
+class ElementwiseLoss {
+ public:
+  using Control = Eigen::Matrix<double, NU, 1>;
+
+  ElementwiseLoss(LossKind kind, const std::vector<double>& beta, const std::vector<double>& lambda,
+                  double hessian_floor = kDefaultHessianFloor)
+      : kind_(kind), beta_(expand(beta, "beta")), lambda_(expand(lambda, "lambda")),
+        floor_(hessian_floor) {
+    for (int i = 0; i < NU; ++i) {
+      require(std::isfinite(beta_[i]) && beta_[i] > 0.0, "loss ", to_string(kind),
+              ": beta must be finite and > 0, got ", beta_[i], " for control ", i);
+      require(std::isfinite(lambda_[i]) && lambda_[i] >= 0.0, "loss ", to_string(kind),
+              ": lambda must be finite and >= 0, got ", lambda_[i], " for control ", i);
+    }
+    require(std::isfinite(floor_) && floor_ >= 0.0,
+            "loss: hessian floor must be finite and >= 0, got ", floor_);
+  }
+
+  LossKind kind() const { return kind_; }
+  const Control& beta() const { return beta_; }
+  const Control& lambda() const { return lambda_; }
+  double hessianFloor() const { return floor_; }
+
+  double value(const Control& u) const {
+    double sum = 0.0;
+    for (int i = 0; i < NU; ++i) sum += lambda_[i] * scalarValue(u[i], beta_[i]);
+    return sum;
+  }
+  Control gradient(const Control& u) const {
+    Control g;
+    for (int i = 0; i < NU; ++i) g[i] = lambda_[i] * scalarGradient(u[i], beta_[i]);
+    return g;
+  }
+  // The floored curvature (the diagonal of the Hessian model).
+  Control hessianDiagonal(const Control& u) const {
+    Control h;
+    for (int i = 0; i < NU; ++i) {
+      const double curvature = lambda_[i] * scalarHessian(u[i], beta_[i]);
+      h[i] = curvature < floor_ ? floor_ : curvature;
+    }
+    return h;
+  }
+
+  double scalarValue(double x, double beta) const {
+    switch (kind_) {
+      case LossKind::L2: return L2Loss::value(x, beta);
+      case LossKind::L1: return L1Loss::value(x, beta);
+      case LossKind::SmoothL1: return SmoothL1Loss::value(x, beta);
+      case LossKind::Huber: return HuberLoss::value(x, beta);
+      case LossKind::PseudoHuber: return PseudoHuberLoss::value(x, beta);
+    }
+    return NAN;
+  }
+  double scalarGradient(double x, double beta) const {
+    switch (kind_) {
+      case LossKind::L2: return L2Loss::gradient(x, beta);
+      case LossKind::L1: return L1Loss::gradient(x, beta);
+      case LossKind::SmoothL1: return SmoothL1Loss::gradient(x, beta);
+      case LossKind::Huber: return HuberLoss::gradient(x, beta);
+      case LossKind::PseudoHuber: return PseudoHuberLoss::gradient(x, beta);
+    }
+    return NAN;
+  }
+  double scalarHessian(double x, double beta) const {
+    switch (kind_) {
+      case LossKind::L2: return L2Loss::hessian(x, beta);
+      case LossKind::L1: return L1Loss::hessian(x, beta);
+      case LossKind::SmoothL1: return SmoothL1Loss::hessian(x, beta);
+      case LossKind::Huber: return HuberLoss::hessian(x, beta);
+      case LossKind::PseudoHuber: return PseudoHuberLoss::hessian(x, beta);
+    }
+    return NAN;
+  }
+
+ private:
+  Control expand(const std::vector<double>& values, const char* what) const {
+    require(values.size() == 1 || values.size() == static_cast<std::size_t>(NU), "loss ",
+            to_string(kind_), ": ", what, " needs 1 or ", NU, " values (one per control), got ",
+            values.size());
+    Control out;
+    for (int i = 0; i < NU; ++i) out[i] = values.size() == 1 ? values[0] : values[i];
+    return out;
+  }
+
+  LossKind kind_;
+  Control beta_;
+  Control lambda_;
+  double floor_;
+};
+
+}  // namespace jetddp

@@ -1,0 +1,24 @@
+// Huber loss, shape beta > 0:
+//   |x| <= beta:  l = x^2 / 2,                 l' = x,              l'' = 1
+//   |x| >  beta:  l = beta (|x| - beta / 2),   l' = beta sign(x),   l'' = 0
+// Huber = beta * SmoothL1: the same shape scaled so the quadratic well has unit curvature;
+// its L1 slope is beta, so small beta needs a large lambda for sparsity (spec section 4).
+//   double g = jetddp::HuberLoss::gradient(3.0, 1.0);   // 1
+#pragma once
+
+namespace jetddp {
+
+struct HuberLoss {
+  static double value(double x, double beta) {
+    const double a = x < 0.0 ? -x : x;
+    return a <= beta ? 0.5 * x * x : beta * (a - 0.5 * beta);
+  }
+  static double gradient(double x, double beta) {
+    if (x > beta) return beta;
+    if (x < -beta) return -beta;
+    return x;
+  }
+  static double hessian(double x, double beta) { return (x <= beta && x >= -beta) ? 1.0 : 0.0; }
+};
+
+}  // namespace jetddp

@@ -1,0 +1,26 @@
+// Smooth L1 loss, shape beta > 0:
+//   |x| <= beta:  l = x^2 / (2 beta),   l' = x / beta,    l'' = 1 / beta
+//   |x| >  beta:  l = |x| - beta / 2,   l' = sign(x),     l'' = 0
+// Value and slope are continuous at |x| = beta; the curvature jumps from 1/beta to 0.
+// Small beta approaches L1 (slope 1 outside a narrow quadratic well).
+//   double v = jetddp::SmoothL1Loss::value(0.1, 1.0);   // 0.005
+#pragma once
+
+namespace jetddp {
+
+struct SmoothL1Loss {
+  static double value(double x, double beta) {
+    const double a = x < 0.0 ? -x : x;
+    return a <= beta ? 0.5 * x * x / beta : a - 0.5 * beta;
+  }
+  static double gradient(double x, double beta) {
+    if (x > beta) return 1.0;
+    if (x < -beta) return -1.0;
+    return x / beta;
+  }
+  static double hessian(double x, double beta) {
+    return (x <= beta && x >= -beta) ? 1.0 / beta : 0.0;
+  }
+};
+
+}  // namespace jetddp

@@ -1,0 +1,34 @@
+// Counting zero controls, the sparsity measure of the paper.
+//
+//   countZeroControls(U, beta):  number of (t, i) with |u_t,i| <= beta_i  (paper's criterion)
+//   countSmallControls(U, tol):  number of (t, i) with |u_t,i| <= tol      (comparable across beta;
+//                                                                          1e-2 in the public scripts)
+//   std::size_t z = jetddp::countZeroControls(traj.U, loss.beta());
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace jetddp {
+
+template <int NU>
+std::size_t countZeroControls(const std::vector<Eigen::Matrix<double, NU, 1>>& U,
+                              const Eigen::Matrix<double, NU, 1>& beta) {
+  std::size_t count = 0;
+  for (const auto& u : U)
+    for (int i = 0; i < NU; ++i) count += std::abs(u[i]) <= beta[i] ? 1 : 0;
+  return count;
+}
+
+template <int NU>
+std::size_t countSmallControls(const std::vector<Eigen::Matrix<double, NU, 1>>& U,
+                               double tolerance) {
+  std::size_t count = 0;
+  for (const auto& u : U)
+    for (int i = 0; i < NU; ++i) count += std::abs(u[i]) <= tolerance ? 1 : 0;
+  return count;
+}
+
+}  // namespace jetddp

@@ -1,0 +1,2 @@
+add_library(jetddp_models INTERFACE)
+target_link_libraries(jetddp_models INTERFACE jetddp_core jetddp_autodiff)

@@ -1,0 +1,36 @@
+// Damped pendulum driven by a torque.
+//
+// State x = [theta, thetadot] (NX = 2), theta = 0 hangs down; control u = torque (NU = 1), N m.
+//   thetadd = -(g / l) sin(theta) - (damping / (m l^2)) thetadot + u / (m l^2)
+// Defaults: m = 1 kg, l = 1 m, g = 9.81 m/s^2, damping = 0.1 N m s.
+//
+//   jetddp::Discretized<jetddp::Pendulum> model{jetddp::Pendulum{}, jetddp::Integrator::RK4};
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace jetddp {
+
+struct Pendulum {
+  static constexpr int NX = 2;
+  static constexpr int NU = 1;
+
+  double mass = 1.0;
+  double length = 1.0;
+  double gravity = 9.81;
+  double damping = 0.1;
+
+  template <class T>
+  Eigen::Matrix<T, 2, 1> xdot(const Eigen::Matrix<T, 2, 1>& x,
+                              const Eigen::Matrix<T, 1, 1>& u) const {
+    using std::sin;
+    const double inertia = mass * length * length;
+    Eigen::Matrix<T, 2, 1> f;
+    f[0] = x[1];
+    f[1] = -(gravity / length) * sin(x[0]) - (damping / inertia) * x[1] + u[0] / inertia;
+    return f;
+  }
+};
+
+}  // namespace jetddp

@@ -1,0 +1,2 @@
+add_library(jetddp_problems INTERFACE)
+target_link_libraries(jetddp_problems INTERFACE jetddp_models jetddp_costs)

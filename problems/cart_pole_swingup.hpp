@@ -1,0 +1,54 @@
+// Experiment A of the paper: the cart-pole swing-up (spec section 4).
+//
+//   T = 200 knots, dt = 0.01 s, explicit Euler, x0 = [0, 0, 0, 0], goal [0, pi, 0, 0],
+//   Q = 0 on running knots, Qf = 100 I, |u| <= 30 N, control cost lambda * sum l(u; beta)
+//   with R = 0 (default: Huber, beta 1e-3, lambda 25).
+//
+//   jetddp::CartPoleSwingUpSettings s;  s.control.loss = jetddp::LossKind::L2;
+//   auto problem = jetddp::makeCartPoleSwingUp(s);
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <memory>
+
+#include "core/error.hpp"
+#include "core/shooting_problem.hpp"
+#include "costs/control_loss_cost.hpp"
+#include "costs/state_tracking_cost.hpp"
+#include "models/cart_pole.hpp"
+#include "models/integrators.hpp"
+#include "problems/control_loss_settings.hpp"
+
+namespace jetddp {
+
+struct CartPoleSwingUpSettings {
+  int knots = 200;
+  double dt = 0.01;
+  Integrator integrator = Integrator::ExplicitEuler;
+  double terminal_weight = 100.0;
+  double force_limit = 30.0;
+  ControlLossSettings control;
+  CartPole model;
+};
+
+using CartPoleModel = Discretized<CartPole>;
+using CartPoleProblem = ShootingProblem<CartPoleModel>;
+
+inline Eigen::Vector4d cartPoleGoal() { return Eigen::Vector4d(0.0, M_PI, 0.0, 0.0); }
+
+inline CartPoleProblem makeCartPoleSwingUp(const CartPoleSwingUpSettings& s = {}) {
+  require(s.force_limit > 0.0, "cart-pole: force limit must be > 0, got ", s.force_limit);
+  CartPoleProblem problem(CartPoleModel{s.model, s.integrator}, s.knots, s.dt,
+                          Eigen::Vector4d::Zero());
+  using Space = CartPoleModel::StateSpace;
+  problem.running.push_back(std::make_shared<ControlLossCost<4, 4, 1>>(
+      Eigen::Matrix<double, 1, 1>::Zero(), s.control.makeLoss<1>()));
+  problem.terminal.push_back(std::make_shared<StateTrackingCost<Space, 1>>(
+      cartPoleGoal(), Eigen::Vector4d::Constant(s.terminal_weight)));
+  problem.setControlBounds(Eigen::Matrix<double, 1, 1>(-s.force_limit),
+                           Eigen::Matrix<double, 1, 1>(s.force_limit));
+  return problem;
+}
+
+}  // namespace jetddp

@@ -1,0 +1,45 @@
+// The control-loss choice shared by the reference problems: loss, beta, lambda, R, floor.
+//
+// Defaults per loss when only the loss is chosen (spec section 4, beta = 1e-3):
+//   huber 25, pseudohuber 25, smoothl1 0.023, l1 0.025 (the same effective L1 weight),
+//   l2 1e-3 (lambda u^2, i.e. R = lambda I).
+//
+//   jetddp::ControlLossSettings s;  s.loss = jetddp::LossKind::PseudoHuber;
+//   double lambda = s.lambdaOrDefault()[0];   // 25
+#pragma once
+
+#include <vector>
+
+#include "losses/elementwise_loss.hpp"
+#include "losses/loss_kind.hpp"
+
+namespace jetddp {
+
+inline double defaultLambda(LossKind loss) {
+  switch (loss) {
+    case LossKind::Huber: return 25.0;
+    case LossKind::PseudoHuber: return 25.0;
+    case LossKind::SmoothL1: return 0.023;
+    case LossKind::L1: return 0.025;
+    case LossKind::L2: return 1e-3;
+  }
+  return 0.0;
+}
+
+struct ControlLossSettings {
+  LossKind loss = LossKind::Huber;
+  std::vector<double> beta = {1e-3};
+  std::vector<double> lambda;  // empty: defaultLambda(loss)
+  double hessian_floor = kDefaultHessianFloor;
+
+  std::vector<double> lambdaOrDefault() const {
+    return lambda.empty() ? std::vector<double>{defaultLambda(loss)} : lambda;
+  }
+
+  template <int NU>
+  ElementwiseLoss<NU> makeLoss() const {
+    return ElementwiseLoss<NU>(loss, beta, lambdaOrDefault(), hessian_floor);
+  }
+};
+
+}  // namespace jetddp

@@ -1,0 +1,398 @@
+// DDP, iLQR and FDDP on a ShootingProblem: one engine, three variants (solver_kind.hpp).
+//
+// Each iteration:
+//  1. derivatives at every knot: x_{t+1}' = f(x_t, u_t), Fx, Fu (Jets), cost blocks
+//     (scaled by dt on running knots), gaps  fbar_0 = x0 (-) x_0,  fbar_{t+1} = f(x_t,u_t) (-) x_{t+1}.
+//  2. backward pass, t = N-2 .. 0, with V' = V_{t+1} and V'_x taken at the gap (V'_x + V'_xx fbar):
+//       Qx  = Lx + Fx^T V'_x          Qu  = Lu + Fu^T V'_x
+//       Qxx = Lxx + Fx^T V'_xx Fx     Qux = Lux + Fu^T V'_xx Fx     Quu = Luu + Fu^T V'_xx Fu
+//       (+ V'_x . f_xx, f_ux, f_uu for full DDP)
+//       k = -(Quu + mu I)^-1 Qu,  K = -(Quu + mu I)^-1 Qux
+//       V_x = Qx + K^T Qu,  V_xx = Qxx + Qux^T K + mu I
+//  3. line search on alpha: u = u_t + alpha k + K (x^_t (-) x_t), x^_{t+1} = f(x^_t, u) with the
+//     gap kept open by (1 - alpha) (FDDP; DDP/iLQR stay feasible), accepted by the
+//     expected-improvement rule of Crocoddyl's FDDP:
+//       expected decrease = alpha (d1 + alpha d2 / 2), d1 = -sum Qu.k - sum V_x.fbar (+ dv),
+//       d2 = -sum k.Quu k + sum fbar.V_xx fbar (- 2 dv),  dv = sum fbar.V_xx (x^ - x).
+//  4. regularisation schedule and stopping rules of solver_options.hpp.
+// All buffers are fixed-size Eigen objects allocated once in the constructor; an iteration
+// allocates nothing (tests/solvers/no_allocation_test.cpp checks it).
+//
+//   jetddp::SolverOptions o;  o.kind = jetddp::SolverKind::Fddp;
+//   jetddp::DdpSolver<Model> solver(problem, o);
+//   jetddp::SolverResult r = solver.solve();            // from zero controls
+//   const auto& traj = solver.solution();
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <ostream>
+#include <vector>
+
+#include "autodiff/dynamics_derivatives.hpp"
+#include "core/shooting_problem.hpp"
+#include "core/solver_status.hpp"
+#include "solvers/solver_options.hpp"
+
+namespace jetddp {
+
+template <class Model>
+class DdpSolver {
+ public:
+  using Problem = ShootingProblem<Model>;
+  using Traits = ModelTraits<Model>;
+  using Space = typename Traits::StateSpace;
+  static constexpr int NX = Traits::NX;
+  static constexpr int NDX = Traits::NDX;
+  static constexpr int NU = Traits::NU;
+  using State = typename Traits::State;
+  using Tangent = typename Traits::Tangent;
+  using Control = typename Traits::Control;
+  using MatXX = typename Traits::MatXX;
+  using MatXU = typename Traits::MatXU;
+  using MatUX = typename Traits::MatUX;
+  using MatUU = typename Traits::MatUU;
+  using TrajectoryType = Trajectory<NX, NU>;
+  // Called after every iteration; return false to stop (status StoppedByCallback).
+  using Callback = std::function<bool(const IterationRecord&)>;
+
+  DdpSolver(const Problem& problem, const SolverOptions& options = SolverOptions())
+      : problem_(problem), options_(options) {
+    problem_.validate();
+    options_.validate();
+    const std::size_t n = static_cast<std::size_t>(problem_.knots);
+    traj_ = TrajectoryType(problem_.knots);
+    trial_ = TrajectoryType(problem_.knots);
+    knots_.resize(n - 1);
+    Vx_.resize(n);
+    Vxx_.resize(n);
+    gaps_.assign(n, Tangent::Zero());
+    history_.reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
+  }
+
+  void setCallback(Callback callback) { callback_ = std::move(callback); }
+  const SolverOptions& options() const { return options_; }
+  const Problem& problem() const { return problem_; }
+  const TrajectoryType& solution() const { return traj_; }
+  // Feedback gains of the last backward pass: u = u_t + K_t (x (-) x_t) near the solution.
+  const MatUX& feedbackGain(int t) const { return knots_[static_cast<std::size_t>(t)].K; }
+
+  // Solves from zero controls (rolled out from x0).
+  SolverResult solve() {
+    TrajectoryType guess(problem_.knots);
+    return solve(guess, false);
+  }
+
+  // Solves from `guess`. With use_states (FDDP only) the guess's states are kept and the
+  // gaps they leave are closed by the solver; otherwise its controls are rolled out.
+  SolverResult solve(const TrajectoryType& guess, bool use_states = false) {
+    problem_.validateTrajectory(guess, "DdpSolver::solve");
+    const auto start = Clock::now();
+    history_.clear();
+    SolverResult result;
+    traj_.U = guess.U;
+    if (clamp()) for (auto& u : traj_.U) u = problem_.clamp(u);
+    if (use_states && options_.kind == SolverKind::Fddp) {
+      traj_.X = guess.X;
+      feasible_ = false;
+    } else {
+      problem_.rollout(traj_);
+      feasible_ = true;
+    }
+    cost_ = problem_.cost(traj_);
+    mu_ = std::max(options_.reg_init, options_.reg_min);
+    if (!std::isfinite(cost_) || !allFinite(traj_)) {
+      return finish(result, start, SolverStatus::NonFinite,
+                    "the initial guess gives a non-finite cost or rollout");
+    }
+
+    bool recalc = true;
+    for (int iter = 1; iter <= options_.max_iterations; ++iter) {
+      if (recalc && !computeDerivatives()) {
+        return finish(result, start, SolverStatus::NonFinite,
+                      concat("non-finite derivatives at iteration ", iter));
+      }
+      recalc = false;
+      while (!backwardPass()) {
+        if (mu_ >= options_.reg_max) {
+          return finish(result, start, SolverStatus::RegularizationLimit,
+                        concat("Q_uu is not positive definite even with regularisation ", mu_,
+                               " (iteration ", iter, ")"));
+        }
+        increaseRegularization();
+      }
+      updateExpectedImprovement();
+
+      IterationRecord record;
+      record.iteration = iter;
+      record.regularization = mu_;
+      record.expected_improvement = dg_ + 0.5 * dq_;
+      record.stop_measure = std::abs(dg_ + 0.5 * dq_);
+      if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
+        record.cost = cost_;
+        record.gap = gapNorm();
+        record.time_s = seconds(start);
+        history_.push_back(record);
+        return finish(result, start, SolverStatus::Converged,
+                      concat("expected improvement ", record.stop_measure,
+                             " below gradient tolerance ", options_.gradient_tolerance));
+      }
+
+      // Line search.
+      double accepted_alpha = 0.0, decrease = 0.0;
+      double alpha = 1.0;
+      for (int i = 0; i < options_.line_search_steps; ++i, alpha *= 0.5) {
+        const double trial_cost = forwardPass(alpha);
+        if (!std::isfinite(trial_cost)) continue;
+        const double d1 = dg_ + dv_, d2 = dq_ - 2.0 * dv_;
+        const double expected = alpha * (d1 + 0.5 * alpha * d2);
+        const double actual = cost_ - trial_cost;
+        const bool tiny_gradient = d1 < 1e-12;
+        const bool ok = expected > 0.0
+                            ? (tiny_gradient || actual > options_.armijo_fraction * expected)
+                            : (tiny_gradient || actual < options_.negative_step_factor * expected);
+        if (ok) {
+          std::swap(traj_.X, trial_.X);
+          std::swap(traj_.U, trial_.U);
+          decrease = actual;
+          cost_ = trial_cost;
+          accepted_alpha = alpha;
+          // A full step closes every gap: the rollout is then the true nonlinear one.
+          if (alpha == 1.0) feasible_ = true;
+          recalc = true;
+          break;
+        }
+      }
+
+      const bool smallest = accepted_alpha == 0.0 || i_is_last(accepted_alpha);
+      if (accepted_alpha > options_.step_decrease_threshold) decreaseRegularization();
+      if (smallest) {
+        if (accepted_alpha == 0.0 && mu_ >= options_.reg_max) {
+          record.cost = cost_;
+          record.time_s = seconds(start);
+          history_.push_back(record);
+          return finish(result, start, SolverStatus::LineSearchFailed,
+                        concat("no step length decreased the cost with regularisation at its "
+                               "maximum ", mu_, " (iteration ", iter, ")"));
+        }
+        increaseRegularization();
+      }
+
+      record.cost = cost_;
+      record.step_length = accepted_alpha;
+      record.gap = feasible_ ? 0.0 : gapNorm();
+      record.time_s = seconds(start);
+      history_.push_back(record);
+      log(record);
+      if (callback_ && !callback_(record)) {
+        return finish(result, start, SolverStatus::StoppedByCallback,
+                      concat("the callback stopped the solver at iteration ", iter));
+      }
+      if (accepted_alpha > 0.0 && feasible_ &&
+          std::abs(decrease) < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
+        return finish(result, start, SolverStatus::Converged,
+                      concat("cost change ", std::abs(decrease), " below cost tolerance ",
+                             options_.cost_tolerance, " (relative)"));
+      }
+    }
+    return finish(result, start, SolverStatus::MaxIterations,
+                  concat("reached the iteration limit ", options_.max_iterations));
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  // Per-knot buffers, allocated once.
+  struct KnotData {
+    MatXX Fx;
+    MatXU Fu;
+    CostDerivatives<NX, NDX, NU> L;
+    Control Qu;
+    MatUU Quu;  // regularised, as factorised
+    MatUX Qux;
+    Control k;
+    MatUX K;
+  };
+
+  bool clamp() const { return options_.clamp_controls && problem_.has_bounds; }
+  bool i_is_last(double alpha) const {
+    return alpha <= std::pow(0.5, options_.line_search_steps - 1) * (1.0 + 1e-12);
+  }
+
+  static double seconds(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  static bool allFinite(const TrajectoryType& traj) {
+    for (const auto& x : traj.X)
+      if (!x.allFinite()) return false;
+    for (const auto& u : traj.U)
+      if (!u.allFinite()) return false;
+    return true;
+  }
+
+  SolverResult& finish(SolverResult& result, Clock::time_point start, SolverStatus status,
+                       std::string message) {
+    // Never claim success on a non-finite solution.
+    if (status == SolverStatus::Converged && (!std::isfinite(cost_) || !allFinite(traj_))) {
+      status = SolverStatus::NonFinite;
+      message = "the solution holds non-finite values";
+    }
+    result.status = status;
+    result.message = std::move(message);
+    result.iterations = static_cast<int>(history_.size());
+    result.cost = cost_;
+    result.gap = feasible_ ? 0.0 : gapNorm();
+    result.history = history_;
+    result.wall_time_s = seconds(start);
+    return result;
+  }
+
+  double gapNorm() const {
+    double sum = 0.0;
+    for (const auto& g : gaps_) sum += g.template lpNorm<1>();
+    return sum;
+  }
+
+  void increaseRegularization() { mu_ = std::min(mu_ * options_.reg_factor, options_.reg_max); }
+  void decreaseRegularization() { mu_ = std::max(mu_ / options_.reg_factor, options_.reg_min); }
+
+  // Derivatives and gaps along the current trajectory. False on a non-finite value.
+  bool computeDerivatives() {
+    const int last = problem_.knots - 1;
+    const double dt = problem_.dt;
+    if (!feasible_) gaps_[0] = Space::difference(traj_.X[0], problem_.x0);
+    for (int t = 0; t < last; ++t) {
+      KnotData& d = knots_[static_cast<std::size_t>(t)];
+      State x_next;
+      DynamicsDerivatives<Model>::firstOrder(problem_.model, traj_.X[t], traj_.U[t], dt, x_next,
+                                             d.Fx, d.Fu);
+      if (!feasible_) gaps_[t + 1] = Space::difference(traj_.X[t + 1], x_next);
+      d.L.setZero();
+      for (const auto& term : problem_.running) term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
+      if (!d.Fx.allFinite() || !d.Fu.allFinite() || !d.L.Lxx.allFinite() ||
+          !d.L.Luu.allFinite() || !d.L.Lx.allFinite() || !d.L.Lu.allFinite())
+        return false;
+    }
+    if (feasible_) for (auto& g : gaps_) g.setZero();
+    terminal_.setZero();
+    const Control zero = Control::Zero();
+    for (const auto& term : problem_.terminal)
+      term->addDerivatives(last, traj_.X[last], zero, 1.0, terminal_);
+    return terminal_.Lx.allFinite() && terminal_.Lxx.allFinite();
+  }
+
+  // False when Q_uu + mu I is not positive definite or V blows up.
+  bool backwardPass() {
+    const int last = problem_.knots - 1;
+    Vxx_[last] = terminal_.Lxx;
+    Vx_[last] = terminal_.Lx;
+    if (!feasible_) Vx_[last].noalias() += Vxx_[last] * gaps_[last];
+    const bool second_order = options_.kind == SolverKind::Ddp;
+    for (int t = last - 1; t >= 0; --t) {
+      KnotData& d = knots_[static_cast<std::size_t>(t)];
+      const Tangent& Vx_next = Vx_[t + 1];
+      const MatXX& Vxx_next = Vxx_[t + 1];
+      Qx_.noalias() = d.L.Lx + d.Fx.transpose() * Vx_next;
+      d.Qu.noalias() = d.L.Lu + d.Fu.transpose() * Vx_next;
+      VxxFx_.noalias() = Vxx_next * d.Fx;
+      Qxx_.noalias() = d.L.Lxx + d.Fx.transpose() * VxxFx_;
+      d.Qux.noalias() = d.L.Lux + d.Fu.transpose() * VxxFx_;
+      d.Quu.noalias() = d.L.Luu + d.Fu.transpose() * Vxx_next * d.Fu;
+      if (second_order) {
+        DynamicsDerivatives<Model>::addSecondOrder(problem_.model, traj_.X[t], traj_.U[t],
+                                                   problem_.dt, Vx_next, Qxx_, d.Qux, d.Quu);
+      }
+      d.Quu.diagonal().array() += mu_;
+      llt_.compute(d.Quu);
+      if (llt_.info() != Eigen::Success) return false;
+      d.k = -llt_.solve(d.Qu);
+      d.K = -llt_.solve(d.Qux);
+      Tangent& Vx = Vx_[t];
+      MatXX& Vxx = Vxx_[t];
+      Vx.noalias() = Qx_ + d.K.transpose() * d.Qu;
+      Vxx.noalias() = Qxx_ + d.Qux.transpose() * d.K;
+      // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
+      Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+      Vxx.diagonal().array() += mu_;
+      if (!feasible_) Vx.noalias() += Vxx * gaps_[t];
+      if (!Vx.allFinite() || !Vxx.allFinite()) return false;
+    }
+    return true;
+  }
+
+  void updateExpectedImprovement() {
+    dg_ = 0.0;
+    dq_ = 0.0;
+    const int last = problem_.knots - 1;
+    for (int t = 0; t < last; ++t) {
+      const KnotData& d = knots_[static_cast<std::size_t>(t)];
+      dg_ -= d.Qu.dot(d.k);
+      dq_ -= d.k.dot(d.Quu * d.k);
+    }
+    if (!feasible_) {
+      for (int t = 0; t <= last; ++t) {
+        dg_ -= Vx_[t].dot(gaps_[t]);
+        dq_ += gaps_[t].dot(Vxx_[t] * gaps_[t]);
+      }
+    }
+  }
+
+  // Rolls out the step of length alpha into trial_; returns its cost (NaN/inf on blow-up).
+  double forwardPass(double alpha) {
+    const int last = problem_.knots - 1;
+    const double dt = problem_.dt;
+    const bool close_gaps = feasible_ || alpha == 1.0;
+    double cost = 0.0;
+    dv_ = 0.0;
+    State x_next = problem_.x0;
+    for (int t = 0; t <= last; ++t) {
+      trial_.X[t] = close_gaps ? x_next : State(Space::integrate(x_next, Tangent((alpha - 1.0) * gaps_[t])));
+      const Tangent dx = Space::difference(traj_.X[t], trial_.X[t]);
+      if (!feasible_) dv_ += gaps_[t].dot(Vxx_[t] * dx);
+      if (t == last) break;
+      const KnotData& d = knots_[static_cast<std::size_t>(t)];
+      Control u = traj_.U[t] + alpha * d.k + d.K * dx;
+      if (clamp()) u = problem_.clamp(u);
+      trial_.U[t] = u;
+      cost += problem_.runningCost(t, trial_.X[t], u);
+      x_next = problem_.model.step(trial_.X[t], u, dt);
+      if (!std::isfinite(cost) || !x_next.allFinite()) return INFINITY;
+    }
+    cost += problem_.terminalCost(trial_.X[last]);
+    return cost;
+  }
+
+  void log(const IterationRecord& r) const {
+    if (options_.log == nullptr) return;
+    char line[160];
+    std::snprintf(line, sizeof line, "%5d  cost %.8e  gap %.2e  reg %.1e  step %.4f  dV_exp %.3e\n",
+                  r.iteration, r.cost, r.gap, r.regularization, r.step_length,
+                  r.expected_improvement);
+    *options_.log << line;
+  }
+
+  Problem problem_;
+  SolverOptions options_;
+  Callback callback_;
+  TrajectoryType traj_, trial_;
+  std::vector<KnotData> knots_;
+  std::vector<Tangent> Vx_;
+  std::vector<MatXX> Vxx_;
+  std::vector<Tangent> gaps_;
+  CostDerivatives<NX, NDX, NU> terminal_;
+  std::vector<IterationRecord> history_;
+  Eigen::LLT<MatUU> llt_;
+  Tangent Qx_;
+  MatXX Qxx_, VxxFx_;
+  double cost_ = 0.0, mu_ = 0.0, dg_ = 0.0, dq_ = 0.0, dv_ = 0.0;
+  bool feasible_ = true;
+};
+
+}  // namespace jetddp

@@ -1,0 +1,66 @@
+// Settings shared by the DDP-family solvers, with their defaults and validation.
+//
+// Regularisation (Levenberg-Marquardt on Q_uu and V_xx): start at reg_init; multiply by
+// reg_factor when the backward pass fails (Q_uu not positive definite) or the line search
+// only accepts its smallest step; divide by reg_factor after a step longer than
+// step_decrease_threshold; kept within [reg_min, reg_max].
+// Line search: alpha = 1, 1/2, ..., (1/2)^(line_search_steps - 1). A step is accepted when
+// the actual decrease is at least armijo_fraction times the model's expected decrease
+// (Crocoddyl's rule; with gaps open, a cost increase up to negative_step_factor times the
+// expected change is accepted to close them).
+// Stopping, once feasible: converged when the expected improvement of the full step falls
+// below gradient_tolerance, or when an accepted step changes the cost by less than
+// cost_tolerance * max(1, |J|). Otherwise max_iterations.
+//
+//   jetddp::SolverOptions o;  o.max_iterations = 1000;  o.reg_init = 0.1;
+//   o.validate();   // the solver calls it; throws InvalidInput naming the field
+#pragma once
+
+#include <cmath>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "solvers/solver_kind.hpp"
+
+namespace jetddp {
+
+struct SolverOptions {
+  SolverKind kind = SolverKind::Fddp;
+  int max_iterations = 1000;
+  double gradient_tolerance = 1e-9;
+  double cost_tolerance = 1e-12;
+  double reg_init = 1e-9;
+  double reg_min = 1e-9;
+  double reg_max = 1e9;
+  double reg_factor = 10.0;
+  double step_decrease_threshold = 0.5;
+  int line_search_steps = 10;
+  double armijo_fraction = 0.1;
+  double negative_step_factor = 2.0;
+  // Project each trial control onto [lower, upper] in the forward pass (when the problem
+  // has bounds). The backward pass does not know the bounds: the box solvers do.
+  bool clamp_controls = false;
+  // Print one line per iteration here when set.
+  std::ostream* log = nullptr;
+
+  void validate() const {
+    require(max_iterations >= 0, "SolverOptions: max_iterations must be >= 0, got ",
+            max_iterations);
+    require(gradient_tolerance >= 0.0, "SolverOptions: gradient_tolerance must be >= 0, got ",
+            gradient_tolerance);
+    require(cost_tolerance >= 0.0, "SolverOptions: cost_tolerance must be >= 0, got ",
+            cost_tolerance);
+    require(reg_min > 0.0 && reg_min <= reg_max,
+            "SolverOptions: need 0 < reg_min <= reg_max, got reg_min ", reg_min, ", reg_max ",
+            reg_max);
+    require(reg_init >= 0.0 && std::isfinite(reg_init),
+            "SolverOptions: reg_init must be finite and >= 0, got ", reg_init);
+    require(reg_factor > 1.0, "SolverOptions: reg_factor must be > 1, got ", reg_factor);
+    require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
+            line_search_steps);
+    require(armijo_fraction > 0.0 && armijo_fraction < 1.0,
+            "SolverOptions: armijo_fraction must be in (0, 1), got ", armijo_fraction);
+  }
+};
+
+}  // namespace jetddp
