@@ -170,7 +170,7 @@ class DdpSolver {
         }
       }
 
-      const bool smallest = accepted_alpha == 0.0 || i_is_last(accepted_alpha);
+      const bool smallest = accepted_alpha == 0.0 || isSmallestStep(accepted_alpha);
       if (accepted_alpha > options_.step_decrease_threshold) decreaseRegularization();
       if (smallest) {
         if (accepted_alpha == 0.0 && mu_ >= options_.reg_max) {
@@ -186,7 +186,8 @@ class DdpSolver {
 
       record.cost = cost_;
       record.step_length = accepted_alpha;
-      record.gap = feasible_ ? 0.0 : gapNorm();
+      // A step of length alpha leaves (1 - alpha) of every gap open.
+      record.gap = feasible_ ? 0.0 : (1.0 - accepted_alpha) * gapNorm();
       record.time_s = seconds(start);
       history_.push_back(record);
       log(record);
@@ -221,7 +222,7 @@ class DdpSolver {
   };
 
   bool clamp() const { return options_.clamp_controls && problem_.has_bounds; }
-  bool i_is_last(double alpha) const {
+  bool isSmallestStep(double alpha) const {
     return alpha <= std::pow(0.5, options_.line_search_steps - 1) * (1.0 + 1e-12);
   }
 
@@ -248,7 +249,7 @@ class DdpSolver {
     result.message = std::move(message);
     result.iterations = static_cast<int>(history_.size());
     result.cost = cost_;
-    result.gap = feasible_ ? 0.0 : gapNorm();
+    result.gap = history_.empty() ? (feasible_ ? 0.0 : gapNorm()) : history_.back().gap;
     result.history = history_;
     result.wall_time_s = seconds(start);
     return result;

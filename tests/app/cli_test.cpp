@@ -1,0 +1,119 @@
+// The jetddp program: exit codes, JSON fields, output files, one-line errors.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct ProgramRun {
+  int code;
+  std::string out;
+};
+
+// Runs the program with `args`; stdout captured, stderr appended after a marker.
+ProgramRun run(const std::string& args) {
+  const std::string cmd = std::string(JETDDP_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+double jsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return NAN;
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+TEST(Cli, DefaultSolveIsTheSparseCartPoleAndConverges) {
+  const ProgramRun r = run("solve --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* key : {"problem", "solver", "loss", "beta", "lambda", "status", "converged",
+                          "iterations", "cost", "task_cost", "control_cost",
+                          "final_state_error", "zero_controls", "zero_controls_tol",
+                          "num_controls", "max_abs_control", "solve_time_s"})
+    EXPECT_NE(r.out.find("\"" + std::string(key) + "\": "), std::string::npos) << key;
+  EXPECT_NE(r.out.find("\"problem\": \"cartpole\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"loss\": \"huber\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"status\": \"converged\""), std::string::npos);
+  EXPECT_LT(jsonNumber(r.out, "final_state_error"), 1e-2);
+  EXPECT_EQ(jsonNumber(r.out, "num_controls"), 199);
+
+  const ProgramRun l2 = run("solve --loss l2 --json");
+  ASSERT_EQ(l2.code, 0) << l2.out;
+  EXPECT_GT(jsonNumber(r.out, "zero_controls"), jsonNumber(l2.out, "zero_controls"));
+}
+
+TEST(Cli, TextSummaryIsReadable) {
+  const ProgramRun r = run("solve --problem double-integrator --solver ilqr");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("status         converged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("zero controls"), std::string::npos);
+}
+
+TEST(Cli, BadUsageExitsWithTwoAndOneLine) {
+  for (const char* args : {"solve --bogus", "solve --beta 0", "solve --lambda -1", "solve --T 1",
+                           "solve --dt -0.1", "solve --dt abc", "solve --loss huberish",
+                           "solve --solver newton", "solve --problem moon", "solve --T",
+                           "solve --max-iter 2.5", "frobnicate", ""}) {
+    const ProgramRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+  }
+  EXPECT_NE(run("solve --beta 0").out.find("beta must be finite and > 0, got 0"),
+            std::string::npos);
+  EXPECT_NE(run("solve --bogus").out.find("unknown flag '--bogus'"), std::string::npos);
+}
+
+TEST(Cli, NotConvergedExitsWithThree) {
+  const ProgramRun r = run("solve --max-iter 3 --json");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"max_iterations\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"converged\": false"), std::string::npos);
+}
+
+TEST(Cli, WritesOutputFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_test_out";
+  std::filesystem::remove_all(dir);
+  const ProgramRun r = run("solve --T 50 --dt 0.04 --loss pseudohuber --out " + dir.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.out;
+  std::ifstream traj(dir / "trajectory.csv");
+  std::string header;
+  std::getline(traj, header);
+  EXPECT_EQ(header, "t,x0,x1,x2,x3,u0");
+  int rows = 0;
+  for (std::string line; std::getline(traj, line);) ++rows;
+  EXPECT_EQ(rows, 50);
+  std::ifstream iters(dir / "iterations.csv");
+  std::getline(iters, header);
+  EXPECT_EQ(header.rfind("iteration,cost,gap,regularization,step_length", 0), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, UnwritableOutputIsAnErrorNamingThePath) {
+  const ProgramRun r = run("solve --T 20 --out /proc/jetddp_cannot_write_here");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("/proc/jetddp_cannot_write_here"), std::string::npos) << r.out;
+}
+
+TEST(Cli, HelpAndVersion) {
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_EQ(run("solve --help").code, 0);
+  const ProgramRun v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("jetddp ", 0), 0u);
+}
+
+}  // namespace

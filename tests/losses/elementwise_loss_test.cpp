@@ -1,0 +1,78 @@
+// ElementwiseLoss: per-control parameters, the Hessian floor, validation, zero counting.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "losses/elementwise_loss.hpp"
+#include "losses/sparsity.hpp"
+
+namespace jetddp {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+TEST(ElementwiseLoss, PerControlBetaAndLambda) {
+  ElementwiseLoss<3> loss(LossKind::Huber, {0.1, 1.0, 2.0}, {1.0, 2.0, 3.0});
+  const Vec3 u(0.5, 0.5, -3.0);
+  EXPECT_NEAR(loss.value(u),
+              1.0 * 0.1 * (0.5 - 0.05) + 2.0 * 0.125 + 3.0 * 2.0 * (3.0 - 1.0), 1e-14);
+  EXPECT_TRUE(loss.gradient(u).isApprox(Vec3(0.1, 1.0, -6.0), 1e-14));
+}
+
+TEST(ElementwiseLoss, ScalarParametersBroadcast) {
+  ElementwiseLoss<3> loss(LossKind::PseudoHuber, {0.5}, {2.0});
+  EXPECT_TRUE(loss.beta().isApprox(Vec3::Constant(0.5)));
+  EXPECT_TRUE(loss.lambda().isApprox(Vec3::Constant(2.0)));
+}
+
+TEST(ElementwiseLoss, HessianFloorReplacesFlatCurvatureOnly) {
+  ElementwiseLoss<3> loss(LossKind::Huber, {1.0}, {4.0}, 1e-3);
+  const Vec3 h = loss.hessianDiagonal(Vec3(0.5, 2.0, -7.0));
+  EXPECT_DOUBLE_EQ(h[0], 4.0);   // inside beta: lambda * 1
+  EXPECT_DOUBLE_EQ(h[1], 1e-3);  // outside: 0, floored
+  EXPECT_DOUBLE_EQ(h[2], 1e-3);
+  // The floor never touches value or gradient.
+  EXPECT_DOUBLE_EQ(loss.gradient(Vec3(0.5, 2.0, -7.0))[2], -4.0);
+  ElementwiseLoss<3> l1(LossKind::L1, {1.0}, {1.0});
+  EXPECT_DOUBLE_EQ(l1.hessianDiagonal(Vec3(0.3, 0, -2))[1], kDefaultHessianFloor);
+}
+
+TEST(ElementwiseLoss, RejectsBadParametersNamingThem) {
+  auto message = [](auto&& make) {
+    try {
+      make();
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {0.0}, {1.0}); }),
+            "loss huber: beta must be finite and > 0, got 0 for control 0");
+  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::L1, {1.0, 1.0, -2.0}, {1.0}); }),
+            "loss l1: beta must be finite and > 0, got -2 for control 2");
+  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::SmoothL1, {1.0}, {-1.0}); }),
+            "loss smoothl1: lambda must be finite and >= 0, got -1 for control 0");
+  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {1.0, 2.0}, {1.0}); }),
+            "loss huber: beta needs 1 or 3 values (one per control), got 2");
+  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {NAN}, {1.0}); }),
+            "loss huber: beta must be finite and > 0, got nan for control 0");
+  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {1.0}, {1.0}, -1.0); }),
+            "loss: hessian floor must be finite and >= 0, got -1");
+}
+
+TEST(LossKind, ParsesNamesAndRejectsUnknown) {
+  EXPECT_EQ(parseLossKind("pseudohuber"), LossKind::PseudoHuber);
+  EXPECT_EQ(parseLossKind("smoothl1"), LossKind::SmoothL1);
+  EXPECT_THROW(parseLossKind("huber2"), InvalidInput);
+}
+
+TEST(Sparsity, CountsZerosByBetaAndByTolerance) {
+  std::vector<Eigen::Vector2d> U = {{0.0, 0.05}, {1e-4, -2e-3}, {-0.5, 0.009}};
+  EXPECT_EQ(countZeroControls<2>(U, Eigen::Vector2d(1e-3, 1e-2)), 4u);  // 0, 1e-4, -2e-3, 0.009
+  EXPECT_EQ(countSmallControls<2>(U, 1e-2), 4u);
+  EXPECT_EQ(countSmallControls<2>(U, 1e-3), 2u);
+  EXPECT_EQ(countZeroControls<2>(U, Eigen::Vector2d(1.0, 1.0)), 6u);
+}
+
+}  // namespace
+}  // namespace jetddp

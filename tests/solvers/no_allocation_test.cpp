@@ -1,0 +1,74 @@
+// Solver iterations allocate nothing: this program counts every global operator new and
+// checks that the count does not move between the first and the last iteration.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "problems/cart_pole_swingup.hpp"
+#include "solvers/ddp_solver.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+// A replaced global operator new/delete pair built on malloc/free is correct C++; GCC's
+// -Wmismatched-new-delete cannot see that the pair is replaced together.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace jetddp {
+namespace {
+
+long allocationsDuringIterations(SolverKind kind, bool infeasible_start) {
+  const auto problem = makeCartPoleSwingUp();
+  SolverOptions o;
+  o.kind = kind;
+  o.max_iterations = 40;
+  o.reg_init = 0.1;
+  o.gradient_tolerance = 0.0;
+  o.cost_tolerance = 0.0;
+  DdpSolver<CartPoleModel> solver(problem, o);
+  long at_first = -1, at_last = -1;
+  solver.setCallback([&](const IterationRecord& r) {
+    if (r.iteration == 1) at_first = g_allocations.load();
+    at_last = g_allocations.load();
+    return true;
+  });
+  Trajectory<4, 1> guess(problem.knots);
+  if (infeasible_start)
+    for (int t = 0; t < problem.knots; ++t) guess.X[t] = (t / 199.0) * cartPoleGoal();
+  const SolverResult r = solver.solve(guess, infeasible_start);
+  EXPECT_GT(r.iterations, 10);
+  EXPECT_GE(at_first, 0);
+  return at_last - at_first;
+}
+
+TEST(NoAllocation, CountingAllocatorSeesAllocations) {
+  const long before = g_allocations.load();
+  int* volatile p = new int(3);  // volatile: the compiler may not elide the pair
+  delete p;
+  EXPECT_EQ(g_allocations.load(), before + 1);
+}
+
+TEST(NoAllocation, FddpIterationsDoNotAllocate) {
+  EXPECT_EQ(allocationsDuringIterations(SolverKind::Fddp, false), 0);
+  EXPECT_EQ(allocationsDuringIterations(SolverKind::Fddp, true), 0);
+}
+TEST(NoAllocation, DdpIterationsDoNotAllocate) {
+  EXPECT_EQ(allocationsDuringIterations(SolverKind::Ddp, false), 0);
+}
+TEST(NoAllocation, IlqrIterationsDoNotAllocate) {
+  EXPECT_EQ(allocationsDuringIterations(SolverKind::Ilqr, false), 0);
+}
+
+}  // namespace
+}  // namespace jetddp
