@@ -3,11 +3,15 @@
 // With z = (dx, du), g(z) = step(x (+) dx, u + du, dt) (-) step(x, u, dt)   (NDX)
 //   firstOrder:     x_next = step(x, u, dt),  Fx = dg/ddx (NDX x NDX),  Fu = dg/ddu (NDX x NU)
 //                   one pass with Jet<double, NDX + NU>: exact, no finite differences.
-//   addSecondOrder: for a co-state lambda (NDX, in DDP the next knot's V_x),
-//                   Hxx += sum_k lambda_k d^2 g_k / ddx^2, Hux += ..., Huu += ...
-//                   the tensor contraction V'_x . f_xx that full DDP adds to Q; computed
-//                   exactly with nested Jets (autodiff/nested_jet.hpp), so the model's step
-//                   must be scalar code (rules in that header).
+//   secondOrder:    the tensor H[k] = d^2 g_k / dz^2 (NDX matrices of NZ x NZ), exact, with
+//                   nested Jets (autodiff/nested_jet.hpp): the model's step must be scalar
+//                   code (rules in that header).
+//   contract:       for a co-state lambda (NDX; in DDP the next knot's V_x),
+//                   Hxx += sum_k lambda_k H[k]_xx, Hux += ..., Huu += ...: the terms
+//                   V'_x . f_xx, f_ux, f_uu that full DDP adds to Q. Kept apart from
+//                   secondOrder so a solver computes the tensor once per trajectory and
+//                   contracts it in every (re-regularised) backward pass.
+//   addSecondOrder: both in one call.
 // Sizes are compile-time (fixed Jets). For runtime-sized models the same seeding runs in
 // chunks of a fixed Jet width, each pass seeding a slice of z.
 //
@@ -18,6 +22,7 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Core>
+#include <array>
 
 #include "autodiff/nested_jet.hpp"
 #include "core/model_traits.hpp"
@@ -56,9 +61,11 @@ struct DynamicsDerivatives {
     }
   }
 
-  static void addSecondOrder(const Model& model, const State& x, const Control& u, double dt,
-                             const Tangent& lambda, typename Traits::MatXX& Hxx,
-                             typename Traits::MatUX& Hux, typename Traits::MatUU& Huu) {
+  using MatZZ = Eigen::Matrix<double, NZ, NZ>;
+  using Tensor = std::array<MatZZ, NDX>;
+
+  static void secondOrder(const Model& model, const State& x, const Control& u, double dt,
+                          Tensor& H) {
     const State x_next = model.step(x, u, dt);
     // Seed each z_i on both levels: inner derivative e_i, outer derivative e_i.
     Eigen::Matrix<Jet2, NDX, 1> dx;
@@ -68,14 +75,25 @@ struct DynamicsDerivatives {
     const Eigen::Matrix<Jet2, NX, 1> xj = Space::integrate(x, dx);
     const Eigen::Matrix<Jet2, NX, 1> fj = model.step(xj, uj, dt);
     const Eigen::Matrix<Jet2, NDX, 1> g = Space::difference(x_next, fj);
-    Jet2 contraction = constant<Jet2>(0.0);
-    for (int k = 0; k < NDX; ++k) contraction += lambda[k] * g[k];
-    for (int a = 0; a < NDX; ++a)
-      for (int b = 0; b < NDX; ++b) Hxx(a, b) += contraction.v[a].v[b];
-    for (int a = 0; a < NU; ++a) {
-      for (int b = 0; b < NDX; ++b) Hux(a, b) += contraction.v[NDX + a].v[b];
-      for (int b = 0; b < NU; ++b) Huu(a, b) += contraction.v[NDX + a].v[NDX + b];
-    }
+    for (int k = 0; k < NDX; ++k)
+      for (int a = 0; a < NZ; ++a) H[k].row(a) = g[k].v[a].v.transpose();
+  }
+
+  static void contract(const Tensor& H, const Tangent& lambda, typename Traits::MatXX& Hxx,
+                       typename Traits::MatUX& Hux, typename Traits::MatUU& Huu) {
+    MatZZ sum = lambda[0] * H[0];
+    for (int k = 1; k < NDX; ++k) sum.noalias() += lambda[k] * H[k];
+    Hxx += sum.template topLeftCorner<NDX, NDX>();
+    Hux += sum.template bottomLeftCorner<NU, NDX>();
+    Huu += sum.template bottomRightCorner<NU, NU>();
+  }
+
+  static void addSecondOrder(const Model& model, const State& x, const Control& u, double dt,
+                             const Tangent& lambda, typename Traits::MatXX& Hxx,
+                             typename Traits::MatUX& Hux, typename Traits::MatUU& Huu) {
+    Tensor H;
+    secondOrder(model, x, u, dt, H);
+    contract(H, lambda, Hxx, Hux, Huu);
   }
 };
 

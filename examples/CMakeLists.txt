@@ -1,1 +1,6 @@
-
+foreach(example cartpole_swingup custom_model)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE jetddp::jetddp jetddp_warnings)
+  # Smoke tests: each example exits non-zero when it misses its physical goal.
+  add_test(NAME example.${example} COMMAND ${example})
+endforeach()

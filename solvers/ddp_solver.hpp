@@ -38,6 +38,7 @@
 #include "autodiff/dynamics_derivatives.hpp"
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
+#include "solvers/cholesky_solve.hpp"
 #include "solvers/solver_options.hpp"
 
 namespace jetddp {
@@ -73,6 +74,7 @@ class DdpSolver {
     Vx_.resize(n);
     Vxx_.resize(n);
     gaps_.assign(n, Tangent::Zero());
+    if (options_.kind == SolverKind::Ddp) tensors_.resize(n - 1);
     history_.reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
   }
 
@@ -208,6 +210,7 @@ class DdpSolver {
 
  private:
   using Clock = std::chrono::steady_clock;
+  using Derivatives = DynamicsDerivatives<Model>;
 
   // Per-knot buffers, allocated once.
   struct KnotData {
@@ -272,11 +275,14 @@ class DdpSolver {
     for (int t = 0; t < last; ++t) {
       KnotData& d = knots_[static_cast<std::size_t>(t)];
       State x_next;
-      DynamicsDerivatives<Model>::firstOrder(problem_.model, traj_.X[t], traj_.U[t], dt, x_next,
-                                             d.Fx, d.Fu);
+      Derivatives::firstOrder(problem_.model, traj_.X[t], traj_.U[t], dt, x_next, d.Fx, d.Fu);
       if (!feasible_) gaps_[t + 1] = Space::difference(traj_.X[t + 1], x_next);
+      if (!tensors_.empty())
+        Derivatives::secondOrder(problem_.model, traj_.X[t], traj_.U[t], dt,
+                                 tensors_[static_cast<std::size_t>(t)]);
       d.L.setZero();
-      for (const auto& term : problem_.running) term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
+      for (const auto& term : problem_.running)
+        term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
       if (!d.Fx.allFinite() || !d.Fu.allFinite() || !d.L.Lxx.allFinite() ||
           !d.L.Luu.allFinite() || !d.L.Lx.allFinite() || !d.L.Lu.allFinite())
         return false;
@@ -295,7 +301,6 @@ class DdpSolver {
     Vxx_[last] = terminal_.Lxx;
     Vx_[last] = terminal_.Lx;
     if (!feasible_) Vx_[last].noalias() += Vxx_[last] * gaps_[last];
-    const bool second_order = options_.kind == SolverKind::Ddp;
     for (int t = last - 1; t >= 0; --t) {
       KnotData& d = knots_[static_cast<std::size_t>(t)];
       const Tangent& Vx_next = Vx_[t + 1];
@@ -306,15 +311,16 @@ class DdpSolver {
       Qxx_.noalias() = d.L.Lxx + d.Fx.transpose() * VxxFx_;
       d.Qux.noalias() = d.L.Lux + d.Fu.transpose() * VxxFx_;
       d.Quu.noalias() = d.L.Luu + d.Fu.transpose() * Vxx_next * d.Fu;
-      if (second_order) {
-        DynamicsDerivatives<Model>::addSecondOrder(problem_.model, traj_.X[t], traj_.U[t],
-                                                   problem_.dt, Vx_next, Qxx_, d.Qux, d.Quu);
-      }
+      if (!tensors_.empty())
+        Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux, d.Quu);
       d.Quu.diagonal().array() += mu_;
       llt_.compute(d.Quu);
       if (llt_.info() != Eigen::Success) return false;
-      d.k = -llt_.solve(d.Qu);
-      d.K = -llt_.solve(d.Qux);
+      rhs_.col(0) = d.Qu;
+      rhs_.template rightCols<NDX>() = d.Qux;
+      choleskySolveInPlace(llt_.matrixLLT(), rhs_);
+      d.k = -rhs_.col(0);
+      d.K = -rhs_.template rightCols<NDX>();
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
       Vx.noalias() = Qx_ + d.K.transpose() * d.Qu;
@@ -387,9 +393,11 @@ class DdpSolver {
   std::vector<Tangent> Vx_;
   std::vector<MatXX> Vxx_;
   std::vector<Tangent> gaps_;
+  std::vector<typename Derivatives::Tensor> tensors_;  // full DDP only: f_zz per knot
   CostDerivatives<NX, NDX, NU> terminal_;
   std::vector<IterationRecord> history_;
   Eigen::LLT<MatUU> llt_;
+  Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
   Tangent Qx_;
   MatXX Qxx_, VxxFx_;
   double cost_ = 0.0, mu_ = 0.0, dg_ = 0.0, dq_ = 0.0, dv_ = 0.0;

@@ -1,0 +1,46 @@
+// Time per solver iteration on the spec's cart-pole (T = 200 knots, Huber beta 1e-3,
+// lambda 25; and L2). Each benchmark run solves from zero controls for a fixed number of
+// iterations (stopping rules off); the `per_iteration` counter is wall time per solver
+// iteration, derivatives, backward pass and line search included.
+//
+//   build/bench/bench_cartpole_solvers --benchmark_repetitions=5 --benchmark_report_aggregates_only
+#include <benchmark/benchmark.h>
+
+#include "problems/cart_pole_swingup.hpp"
+#include "solvers/ddp_solver.hpp"
+
+namespace {
+
+void cartPoleIterations(benchmark::State& state, jetddp::SolverKind kind, jetddp::LossKind loss) {
+  jetddp::CartPoleSwingUpSettings s;
+  s.control.loss = loss;
+  const auto problem = jetddp::makeCartPoleSwingUp(s);
+  jetddp::SolverOptions o;
+  o.kind = kind;
+  o.reg_init = 0.1;
+  o.max_iterations = 100;
+  o.gradient_tolerance = 0.0;
+  o.cost_tolerance = 0.0;
+  jetddp::DdpSolver<jetddp::CartPoleModel> solver(problem, o);
+  double iterations = 0;
+  for (auto _ : state) {
+    const jetddp::SolverResult r = solver.solve();
+    iterations += r.iterations;
+    benchmark::DoNotOptimize(r.cost);
+  }
+  state.counters["per_iteration"] =
+      benchmark::Counter(iterations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(cartPoleIterations, fddp_huber, jetddp::SolverKind::Fddp, jetddp::LossKind::Huber)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cartPoleIterations, ilqr_huber, jetddp::SolverKind::Ilqr, jetddp::LossKind::Huber)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cartPoleIterations, ddp_huber, jetddp::SolverKind::Ddp, jetddp::LossKind::Huber)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cartPoleIterations, fddp_l2, jetddp::SolverKind::Fddp, jetddp::LossKind::L2)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
