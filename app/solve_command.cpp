@@ -29,6 +29,8 @@ Huber loss beta 1e-3, lambda 25.
   --lambda L[,L..]   loss weight; default per loss: huber 25, pseudohuber 25,
                      smoothl1 0.023, l1 0.025, l2 1e-3
   --hessian-floor H  smallest loss curvature in Q_uu              (default 1e-6)
+  --curvature C      loss curvature in Q_uu: exact (the paper) or secant (l'(u)/u
+                     outside beta: fewer backtracking steps)     (default exact)
   --T N              number of knots                              (default per problem)
   --dt DT            time step in s                               (default per problem)
   --integrator I     euler | semi-implicit-euler | rk4            (default per problem)
@@ -72,6 +74,7 @@ SolveSummary solveAndSummarize(const Problem& problem, const typename Problem::S
   s.problem = c.problem;
   s.solver = to_string(c.options.kind);
   s.loss = to_string(c.control.loss);
+  s.curvature = to_string(c.control.curvature);
   s.beta = c.control.beta;
   s.lambda = c.control.lambdaOrDefault();
   s.integrator = integrator;
@@ -124,7 +127,7 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
   ArgParser args;
   for (const char* flag : {"--problem", "--solver", "--loss", "--beta", "--lambda", "--T", "--dt",
                            "--integrator", "--max-iter", "--gradient-tol", "--cost-tol",
-                           "--reg-init", "--hessian-floor", "--zero-tol", "--out"})
+                           "--reg-init", "--hessian-floor", "--curvature", "--zero-tol", "--out"})
     args.declareValue(flag);
   for (const char* flag : {"--clamp", "--json", "--verbose", "--help"}) args.declareSwitch(flag);
 
@@ -148,6 +151,7 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
     c.control.beta = args.numbers("--beta", {1e-3});
     c.control.lambda = args.numbers("--lambda", {});
     c.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor);
+    c.control.curvature = parseCurvatureModel(args.value("--curvature", "exact"));
     c.zero_tol = args.number("--zero-tol", 1e-2);
     c.json = args.has("--json");
     c.out = args.value("--out", "");

@@ -13,6 +13,7 @@ std::string summaryJson(const SolveSummary& s) {
       .field("loss", s.loss)
       .field("beta", s.beta)
       .field("lambda", s.lambda)
+      .field("curvature", s.curvature)
       .field("integrator", s.integrator)
       .field("knots", s.knots)
       .field("dt", s.dt)
@@ -51,7 +52,7 @@ std::string summaryText(const SolveSummary& s) {
   out << "JetDDP " << s.solver << " on " << s.problem << " (" << s.knots << " knots, dt "
       << s.dt << " s, " << s.integrator << ")\n"
       << "  loss           " << s.loss << ", beta [" << list(s.beta) << "], lambda ["
-      << list(s.lambda) << "]" << (s.clamp ? ", controls clamped" : "") << "\n"
+      << list(s.lambda) << "], " << s.curvature << " curvature" << (s.clamp ? ", controls clamped" : "") << "\n"
       << "  status         " << s.status << ": " << s.message << "\n"
       << "  iterations     " << s.iterations << " in " << s.solve_time_s << " s ("
       << s.time_per_iteration_s * 1e6 << " us per iteration)\n"

@@ -25,7 +25,7 @@
 namespace jetddp {
 
 struct SolveSummary {
-  std::string problem, solver, loss, integrator;
+  std::string problem, solver, loss, curvature, integrator;
   std::vector<double> beta, lambda;
   int knots = 0;
   double dt = 0.0;

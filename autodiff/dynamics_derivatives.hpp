@@ -25,6 +25,7 @@
 #include <array>
 
 #include "autodiff/nested_jet.hpp"
+#include "core/inline.hpp"
 #include "core/model_traits.hpp"
 
 namespace jetddp {
@@ -43,7 +44,7 @@ struct DynamicsDerivatives {
   using Jet = ceres::Jet<double, NZ>;
   using Jet2 = ceres::Jet<Jet, NZ>;
 
-  static void firstOrder(const Model& model, const State& x, const Control& u, double dt,
+  JETDDP_FLATTEN static void firstOrder(const Model& model, const State& x, const Control& u, double dt,
                          State& x_next, typename Traits::MatXX& Fx,
                          typename Traits::MatXU& Fu) {
     Eigen::Matrix<Jet, NDX, 1> dx;
@@ -64,7 +65,7 @@ struct DynamicsDerivatives {
   using MatZZ = Eigen::Matrix<double, NZ, NZ>;
   using Tensor = std::array<MatZZ, NDX>;
 
-  static void secondOrder(const Model& model, const State& x, const Control& u, double dt,
+  JETDDP_FLATTEN static void secondOrder(const Model& model, const State& x, const Control& u, double dt,
                           Tensor& H) {
     const State x_next = model.step(x, u, dt);
     // Seed each z_i on both levels: inner derivative e_i, outer derivative e_i.

@@ -11,9 +11,11 @@
 
 namespace {
 
-void cartPoleIterations(benchmark::State& state, jetddp::SolverKind kind, jetddp::LossKind loss) {
+void cartPoleIterations(benchmark::State& state, jetddp::SolverKind kind, jetddp::LossKind loss,
+                        jetddp::CurvatureModel curvature = jetddp::CurvatureModel::Exact) {
   jetddp::CartPoleSwingUpSettings s;
   s.control.loss = loss;
+  s.control.curvature = curvature;
   const auto problem = jetddp::makeCartPoleSwingUp(s);
   jetddp::SolverOptions o;
   o.kind = kind;
@@ -39,6 +41,9 @@ BENCHMARK_CAPTURE(cartPoleIterations, fddp_huber, jetddp::SolverKind::Fddp, jetd
 BENCHMARK_CAPTURE(cartPoleIterations, ilqr_huber, jetddp::SolverKind::Ilqr, jetddp::LossKind::Huber)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cartPoleIterations, ddp_huber, jetddp::SolverKind::Ddp, jetddp::LossKind::Huber)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cartPoleIterations, fddp_huber_secant, jetddp::SolverKind::Fddp,
+                  jetddp::LossKind::Huber, jetddp::CurvatureModel::Secant)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cartPoleIterations, fddp_l2, jetddp::SolverKind::Fddp, jetddp::LossKind::L2)
     ->Unit(benchmark::kMillisecond);

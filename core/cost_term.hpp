@@ -47,6 +47,10 @@ class CostTerm {
   virtual CostKind kind() const = 0;
   virtual std::string name() const = 0;
 
+  // True when the term can never be negative. When every term is, the line search stops
+  // evaluating a trial trajectory as soon as its partial cost already rules it out.
+  virtual bool nonNegative() const { return false; }
+
   // Throws InvalidInput when the term cannot serve a problem with `knots` knots
   // (e.g. too few per-knot references). Called once by ShootingProblem::validate().
   virtual void validate(int knots) const { (void)knots; }

@@ -99,6 +99,14 @@ struct ShootingProblem {
               " is not finite");
   }
 
+  bool costIsNonNegative() const {
+    for (const auto& term : running)
+      if (!term->nonNegative()) return false;
+    for (const auto& term : terminal)
+      if (!term->nonNegative()) return false;
+    return true;
+  }
+
   Control clamp(const Control& u) const {
     return has_bounds ? Control(u.cwiseMax(lower).cwiseMin(upper)) : u;
   }

@@ -45,6 +45,7 @@ class AutoDiffResidualCost : public CostTerm<Space::NX, Space::NDX, NU> {
 
   CostKind kind() const override { return kind_; }
   std::string name() const override { return name_; }
+  bool nonNegative() const override { return true; }  // weights >= 0
 
   double value(int knot, const State& x, const Control& u) const override {
     const Eigen::Matrix<double, NR, 1> r = f_(knot, x, u);

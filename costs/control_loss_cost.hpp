@@ -35,6 +35,7 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
   }
 
   CostKind kind() const override { return CostKind::Control; }
+  bool nonNegative() const override { return true; }  // R >= 0, lambda >= 0, losses >= 0
   std::string name() const override { return "control_" + to_string(loss_.kind()); }
   const ElementwiseLoss<NU>& loss() const { return loss_; }
   const Control& R() const { return r_; }

@@ -46,6 +46,7 @@ class StateTrackingCost : public CostTerm<Space::NX, Space::NDX, NU> {
   }
 
   CostKind kind() const override { return CostKind::Task; }
+  bool nonNegative() const override { return true; }  // W >= 0
   std::string name() const override { return "state_tracking"; }
 
   void validate(int knots) const override {

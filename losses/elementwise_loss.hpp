@@ -2,7 +2,15 @@
 //
 //   c(u)      = sum_i lambda_i l(u_i; beta_i)                        (NU controls)
 //   dc/du_i   = lambda_i l'(u_i; beta_i)
-//   d2c/du_i2 = max(lambda_i l''(u_i; beta_i), hessian_floor)        (diagonal)
+//   d2c/du_i2 = max(lambda_i k(u_i; beta_i), hessian_floor)          (diagonal model)
+//
+// The curvature k of the quadratic model, CurvatureModel:
+//   Exact   k = l''(u): the loss Hessian, as in the paper.
+//   Secant  k = l'(u) / u for |u| > beta, l''(u) inside: the slope of the chord through 0.
+//           Beyond the paper: for Huber and SmoothL1 the quadratic model then lies above the
+//           loss (the classic IRLS / half-quadratic majoriser), so DDP's full step is not
+//           undone by the kinks and the line search stops backtracking. Only the model
+//           changes; values, gradients and hence the optimum are the same.
 //
 // The Hessian floor: L1 has zero curvature everywhere, SmoothL1 and Huber outside
 // [-beta, beta]; with no other control cost Q_uu would then be singular and DDP's
@@ -19,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -33,15 +42,28 @@ namespace jetddp {
 
 inline constexpr double kDefaultHessianFloor = 1e-6;
 
+enum class CurvatureModel { Exact, Secant };
+
+inline std::string to_string(CurvatureModel model) {
+  return model == CurvatureModel::Exact ? "exact" : "secant";
+}
+
+inline CurvatureModel parseCurvatureModel(const std::string& name) {
+  if (name == "exact") return CurvatureModel::Exact;
+  if (name == "secant") return CurvatureModel::Secant;
+  throw InvalidInput(concat("unknown curvature model '", name, "': expected exact or secant"));
+}
+
 template <int NU>
 class ElementwiseLoss {
  public:
   using Control = Eigen::Matrix<double, NU, 1>;
 
   ElementwiseLoss(LossKind kind, const std::vector<double>& beta, const std::vector<double>& lambda,
-                  double hessian_floor = kDefaultHessianFloor)
+                  double hessian_floor = kDefaultHessianFloor,
+                  CurvatureModel curvature = CurvatureModel::Exact)
       : kind_(kind), beta_(expand(beta, "beta")), lambda_(expand(lambda, "lambda")),
-        floor_(hessian_floor) {
+        floor_(hessian_floor), curvature_(curvature) {
     for (int i = 0; i < NU; ++i) {
       require(std::isfinite(beta_[i]) && beta_[i] > 0.0, "loss ", to_string(kind),
               ": beta must be finite and > 0, got ", beta_[i], " for control ", i);
@@ -56,6 +78,7 @@ class ElementwiseLoss {
   const Control& beta() const { return beta_; }
   const Control& lambda() const { return lambda_; }
   double hessianFloor() const { return floor_; }
+  CurvatureModel curvatureModel() const { return curvature_; }
 
   double value(const Control& u) const {
     double sum = 0.0;
@@ -67,11 +90,14 @@ class ElementwiseLoss {
     for (int i = 0; i < NU; ++i) g[i] = lambda_[i] * scalarGradient(u[i], beta_[i]);
     return g;
   }
-  // The floored curvature (the diagonal of the Hessian model).
+  // The floored curvature of the model (the diagonal of the Hessian model).
   Control hessianDiagonal(const Control& u) const {
     Control h;
     for (int i = 0; i < NU; ++i) {
-      const double curvature = lambda_[i] * scalarHessian(u[i], beta_[i]);
+      const double x = u[i], beta = beta_[i];
+      const bool chord = curvature_ == CurvatureModel::Secant && (x > beta || x < -beta);
+      const double k = chord ? scalarGradient(x, beta) / x : scalarHessian(x, beta);
+      const double curvature = lambda_[i] * k;
       h[i] = curvature < floor_ ? floor_ : curvature;
     }
     return h;
@@ -122,6 +148,7 @@ class ElementwiseLoss {
   Control beta_;
   Control lambda_;
   double floor_;
+  CurvatureModel curvature_;
 };
 
 }  // namespace jetddp

@@ -31,6 +31,7 @@ struct ControlLossSettings {
   std::vector<double> beta = {1e-3};
   std::vector<double> lambda;  // empty: defaultLambda(loss)
   double hessian_floor = kDefaultHessianFloor;
+  CurvatureModel curvature = CurvatureModel::Exact;
 
   std::vector<double> lambdaOrDefault() const {
     return lambda.empty() ? std::vector<double>{defaultLambda(loss)} : lambda;
@@ -38,7 +39,7 @@ struct ControlLossSettings {
 
   template <int NU>
   ElementwiseLoss<NU> makeLoss() const {
-    return ElementwiseLoss<NU>(loss, beta, lambdaOrDefault(), hessian_floor);
+    return ElementwiseLoss<NU>(loss, beta, lambdaOrDefault(), hessian_floor, curvature);
   }
 };
 

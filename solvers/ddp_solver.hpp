@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "autodiff/dynamics_derivatives.hpp"
+#include "core/inline.hpp"
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
 #include "solvers/cholesky_solve.hpp"
@@ -76,6 +77,7 @@ class DdpSolver {
     gaps_.assign(n, Tangent::Zero());
     if (options_.kind == SolverKind::Ddp) tensors_.resize(n - 1);
     history_.reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
+    nonnegative_cost_ = problem_.costIsNonNegative();
   }
 
   void setCallback(Callback callback) { callback_ = std::move(callback); }
@@ -150,7 +152,13 @@ class DdpSolver {
       double accepted_alpha = 0.0, decrease = 0.0;
       double alpha = 1.0;
       for (int i = 0; i < options_.line_search_steps; ++i, alpha *= 0.5) {
-        const double trial_cost = forwardPass(alpha);
+        // On a feasible trajectory the expected decrease is known before the rollout, and
+        // with a non-negative cost a partial sum above the acceptance bound rejects the step.
+        const double model_decrease = alpha * (dg_ + 0.5 * alpha * dq_);
+        const double reject_above = feasible_ && nonnegative_cost_ && model_decrease > 0.0
+                                        ? cost_ - options_.armijo_fraction * model_decrease
+                                        : INFINITY;
+        const double trial_cost = forwardPass(alpha, reject_above);
         if (!std::isfinite(trial_cost)) continue;
         const double d1 = dg_ + dv_, d2 = dq_ - 2.0 * dv_;
         const double expected = alpha * (d1 + 0.5 * alpha * d2);
@@ -296,7 +304,7 @@ class DdpSolver {
   }
 
   // False when Q_uu + mu I is not positive definite or V blows up.
-  bool backwardPass() {
+  JETDDP_FLATTEN bool backwardPass() {
     const int last = problem_.knots - 1;
     Vxx_[last] = terminal_.Lxx;
     Vx_[last] = terminal_.Lx;
@@ -351,8 +359,9 @@ class DdpSolver {
     }
   }
 
-  // Rolls out the step of length alpha into trial_; returns its cost (NaN/inf on blow-up).
-  double forwardPass(double alpha) {
+  // Rolls out the step of length alpha into trial_; returns its cost, or infinity on a
+  // blow-up or once the partial cost exceeds reject_above.
+  JETDDP_FLATTEN double forwardPass(double alpha, double reject_above) {
     const int last = problem_.knots - 1;
     const double dt = problem_.dt;
     const bool close_gaps = feasible_ || alpha == 1.0;
@@ -370,10 +379,10 @@ class DdpSolver {
       trial_.U[t] = u;
       cost += problem_.runningCost(t, trial_.X[t], u);
       x_next = problem_.model.step(trial_.X[t], u, dt);
-      if (!std::isfinite(cost) || !x_next.allFinite()) return INFINITY;
+      if (!(cost <= reject_above) || !x_next.allFinite()) return INFINITY;
     }
     cost += problem_.terminalCost(trial_.X[last]);
-    return cost;
+    return cost <= reject_above ? cost : INFINITY;
   }
 
   void log(const IterationRecord& r) const {
@@ -402,6 +411,7 @@ class DdpSolver {
   MatXX Qxx_, VxxFx_;
   double cost_ = 0.0, mu_ = 0.0, dg_ = 0.0, dq_ = 0.0, dv_ = 0.0;
   bool feasible_ = true;
+  bool nonnegative_cost_ = false;
 };
 
 }  // namespace jetddp

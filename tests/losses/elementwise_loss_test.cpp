@@ -76,3 +76,30 @@ TEST(Sparsity, CountsZerosByBetaAndByTolerance) {
 
 }  // namespace
 }  // namespace jetddp
+
+namespace jetddp {
+namespace {
+
+TEST(ElementwiseLoss, SecantCurvatureIsTheChordSlopeOutsideBeta) {
+  ElementwiseLoss<3> huber(LossKind::Huber, {0.5}, {2.0}, 1e-6, CurvatureModel::Secant);
+  const Vec3 h = huber.hessianDiagonal(Vec3(0.25, 2.0, -4.0));
+  EXPECT_DOUBLE_EQ(h[0], 2.0);              // inside beta: exact, lambda * 1
+  EXPECT_DOUBLE_EQ(h[1], 2.0 * 0.5 / 2.0);  // lambda * beta / |u|
+  EXPECT_DOUBLE_EQ(h[2], 2.0 * 0.5 / 4.0);
+  // The chord model majorises Huber: q(v) = l(u) + l'(u)(v - u) + k/2 (v - u)^2 >= l(v).
+  for (double u : {0.7, 1.5, -3.0})
+    for (double v : {-5.0, -1.0, -0.2, 0.0, 0.3, 0.9, 4.0}) {
+      const Vec3 uu(u, 0, 0);
+      const double k = huber.hessianDiagonal(uu)[0];
+      const double q = huber.value(uu) + huber.gradient(uu)[0] * (v - u) + 0.5 * k * (v - u) * (v - u);
+      EXPECT_GE(q + 1e-12, huber.value(Vec3(v, 0, 0))) << "u " << u << " v " << v;
+    }
+  // Exact and secant agree on L2, and the value and gradient never depend on the model.
+  ElementwiseLoss<3> l2e(LossKind::L2, {1.0}, {1.0}), l2s(LossKind::L2, {1.0}, {1.0}, 1e-6, CurvatureModel::Secant);
+  EXPECT_TRUE(l2e.hessianDiagonal(Vec3(3, -2, 0)).isApprox(l2s.hessianDiagonal(Vec3(3, -2, 0))));
+  EXPECT_EQ(parseCurvatureModel("secant"), CurvatureModel::Secant);
+  EXPECT_THROW(parseCurvatureModel("newton"), InvalidInput);
+}
+
+}  // namespace
+}  // namespace jetddp
