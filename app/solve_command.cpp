@@ -1,5 +1,6 @@
 #include "app/solve_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -19,11 +20,11 @@ const char* solveUsage() {
   return R"(usage: jetddp solve [flags]
 
 Solves a reference optimal control problem with a sparsity-inducing control loss.
-With no flags: the cart-pole swing-up of the spec (200 knots, dt 0.01 s) with FDDP,
-Huber loss beta 1e-3, lambda 25.
+With no flags: the cart-pole swing-up of the spec (200 knots, dt 0.01 s, |u| <= 30 N) with
+BoxFDDP, Huber loss beta 1e-3, lambda 25.
 
   --problem P        cartpole | pendulum | double-integrator      (default cartpole)
-  --solver S         ddp | ilqr | fddp                            (default fddp)
+  --solver S         ddp | ilqr | fddp | boxddp | boxfddp         (default boxfddp)
   --loss L           l2 | l1 | smoothl1 | huber | pseudohuber     (default huber)
   --beta B[,B..]     loss shape, one value or one per control     (default 1e-3)
   --lambda L[,L..]   loss weight; default per loss: huber 25, pseudohuber 25,
@@ -38,6 +39,9 @@ Huber loss beta 1e-3, lambda 25.
   --gradient-tol G   stop when the expected improvement < G       (default 1e-5)
   --cost-tol C       stop when an accepted step changes J by < C*max(1,|J|) (default 1e-6)
   --reg-init R       initial regularisation                       (default 0.1)
+  --umin U[,U..]     lower control bounds, one or one per control (default per problem)
+  --umax U[,U..]     upper control bounds (cart-pole +-30 N, pendulum +-5, double
+                     integrator +-2); the box solvers enforce them, fddp with --clamp
   --clamp            clamp controls to their limits in the forward pass
   --zero-tol TOL     tolerance of zero_controls_tol               (default 1e-2)
   --out DIR          write summary.json, trajectory.csv, iterations.csv into DIR
@@ -58,12 +62,32 @@ struct CommonSettings {
   double zero_tol = 1e-2;
   bool json = false;
   std::string out;
+  std::vector<double> umin, umax;  // empty: the problem's own bounds
 };
 
+// Replaces the problem's bounds by --umin/--umax where given.
 template <class Problem>
-SolveSummary solveAndSummarize(const Problem& problem, const typename Problem::State& goal,
+Problem withBounds(Problem problem, const CommonSettings& c) {
+  auto expand = [](const std::vector<double>& v, const char* flag,
+                   const typename Problem::Control& fallback) {
+    if (v.empty()) return fallback;
+    if (v.size() != 1 && v.size() != static_cast<std::size_t>(Problem::NU))
+      throw UsageError(concat(flag, " needs ", perControlCount(Problem::NU), ", got ", v.size()));
+    typename Problem::Control out;
+    for (int i = 0; i < Problem::NU; ++i) out[i] = v.size() == 1 ? v[0] : v[i];
+    return out;
+  };
+  if (!c.umin.empty() || !c.umax.empty())
+    problem.setControlBounds(expand(c.umin, "--umin", problem.lower),
+                             expand(c.umax, "--umax", problem.upper));
+  return problem;
+}
+
+template <class Problem>
+SolveSummary solveAndSummarize(const Problem& original, const typename Problem::State& goal,
                                const CommonSettings& c, const std::string& integrator) {
   using Model = typename Problem::Model;
+  const Problem problem = withBounds(original, c);
   DdpSolver<Model> solver(problem, c.options);
   const SolverResult result = solver.solve();
   const auto& traj = solver.solution();
@@ -98,7 +122,16 @@ SolveSummary solveAndSummarize(const Problem& problem, const typename Problem::S
   s.zero_controls_tol = countSmallControls(traj.U, c.zero_tol);
   s.zero_tolerance = c.zero_tol;
   s.num_controls = traj.U.size() * Problem::NU;
-  for (const auto& u : traj.U) s.max_abs_control = std::max(s.max_abs_control, u.cwiseAbs().maxCoeff());
+  for (const auto& u : traj.U) {
+    s.max_abs_control = std::max(s.max_abs_control, u.cwiseAbs().maxCoeff());
+    if (problem.has_bounds)
+      s.bounds_violation = std::max({s.bounds_violation, (problem.lower - u).maxCoeff(),
+                                     (u - problem.upper).maxCoeff()});
+  }
+  for (int i = 0; i < Problem::NU && problem.has_bounds; ++i) {
+    s.umin.push_back(problem.lower[i]);
+    s.umax.push_back(problem.upper[i]);
+  }
   s.solve_time_s = result.wall_time_s;
   s.time_per_iteration_s = result.iterations ? result.wall_time_s / result.iterations : 0.0;
 
@@ -127,7 +160,8 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
   ArgParser args;
   for (const char* flag : {"--problem", "--solver", "--loss", "--beta", "--lambda", "--T", "--dt",
                            "--integrator", "--max-iter", "--gradient-tol", "--cost-tol",
-                           "--reg-init", "--hessian-floor", "--curvature", "--zero-tol", "--out"})
+                           "--reg-init", "--hessian-floor", "--curvature", "--zero-tol", "--out", "--umin",
+                           "--umax"})
     args.declareValue(flag);
   for (const char* flag : {"--clamp", "--json", "--verbose", "--help"}) args.declareSwitch(flag);
 
@@ -140,7 +174,7 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
       return 0;
     }
     c.problem = args.value("--problem", "cartpole");
-    c.options.kind = parseSolverKind(args.value("--solver", "fddp"));
+    c.options.kind = parseSolverKind(args.value("--solver", "boxfddp"));
     c.options.max_iterations = args.integer("--max-iter", 1000);
     c.options.gradient_tolerance = args.number("--gradient-tol", 1e-5);
     c.options.cost_tolerance = args.number("--cost-tol", 1e-6);
@@ -155,6 +189,8 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
     c.zero_tol = args.number("--zero-tol", 1e-2);
     c.json = args.has("--json");
     c.out = args.value("--out", "");
+    c.umin = args.numbers("--umin", {});
+    c.umax = args.numbers("--umax", {});
     require(c.zero_tol >= 0.0, "--zero-tol must be >= 0, got ", c.zero_tol);
 
     if (c.problem == "cartpole") {

@@ -33,6 +33,9 @@ std::string summaryJson(const SolveSummary& s) {
       .field("zero_tolerance", s.zero_tolerance)
       .field("num_controls", s.num_controls)
       .field("max_abs_control", s.max_abs_control)
+      .field("bounds_violation", s.bounds_violation)
+      .field("umin", s.umin)
+      .field("umax", s.umax)
       .field("solve_time_s", s.solve_time_s)
       .field("time_per_iteration_s", s.time_per_iteration_s);
   return w.str() + "\n";
@@ -63,7 +66,11 @@ std::string summaryText(const SolveSummary& s) {
       << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " ("
       << pct << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= "
       << s.zero_tolerance << "\n"
-      << "  max |u|        " << s.max_abs_control << "\n";
+      << "  max |u|        " << s.max_abs_control;
+  if (!s.umin.empty())
+    out << " within [" << list(s.umin) << "] .. [" << list(s.umax) << "], bounds violation "
+        << s.bounds_violation;
+  out << "\n";
   return out.str();
 }
 

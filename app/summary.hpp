@@ -39,6 +39,8 @@ struct SolveSummary {
   std::size_t zero_controls = 0, zero_controls_tol = 0, num_controls = 0;
   double zero_tolerance = 1e-2;
   double max_abs_control = 0.0;
+  double bounds_violation = 0.0;  // largest amount by which a control leaves its box
+  std::vector<double> umin, umax;
   double solve_time_s = 0.0, time_per_iteration_s = 0.0;
 };
 

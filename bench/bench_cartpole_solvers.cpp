@@ -1,5 +1,5 @@
-// Time per solver iteration on the spec's cart-pole (T = 200 knots, Huber beta 1e-3,
-// lambda 25; and L2). Each benchmark run solves from zero controls for a fixed number of
+// Time per solver iteration on the spec's cart-pole (T = 200 knots, |u| <= 30 N, Huber
+// beta 1e-3, lambda 25; and L2). Each benchmark run solves from zero controls for a fixed number of
 // iterations (stopping rules off); the `per_iteration` counter is wall time per solver
 // iteration, derivatives, backward pass and line search included.
 //
@@ -41,6 +41,12 @@ BENCHMARK_CAPTURE(cartPoleIterations, fddp_huber, jetddp::SolverKind::Fddp, jetd
 BENCHMARK_CAPTURE(cartPoleIterations, ilqr_huber, jetddp::SolverKind::Ilqr, jetddp::LossKind::Huber)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cartPoleIterations, ddp_huber, jetddp::SolverKind::Ddp, jetddp::LossKind::Huber)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cartPoleIterations, boxfddp_huber, jetddp::SolverKind::BoxFddp,
+                  jetddp::LossKind::Huber)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cartPoleIterations, boxfddp_huber_secant, jetddp::SolverKind::BoxFddp,
+                  jetddp::LossKind::Huber, jetddp::CurvatureModel::Secant)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(cartPoleIterations, fddp_huber_secant, jetddp::SolverKind::Fddp,
                   jetddp::LossKind::Huber, jetddp::CurvatureModel::Secant)

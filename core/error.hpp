@@ -35,4 +35,9 @@ void require(bool ok, Args&&... message) {
   if (!ok) throw InvalidInput(concat(std::forward<Args>(message)...));
 }
 
+// "1 value" or "1 or 3 values (one per control)": how many values a per-control option takes.
+inline std::string perControlCount(int count) {
+  return count == 1 ? std::string("1 value") : concat("1 or ", count, " values (one per control)");
+}
+
 }  // namespace jetddp

@@ -137,8 +137,7 @@ class ElementwiseLoss {
  private:
   Control expand(const std::vector<double>& values, const char* what) const {
     require(values.size() == 1 || values.size() == static_cast<std::size_t>(NU), "loss ",
-            to_string(kind_), ": ", what, " needs 1 or ", NU, " values (one per control), got ",
-            values.size());
+            to_string(kind_), ": ", what, " needs ", perControlCount(NU), ", got ", values.size());
     Control out;
     for (int i = 0; i < NU; ++i) out[i] = values.size() == 1 ? values[0] : values[i];
     return out;

@@ -1,4 +1,4 @@
-// DDP, iLQR and FDDP on a ShootingProblem: one engine, three variants (solver_kind.hpp).
+// DDP, iLQR, FDDP, BoxDDP and BoxFDDP on a ShootingProblem: one engine (solver_kind.hpp).
 //
 // Each iteration:
 //  1. derivatives at every knot: x_{t+1}' = f(x_t, u_t), Fx, Fu (Jets), cost blocks
@@ -8,7 +8,10 @@
 //       Qxx = Lxx + Fx^T V'_xx Fx     Qux = Lux + Fu^T V'_xx Fx     Quu = Luu + Fu^T V'_xx Fu
 //       (+ V'_x . f_xx, f_ux, f_uu for full DDP)
 //       k = -(Quu + mu I)^-1 Qu,  K = -(Quu + mu I)^-1 Qux
-//       V_x = Qx + K^T Qu,  V_xx = Qxx + Qux^T K + mu I
+//       (box variants: k from the box QP  min 0.5 k^T Quu k + Qu^T k, lo - u <= k <= hi - u,
+//        warm-started at the previous k; K = -(Quu_FF)^-1 Qux_F on the free controls, 0 else)
+//       V_x  = Qx + K^T Quu k + K^T Qu + Qux^T k
+//       V_xx = Qxx + K^T Quu K + K^T Qux + Qux^T K + mu I       (Tassa 2014's general form)
 //  3. line search on alpha: u = u_t + alpha k + K (x^_t (-) x_t), x^_{t+1} = f(x^_t, u) with the
 //     gap kept open by (1 - alpha) (FDDP; DDP/iLQR stay feasible), accepted by the
 //     expected-improvement rule of Crocoddyl's FDDP:
@@ -39,6 +42,7 @@
 #include "core/inline.hpp"
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
+#include "solvers/box_qp.hpp"
 #include "solvers/cholesky_solve.hpp"
 #include "solvers/solver_options.hpp"
 
@@ -76,6 +80,7 @@ class DdpSolver {
     Vxx_.resize(n);
     gaps_.assign(n, Tangent::Zero());
     if (options_.kind == SolverKind::Ddp) tensors_.resize(n - 1);
+    box_ = isBoxConstrained(options_.kind) && problem_.has_bounds;
     history_.reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
     nonnegative_cost_ = problem_.costIsNonNegative();
   }
@@ -102,7 +107,8 @@ class DdpSolver {
     SolverResult result;
     traj_.U = guess.U;
     if (clamp()) for (auto& u : traj_.U) u = problem_.clamp(u);
-    if (use_states && options_.kind == SolverKind::Fddp) {
+    for (auto& d : knots_) d.k.setZero();  // the box QP warm-starts from k
+    if (use_states && isMultipleShooting(options_.kind)) {
       traj_.X = guess.X;
       feasible_ = false;
     } else {
@@ -232,7 +238,7 @@ class DdpSolver {
     MatUX K;
   };
 
-  bool clamp() const { return options_.clamp_controls && problem_.has_bounds; }
+  bool clamp() const { return (options_.clamp_controls || box_) && problem_.has_bounds; }
   bool isSmallestStep(double alpha) const {
     return alpha <= std::pow(0.5, options_.line_search_steps - 1) * (1.0 + 1e-12);
   }
@@ -322,23 +328,45 @@ class DdpSolver {
       if (!tensors_.empty())
         Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux, d.Quu);
       d.Quu.diagonal().array() += mu_;
-      llt_.compute(d.Quu);
-      if (llt_.info() != Eigen::Success) return false;
-      rhs_.col(0) = d.Qu;
-      rhs_.template rightCols<NDX>() = d.Qux;
-      choleskySolveInPlace(llt_.matrixLLT(), rhs_);
-      d.k = -rhs_.col(0);
-      d.K = -rhs_.template rightCols<NDX>();
+      if (!(box_ ? boxGains(t, d) : newtonGains(d))) return false;
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
-      Vx.noalias() = Qx_ + d.K.transpose() * d.Qu;
-      Vxx.noalias() = Qxx_ + d.Qux.transpose() * d.K;
+      Quuk_.noalias() = d.Quu * d.k;
+      QuuK_.noalias() = d.Quu * d.K;
+      Vx.noalias() = Qx_ + d.K.transpose() * (Quuk_ + d.Qu) + d.Qux.transpose() * d.k;
+      Vxx.noalias() = Qxx_ + d.K.transpose() * (QuuK_ + d.Qux);
+      Vxx.noalias() += d.Qux.transpose() * d.K;
       // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
       Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
       Vxx.diagonal().array() += mu_;
       if (!feasible_) Vx.noalias() += Vxx * gaps_[t];
       if (!Vx.allFinite() || !Vxx.allFinite()) return false;
     }
+    return true;
+  }
+
+  // k = -Quu^-1 Qu, K = -Quu^-1 Qux. False when Quu (regularised) is not positive definite.
+  bool newtonGains(KnotData& d) {
+    llt_.compute(d.Quu);
+    if (llt_.info() != Eigen::Success) return false;
+    rhs_.col(0) = d.Qu;
+    rhs_.template rightCols<NDX>() = d.Qux;
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_);
+    d.k = -rhs_.col(0);
+    d.K = -rhs_.template rightCols<NDX>();
+    return true;
+  }
+
+  // k from the box QP on the control step, K on the free controls only.
+  bool boxGains(int t, KnotData& d) {
+    const Control& u = traj_.U[static_cast<std::size_t>(t)];
+    const auto& qp = box_qp_.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, d.k);
+    if (!qp.ok()) return false;
+    d.k = qp.x;
+    d.K.setZero();
+    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
+    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
     return true;
   }
 
@@ -407,11 +435,16 @@ class DdpSolver {
   std::vector<IterationRecord> history_;
   Eigen::LLT<MatUU> llt_;
   Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
+  MatUX rhsK_;                               // Qux on the free controls (box variants)
+  BoxQP<NU> box_qp_;
+  Control Quuk_;
+  MatUX QuuK_;
   Tangent Qx_;
   MatXX Qxx_, VxxFx_;
   double cost_ = 0.0, mu_ = 0.0, dg_ = 0.0, dq_ = 0.0, dv_ = 0.0;
   bool feasible_ = true;
   bool nonnegative_cost_ = false;
+  bool box_ = false;
 };
 
 }  // namespace jetddp

@@ -24,7 +24,9 @@ jetddp_add_test(test_solvers
   solvers/lqr_test.cpp
   solvers/cartpole_swingup_test.cpp
   solvers/fddp_infeasible_test.cpp
-  solvers/solver_status_test.cpp)
+  solvers/solver_status_test.cpp
+  solvers/box_qp_test.cpp
+  solvers/box_ddp_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)

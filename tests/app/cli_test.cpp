@@ -42,13 +42,16 @@ TEST(Cli, DefaultSolveIsTheSparseCartPoleAndConverges) {
   for (const char* key : {"problem", "solver", "loss", "beta", "lambda", "status", "converged",
                           "iterations", "cost", "task_cost", "control_cost",
                           "final_state_error", "zero_controls", "zero_controls_tol",
-                          "num_controls", "max_abs_control", "solve_time_s"})
+                          "num_controls", "max_abs_control", "solve_time_s", "bounds_violation"})
     EXPECT_NE(r.out.find("\"" + std::string(key) + "\": "), std::string::npos) << key;
   EXPECT_NE(r.out.find("\"problem\": \"cartpole\""), std::string::npos);
   EXPECT_NE(r.out.find("\"loss\": \"huber\""), std::string::npos);
   EXPECT_NE(r.out.find("\"status\": \"converged\""), std::string::npos);
   EXPECT_LT(jsonNumber(r.out, "final_state_error"), 1e-2);
   EXPECT_EQ(jsonNumber(r.out, "num_controls"), 199);
+  EXPECT_NE(r.out.find("\"solver\": \"boxfddp\""), std::string::npos);
+  EXPECT_EQ(jsonNumber(r.out, "bounds_violation"), 0.0);
+  EXPECT_LE(jsonNumber(r.out, "max_abs_control"), 30.0);
 
   const ProgramRun l2 = run("solve --loss l2 --json");
   ASSERT_EQ(l2.code, 0) << l2.out;
@@ -74,6 +77,16 @@ TEST(Cli, BadUsageExitsWithTwoAndOneLine) {
   EXPECT_NE(run("solve --beta 0").out.find("beta must be finite and > 0, got 0"),
             std::string::npos);
   EXPECT_NE(run("solve --bogus").out.find("unknown flag '--bogus'"), std::string::npos);
+}
+
+TEST(Cli, BoundsFromTheCommandLine) {
+  const ProgramRun r = run("solve --solver boxfddp --umin -12 --umax 12 --loss l2 --json");
+  EXPECT_LE(jsonNumber(r.out, "max_abs_control"), 12.0) << r.out;
+  EXPECT_EQ(jsonNumber(r.out, "bounds_violation"), 0.0);
+  const ProgramRun bad = run("solve --umin -1,2");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--umin needs 1 value, got 2"), std::string::npos) << bad.out;
+  EXPECT_EQ(run("solve --umin 5 --umax 1").code, 2);
 }
 
 TEST(Cli, NotConvergedExitsWithThree) {

@@ -1,0 +1,201 @@
+// Box-constrained quadratic programme by projected Newton (Tassa, Mansard, Todorov 2014).
+//
+//   min_x  0.5 x^T H x + g^T x    s.t.  lo <= x <= hi        (N variables, H symmetric)
+//
+// Each iteration: the gradient q = g + H x; a variable is clamped when it sits on a bound
+// and the gradient pushes outwards (x_i = lo_i and q_i > 0, or x_i = hi_i and q_i < 0), free
+// otherwise. Newton step on the free variables with the clamped ones fixed,
+//   x_F <- -H_FF^-1 (g_F + H_FC x_C),
+// then a projected Armijo backtracking line search along that direction. Converges when the
+// free gradient is below gradient_tolerance (checked from the second iteration on, so at
+// least one Newton step is always taken), or the relative improvement below
+// improvement_tolerance, or when every variable is clamped.
+// lo == hi fixes a variable; infinite bounds leave it free. A positive semidefinite H is
+// handled by the caller's floor/regularisation: a free block that is not positive definite
+// returns NotPositiveDefinite (DDP then raises its regularisation).
+// The result keeps the free set and the Cholesky factor of H_FF, from which DDP takes its
+// feedback gains (K_F = -H_FF^-1 Q_ux,F, K_C = 0). All storage is fixed-size: no allocation.
+//
+//   jetddp::BoxQP<2> qp;
+//   const auto& r = qp.solve(H, g, lo, hi, warm_start);
+//   if (r.status == jetddp::BoxQPStatus::Converged) use(r.x);
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+
+#include "solvers/cholesky_solve.hpp"
+
+namespace jetddp {
+
+enum class BoxQPStatus {
+  Converged,           // small free gradient or small relative improvement
+  AllClamped,          // every variable on an active bound: x is optimal
+  MaxIterations,
+  NotPositiveDefinite, // the free block of H has no Cholesky factor
+  NoDescent,           // the Newton direction does not descend (H badly conditioned)
+  StepTooSmall,        // the line search shrank the step below min_step
+};
+
+inline std::string to_string(BoxQPStatus s) {
+  switch (s) {
+    case BoxQPStatus::Converged: return "converged";
+    case BoxQPStatus::AllClamped: return "all_clamped";
+    case BoxQPStatus::MaxIterations: return "max_iterations";
+    case BoxQPStatus::NotPositiveDefinite: return "not_positive_definite";
+    case BoxQPStatus::NoDescent: return "no_descent";
+    case BoxQPStatus::StepTooSmall: return "step_too_small";
+  }
+  return "unknown";
+}
+
+struct BoxQPOptions {
+  int max_iterations = 100;
+  double gradient_tolerance = 1e-8;
+  double improvement_tolerance = 1e-8;
+  double step_decrease = 0.6;
+  double min_step = 1e-22;
+  double armijo = 0.1;
+};
+
+template <int N>
+class BoxQP {
+ public:
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+
+  struct Result {
+    BoxQPStatus status = BoxQPStatus::MaxIterations;
+    int iterations = 0;
+    Vec x = Vec::Zero();
+    double value = 0.0;
+    Eigen::Matrix<bool, N, 1> free;  // free[i]: variable i is not clamped
+    int num_free = 0;
+    Eigen::Matrix<int, N, 1> free_index;  // the free variables in order: free_index[0..num_free)
+    Mat factor;                           // Cholesky factor L of H_FF in the leading block
+
+    bool ok() const {
+      return status == BoxQPStatus::Converged || status == BoxQPStatus::AllClamped ||
+             status == BoxQPStatus::MaxIterations || status == BoxQPStatus::StepTooSmall;
+    }
+  };
+
+  explicit BoxQP(BoxQPOptions options = {}) : options_(options) {}
+
+  // Solves from `warm_start` (projected onto the box first). The returned reference stays
+  // valid until the next call.
+  const Result& solve(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi,
+                      const Vec& warm_start) {
+    Result& r = result_;
+    r.x = warm_start.cwiseMax(lo).cwiseMin(hi);
+    r.value = r.x.dot(g + 0.5 * H * r.x);
+    r.iterations = 0;
+    r.status = BoxQPStatus::MaxIterations;
+    Eigen::Matrix<bool, N, 1> clamped_old;
+    clamped_old.setConstant(false);
+    bool factored = false;
+    double old_value = r.value;
+
+    for (int iter = 0; iter < options_.max_iterations; ++iter) {
+      r.iterations = iter + 1;
+      if (iter > 0 && old_value - r.value < options_.improvement_tolerance * std::abs(old_value)) {
+        r.status = BoxQPStatus::Converged;
+        return r;
+      }
+      old_value = r.value;
+      grad_.noalias() = g + H * r.x;
+
+      // Active set: on a bound with the gradient pointing out of the box.
+      Eigen::Matrix<bool, N, 1> clamped;
+      bool all_clamped = true, changed = !factored;
+      for (int i = 0; i < N; ++i) {
+        clamped[i] = (r.x[i] <= lo[i] && grad_[i] > 0.0) || (r.x[i] >= hi[i] && grad_[i] < 0.0);
+        all_clamped = all_clamped && clamped[i];
+        changed = changed || clamped[i] != clamped_old[i];
+      }
+      setFreeSet(r, clamped);
+      if (all_clamped) {
+        r.status = BoxQPStatus::AllClamped;
+        return r;
+      }
+      // Refactorise only when the free set changed.
+      if (changed) {
+        gatherFreeBlock(H, r);
+        if (!choleskyFactorInPlace(r.factor, r.num_free)) {
+          r.status = BoxQPStatus::NotPositiveDefinite;
+          return r;
+        }
+        factored = true;
+      }
+      clamped_old = clamped;
+
+      double free_gradient2 = 0.0;
+      for (int j = 0; j < r.num_free; ++j) free_gradient2 += grad_[r.free_index[j]] * grad_[r.free_index[j]];
+      // Not before the first Newton step: a warm start with a small gradient may still be far
+      // from the minimiser when H is ill-conditioned, and one step makes it exact.
+      if (iter > 0 && std::sqrt(free_gradient2) < options_.gradient_tolerance) {
+        r.status = BoxQPStatus::Converged;
+        return r;
+      }
+
+      // Newton direction on the free set with the clamped variables held:
+      // x_F* = -H_FF^-1 (g + H x_C)_F, search = x* - x on F, 0 on C.
+      for (int i = 0; i < N; ++i) x_clamped_[i] = clamped[i] ? r.x[i] : 0.0;
+      grad_clamped_.noalias() = g + H * x_clamped_;
+      for (int j = 0; j < r.num_free; ++j) rhs_(j, 0) = grad_clamped_[r.free_index[j]];
+      choleskySolveInPlace(r.factor, r.num_free, rhs_);
+      search_.setZero();
+      for (int j = 0; j < r.num_free; ++j) {
+        const int i = r.free_index[j];
+        search_[i] = -rhs_(j, 0) - r.x[i];
+      }
+      const double slope = search_.dot(grad_);
+      if (slope >= 0.0) {
+        // No descent left: optimal when the free gradient vanishes (the Newton point is x).
+        r.status = std::sqrt(free_gradient2) < options_.gradient_tolerance
+                       ? BoxQPStatus::Converged
+                       : BoxQPStatus::NoDescent;
+        return r;
+      }
+
+      // Projected Armijo backtracking.
+      double step = 1.0;
+      candidate_ = (r.x + step * search_).cwiseMax(lo).cwiseMin(hi);
+      double value = candidate_.dot(g + 0.5 * H * candidate_);
+      while ((value - old_value) / (step * slope) < options_.armijo) {
+        step *= options_.step_decrease;
+        if (step < options_.min_step) {
+          r.status = BoxQPStatus::StepTooSmall;
+          return r;
+        }
+        candidate_ = (r.x + step * search_).cwiseMax(lo).cwiseMin(hi);
+        value = candidate_.dot(g + 0.5 * H * candidate_);
+      }
+      r.x = candidate_;
+      r.value = value;
+    }
+    return r;
+  }
+
+ private:
+  static void setFreeSet(Result& r, const Eigen::Matrix<bool, N, 1>& clamped) {
+    r.num_free = 0;
+    for (int i = 0; i < N; ++i) {
+      r.free[i] = !clamped[i];
+      if (!clamped[i]) r.free_index[r.num_free++] = i;
+    }
+  }
+
+  static void gatherFreeBlock(const Mat& H, Result& r) {
+    for (int a = 0; a < r.num_free; ++a)
+      for (int b = 0; b < r.num_free; ++b) r.factor(a, b) = H(r.free_index[a], r.free_index[b]);
+  }
+
+  BoxQPOptions options_;
+  Result result_;
+  Vec grad_, x_clamped_, grad_clamped_, search_, candidate_;
+  Eigen::Matrix<double, N, 1> rhs_;
+};
+
+}  // namespace jetddp

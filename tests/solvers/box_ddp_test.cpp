@@ -1,0 +1,119 @@
+// BoxDDP and BoxFDDP: identical to iLQR / FDDP when the bounds never bind; the control-limited
+// cart-pole swing-up with every loss; a flat Huber cost (no L2 term) still converges.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "losses/sparsity.hpp"
+#include "problems/cart_pole_swingup.hpp"
+#include "solvers/ddp_solver.hpp"
+
+namespace jetddp {
+namespace {
+
+SolverOptions cartPoleOptions(SolverKind kind) {
+  SolverOptions o;
+  o.kind = kind;
+  o.reg_init = 0.1;
+  o.max_iterations = 1000;
+  o.gradient_tolerance = 1e-5;
+  o.cost_tolerance = 1e-6;
+  return o;
+}
+
+TEST(BoxDdp, EqualsUnconstrainedSolverWhenBoundsNeverBind) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::L2;
+  s.force_limit = 1e4;  // never reached by any iterate
+  const auto problem = makeCartPoleSwingUp(s);
+  for (auto [box, plain] : {std::pair{SolverKind::BoxDdp, SolverKind::Ilqr},
+                            std::pair{SolverKind::BoxFddp, SolverKind::Fddp}}) {
+    DdpSolver<CartPoleModel> a(problem, cartPoleOptions(box)), b(problem, cartPoleOptions(plain));
+    const SolverResult ra = a.solve(), rb = b.solve();
+    EXPECT_EQ(ra.iterations, rb.iterations) << to_string(box);
+    double worst = 0.0;
+    for (int t = 0; t < problem.knots; ++t)
+      worst = std::max(worst, (a.solution().X[t] - b.solution().X[t]).cwiseAbs().maxCoeff());
+    for (int t = 0; t + 1 < problem.knots; ++t)
+      worst = std::max(worst, (a.solution().U[t] - b.solution().U[t]).cwiseAbs().maxCoeff());
+    EXPECT_LT(worst, 1e-8) << to_string(box) << " vs " << to_string(plain);
+  }
+}
+
+struct SolveRun {
+  SolverResult result;
+  Trajectory<4, 1> traj;
+};
+
+SolveRun solve(LossKind loss, SolverKind kind, bool clamp = false) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = loss;
+  const auto problem = makeCartPoleSwingUp(s);
+  SolverOptions o = cartPoleOptions(kind);
+  o.clamp_controls = clamp;
+  DdpSolver<CartPoleModel> solver(problem, o);
+  return {solver.solve(), solver.solution()};
+}
+
+TEST(BoxFddp, SwingsUpWithinThirtyNewtonsWithEveryLoss) {
+  for (LossKind loss : {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber,
+                        LossKind::PseudoHuber}) {
+    for (SolverKind kind : {SolverKind::BoxFddp, SolverKind::BoxDdp}) {
+      const SolveRun r = solve(loss, kind);
+      const Eigen::Vector4d& x = r.traj.X.back();
+      const std::string what = to_string(loss) + " " + to_string(kind);
+      EXPECT_NEAR(x[1], M_PI, 1e-2) << what;
+      EXPECT_LT(std::abs(x[2]), 1e-2) << what;
+      EXPECT_LT(std::abs(x[3]), 1e-2) << what;
+      for (const auto& u : r.traj.U) EXPECT_LE(std::abs(u[0]), 30.0) << what;
+      EXPECT_NE(r.result.status, SolverStatus::NonFinite) << what;
+      if (kind == SolverKind::BoxFddp)
+        std::cout << "[ info     ] " << what << ": " << to_string(r.result.status) << " in "
+                  << r.result.iterations << " iterations, cost " << r.result.cost << ", zeros "
+                  << countZeroControls(r.traj.U, Eigen::Matrix<double, 1, 1>(1e-3)) << "\n";
+    }
+  }
+}
+
+TEST(BoxFddp, BeatsForwardPassClampingOnHuber) {
+  const SolveRun box = solve(LossKind::Huber, SolverKind::BoxFddp);
+  const SolveRun clamped = solve(LossKind::Huber, SolverKind::Fddp, true);
+  std::cout << "[ info     ] huber: boxfddp " << box.result.iterations << " iterations (cost "
+            << box.result.cost << "), fddp+clamp " << clamped.result.iterations
+            << " iterations (cost " << clamped.result.cost << ", status "
+            << to_string(clamped.result.status) << ")\n";
+  EXPECT_EQ(box.result.status, SolverStatus::Converged) << box.result.message;
+  EXPECT_LT(box.result.iterations, clamped.result.iterations);
+  EXPECT_LT(box.result.cost, clamped.result.cost);
+}
+
+TEST(BoxFddp, FlatHuberWithoutL2TermStillConverges) {
+  // lambda 1e4: outside beta the control cost has zero curvature; only the floor keeps Q_uu PD.
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::Huber;
+  s.control.lambda = {1e4};
+  const auto problem = makeCartPoleSwingUp(s);
+  DdpSolver<CartPoleModel> solver(problem, cartPoleOptions(SolverKind::BoxFddp));
+  const SolverResult r = solver.solve();
+  EXPECT_EQ(r.status, SolverStatus::Converged) << r.message;
+  EXPECT_TRUE(std::isfinite(r.cost));
+  for (const auto& u : solver.solution().U) EXPECT_LE(std::abs(u[0]), 30.0);
+}
+
+TEST(BoxFddp, InfeasibleStartClosesGapsInsideBounds) {
+  CartPoleSwingUpSettings s;
+  const auto problem = makeCartPoleSwingUp(s);
+  Trajectory<4, 1> guess(problem.knots);
+  for (int t = 0; t < problem.knots; ++t)
+    guess.X[t] = (static_cast<double>(t) / (problem.knots - 1)) * cartPoleGoal();
+  for (auto& u : guess.U) u[0] = 100.0;  // outside the box: projected
+  DdpSolver<CartPoleModel> solver(problem, cartPoleOptions(SolverKind::BoxFddp));
+  const SolverResult r = solver.solve(guess, true);
+  EXPECT_EQ(r.gap, 0.0);
+  EXPECT_NEAR(solver.solution().X.back()[1], M_PI, 1e-2);
+  for (const auto& u : solver.solution().U) EXPECT_LE(std::abs(u[0]), 30.0);
+}
+
+}  // namespace
+}  // namespace jetddp
