@@ -22,6 +22,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Ceres is used for ceres/jet.h only: take its include directory, never link the library
 # (which drags glog, gflags, SuiteSparse and BLAS onto the link line).
 find_path(JETDDP_CERES_INCLUDE_DIR ceres/jet.h REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 
 add_library(jetddp_warnings INTERFACE)
 target_compile_options(jetddp_warnings INTERFACE -Wall -Wextra

@@ -2,6 +2,8 @@ add_executable(jetddp_cli
   main.cpp
   arg_parser.cpp
   solve_command.cpp
+  compare_command.cpp
+  run_settings.cpp
   summary.cpp
   json_writer.cpp)
 set_target_properties(jetddp_cli PROPERTIES OUTPUT_NAME jetddp

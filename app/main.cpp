@@ -1,11 +1,13 @@
 // jetddp: the command-line front door of JetDDP.
 //
 //   jetddp solve [flags]     solve a reference problem (jetddp solve --help)
+//   jetddp compare [flags]   several solvers on one problem (jetddp compare --help)
 //   jetddp --help | --version
 #include <exception>
 #include <iostream>
 #include <string>
 
+#include "app/compare_command.hpp"
 #include "app/solve_command.hpp"
 
 namespace {
@@ -16,6 +18,7 @@ Sparsity-inducing optimal control via differential dynamic programming.
 
 commands:
   solve      solve a reference problem (cart-pole, pendulum, double integrator)
+  compare    run several solvers (DDP family, NLopt L-BFGS) on the identical problem
 
   jetddp <command> --help   flags of a command
   jetddp --version          print the version
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "solve") return jetddp::runSolveCommand(argc, argv, 2);
+    if (command == "compare") return jetddp::runCompareCommand(argc, argv, 2);
     std::cerr << "jetddp: unknown command '" << command << "' (try jetddp --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -6,9 +6,11 @@
 //   jetddp solve --problem cartpole --solver fddp --loss huber --beta 1e-3 --lambda 25 --json
 #pragma once
 
+#include <string>
+
 namespace jetddp {
 
 int runSolveCommand(int argc, const char* const* argv, int first);
-const char* solveUsage();
+std::string solveUsage();
 
 }  // namespace jetddp

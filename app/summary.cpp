@@ -22,6 +22,7 @@ std::string summaryJson(const SolveSummary& s) {
       .field("message", s.message)
       .field("converged", s.converged)
       .field("iterations", s.iterations)
+      .field("evaluations", s.evaluations)
       .field("cost", s.cost)
       .field("task_cost", s.task_cost)
       .field("control_cost", s.control_cost)
@@ -57,8 +58,8 @@ std::string summaryText(const SolveSummary& s) {
       << "  loss           " << s.loss << ", beta [" << list(s.beta) << "], lambda ["
       << list(s.lambda) << "], " << s.curvature << " curvature" << (s.clamp ? ", controls clamped" : "") << "\n"
       << "  status         " << s.status << ": " << s.message << "\n"
-      << "  iterations     " << s.iterations << " in " << s.solve_time_s << " s ("
-      << s.time_per_iteration_s * 1e6 << " us per iteration)\n"
+      << "  iterations     " << s.iterations << " (" << s.evaluations << " cost evaluations) in "
+      << s.solve_time_s << " s (" << s.time_per_iteration_s * 1e6 << " us per iteration)\n"
       << "  cost           " << s.cost << " (task " << s.task_cost << ", control "
       << s.control_cost << ")\n"
       << "  final state    [" << list(s.final_state) << "], error " << s.final_state_error
@@ -88,9 +89,17 @@ std::string iterationsCsv(const std::vector<IterationRecord>& history) {
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream file(path);
-  require(file.good(), "cannot write ", path.string());
+  if (!file.good()) throw OutputError("cannot write " + path.string());
   file << text;
-  require(file.good(), "error while writing ", path.string());
+  if (!file.good()) throw OutputError("error while writing " + path.string());
+}
+
+std::filesystem::path makeOutputDirectory(const std::string& dir) {
+  const std::filesystem::path path(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw OutputError("cannot create output directory " + dir + ": " + ec.message());
+  return path;
 }
 
 }  // namespace jetddp

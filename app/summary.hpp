@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct SolveSummary {
   std::string status, message;
   bool converged = false;
   int iterations = 0;
+  int evaluations = 0;
   double cost = 0.0, task_cost = 0.0, control_cost = 0.0;
   double final_state_error = 0.0;
   std::vector<double> final_state, goal;
@@ -48,8 +50,16 @@ std::string summaryJson(const SolveSummary& s);
 std::string summaryText(const SolveSummary& s);
 std::string iterationsCsv(const std::vector<IterationRecord>& history);
 
-// Writes `text` to `path`; InvalidInput naming the path when it cannot.
+// A file or directory that cannot be written (exit code 1, not a usage error).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `text` to `path`; OutputError naming the path when it cannot.
 void writeFile(const std::filesystem::path& path, const std::string& text);
+// Creates `dir` (and parents); OutputError naming it when it cannot.
+std::filesystem::path makeOutputDirectory(const std::string& dir);
 
 template <int NX, int NU>
 std::string trajectoryCsv(const Trajectory<NX, NU>& traj, double dt) {

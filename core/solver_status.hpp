@@ -21,10 +21,13 @@ enum class SolverStatus {
   RegularizationLimit, // Q_uu stayed non positive definite up to the largest regularisation
   NonFinite,           // NaN or infinity in the cost, the rollout or the derivatives
   StoppedByCallback,   // the user's callback asked to stop
+  RoundoffLimited,     // (NLopt) no further progress possible in floating point
+  Stalled,             // (NLopt) its tolerance fired but the projected gradient is not small
+  Failed,              // (NLopt) any other failure, with NLopt's code in the message
 };
 
 // "converged", "max_iterations", "line_search_failed", "regularization_limit",
-// "non_finite", "stopped_by_callback".
+// "non_finite", "stopped_by_callback", "roundoff_limited", "stalled", "failed".
 std::string to_string(SolverStatus status);
 
 struct IterationRecord {
@@ -42,6 +45,7 @@ struct SolverResult {
   SolverStatus status = SolverStatus::MaxIterations;
   std::string message;
   int iterations = 0;
+  int evaluations = 0;  // cost evaluations: rollouts (DDP line search) or objective calls
   double cost = 0.0;
   double gap = 0.0;
   double wall_time_s = 0.0;

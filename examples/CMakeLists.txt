@@ -1,4 +1,4 @@
-foreach(example cartpole_swingup custom_model)
+foreach(example cartpole_swingup custom_model ddp_vs_lbfgs)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE jetddp::jetddp jetddp_warnings)
   # Smoke tests: each example exits non-zero when it misses its physical goal.

@@ -116,6 +116,7 @@ class DdpSolver {
       feasible_ = true;
     }
     cost_ = problem_.cost(traj_);
+    evaluations_ = 1;
     mu_ = std::max(options_.reg_init, options_.reg_min);
     if (!std::isfinite(cost_) || !allFinite(traj_)) {
       return finish(result, start, SolverStatus::NonFinite,
@@ -265,6 +266,7 @@ class DdpSolver {
     result.status = status;
     result.message = std::move(message);
     result.iterations = static_cast<int>(history_.size());
+    result.evaluations = evaluations_;
     result.cost = cost_;
     result.gap = history_.empty() ? (feasible_ ? 0.0 : gapNorm()) : history_.back().gap;
     result.history = history_;
@@ -393,6 +395,7 @@ class DdpSolver {
     const int last = problem_.knots - 1;
     const double dt = problem_.dt;
     const bool close_gaps = feasible_ || alpha == 1.0;
+    ++evaluations_;
     double cost = 0.0;
     dv_ = 0.0;
     State x_next = problem_.x0;
@@ -445,6 +448,7 @@ class DdpSolver {
   bool feasible_ = true;
   bool nonnegative_cost_ = false;
   bool box_ = false;
+  int evaluations_ = 0;
 };
 
 }  // namespace jetddp

@@ -26,7 +26,8 @@ jetddp_add_test(test_solvers
   solvers/fddp_infeasible_test.cpp
   solvers/solver_status_test.cpp
   solvers/box_qp_test.cpp
-  solvers/box_ddp_test.cpp)
+  solvers/box_ddp_test.cpp
+  solvers/nlopt_shooting_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)

@@ -130,3 +130,43 @@ TEST(Cli, HelpAndVersion) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, CompareRunsEverySolverOnTheSameProblem) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_compare";
+  std::filesystem::remove_all(dir);
+  const ProgramRun r = run("compare --problem cartpole --solvers boxfddp,lbfgs --loss l2 --out " +
+                           dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("boxfddp"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lbfgs"), std::string::npos);
+  std::ifstream csv(dir / "compare.csv");
+  std::string header, row1, row2;
+  std::getline(csv, header);
+  std::getline(csv, row1);
+  std::getline(csv, row2);
+  EXPECT_EQ(header.rfind("solver,status,converged,iterations,evaluations,cost,task_cost", 0), 0u);
+  EXPECT_EQ(row1.rfind("boxfddp,", 0), 0u);
+  EXPECT_EQ(row2.rfind("lbfgs,", 0), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "convergence_boxfddp.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "convergence_lbfgs.csv"));
+  std::filesystem::remove_all(dir);
+
+  const ProgramRun json = run("compare --solvers boxfddp,lbfgs --json --out " + dir.string());
+  ASSERT_EQ(json.code, 0) << json.out;
+  EXPECT_EQ(json.out.front(), '[');
+  EXPECT_NE(json.out.find("\"solver\": \"lbfgs\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, SolveWithNloptAndBadAlgorithms) {
+  const ProgramRun r = run("solve --solver lbfgs --loss l2 --json");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"solver\": \"lbfgs\""), std::string::npos);
+  EXPECT_EQ(run("solve --solver nlopt:LN_COBYLA").code, 2);
+  EXPECT_EQ(run("solve --solver nlopt:LD_WHAT").code, 2);
+  EXPECT_EQ(run("compare --solvers boxfddp,newton").code, 2);
+}
+
+}  // namespace

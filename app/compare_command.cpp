@@ -1,0 +1,138 @@
+#include "app/compare_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/run_settings.hpp"
+#include "app/run_solver.hpp"
+#include "app/summary.hpp"
+
+namespace jetddp {
+
+std::string compareUsage() {
+  return std::string(R"(usage: jetddp compare --solvers S1,S2,... [flags]
+
+Runs each solver on the identical problem and compares them.
+
+  --solvers LIST     comma-separated: ddp, ilqr, fddp, boxddp, boxfddp, lbfgs,
+                     nlopt:<ALGORITHM>                    (default boxfddp,fddp,ddp,lbfgs)
+)") + runFlagsHelp() +
+         R"(
+Writes compare.csv and convergence_<solver>.csv under --out (default jetddp_compare).
+)";
+}
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string fileSafe(std::string name) {
+  for (char& c : name)
+    if (c == ':' || c == '/') c = '_';
+  return name;
+}
+
+std::string table(const std::vector<SolveSummary>& rows) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-26s %-20s %6s %7s %13s %11s %7s %9s\n", "solver", "status",
+                "iters", "evals", "cost", "task_cost", "zeros", "time_s");
+  out += line;
+  for (const auto& s : rows) {
+    std::snprintf(line, sizeof line, "%-26s %-20s %6d %7d %13.6e %11.3e %7zu %9.4f\n",
+                  s.solver.c_str(), s.status.c_str(), s.iterations, s.evaluations, s.cost,
+                  s.task_cost, s.zero_controls, s.solve_time_s);
+    out += line;
+  }
+  return out;
+}
+
+std::string compareCsv(const std::vector<SolveSummary>& rows) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "solver,status,converged,iterations,evaluations,cost,task_cost,control_cost,"
+         "final_state_error,zero_controls,zero_controls_tol,num_controls,max_abs_control,"
+         "bounds_violation,solve_time_s\n";
+  for (const auto& s : rows)
+    out << s.solver << ',' << s.status << ',' << (s.converged ? 1 : 0) << ',' << s.iterations
+        << ',' << s.evaluations << ',' << s.cost << ',' << s.task_cost << ',' << s.control_cost
+        << ',' << s.final_state_error << ',' << s.zero_controls << ',' << s.zero_controls_tol
+        << ',' << s.num_controls << ',' << s.max_abs_control << ',' << s.bounds_violation << ','
+        << s.solve_time_s << '\n';
+  return out.str();
+}
+
+std::string convergenceCsv(const std::vector<IterationRecord>& history) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "iteration,time_s,cost\n";
+  for (const auto& r : history) out << r.iteration << ',' << r.time_s << ',' << r.cost << '\n';
+  return out.str();
+}
+
+}  // namespace
+
+int runCompareCommand(int argc, const char* const* argv, int first) {
+  ArgParser args;
+  declareRunFlags(args);
+  args.declareValue("--solvers");
+  RunSettings settings;
+  std::vector<SolveSummary> rows;
+  try {
+    args.parse(argc, argv, first);
+    if (args.has("--help")) {
+      std::cout << compareUsage();
+      return 0;
+    }
+    if (args.has("--solver")) throw UsageError("compare takes --solvers (a list), not --solver");
+    settings = readRunSettings(args);
+    const std::vector<std::string> solvers =
+        splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs"));
+    if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
+    for (const auto& solver : solvers) checkSolverName(solver);
+    const std::filesystem::path dir =
+        makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
+    withProblem(args, settings, [&](const auto& problem, const auto& goal,
+                                    const std::string& integrator) {
+      for (const auto& solver : solvers) {
+        const auto run = runSolver(problem, goal, settings, solver, integrator);
+        rows.push_back(run.summary);
+        writeFile(dir / ("convergence_" + fileSafe(solver) + ".csv"),
+                  convergenceCsv(run.result.history));
+      }
+    });
+    writeFile(dir / "compare.csv", compareCsv(rows));
+  } catch (const UsageError& e) {
+    std::cerr << "jetddp compare: " << e.what() << " (see jetddp compare --help)\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "jetddp compare: " << e.what() << "\n";
+    return 1;
+  } catch (const InvalidInput& e) {
+    std::cerr << "jetddp compare: " << e.what() << " (see jetddp compare --help)\n";
+    return 2;
+  }
+  if (settings.json) {
+    std::cout << "[\n";
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      std::cout << summaryJson(rows[i]).substr(0, summaryJson(rows[i]).size() - 1)
+                << (i + 1 < rows.size() ? ",\n" : "\n");
+    std::cout << "]\n";
+  } else {
+    std::cout << "jetddp compare on " << settings.problem << ", loss "
+              << to_string(settings.control.loss) << "\n"
+              << table(rows);
+  }
+  return 0;
+}
+
+}  // namespace jetddp

@@ -1,0 +1,97 @@
+// The flags shared by `jetddp solve` and `jetddp compare`, and the reference problems they
+// build.
+//
+//   ArgParser args;  declareRunFlags(args);  args.parse(argc, argv, 2);
+//   RunSettings s = readRunSettings(args);
+//   withProblem(args, s, [&](const auto& problem, const auto& goal, const std::string& integrator) {
+//     ...  // problem: a ShootingProblem of the chosen model, bounds from --umin/--umax applied
+//   });
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/arg_parser.hpp"
+#include "problems/cart_pole_swingup.hpp"
+#include "problems/control_loss_settings.hpp"
+#include "problems/double_integrator_reach.hpp"
+#include "problems/pendulum_swingup.hpp"
+#include "solvers/nlopt_shooting.hpp"
+#include "solvers/solver_options.hpp"
+
+namespace jetddp {
+
+struct RunSettings {
+  std::string problem = "cartpole";
+  std::string solver = "boxfddp";  // a SolverKind name, "lbfgs" or "nlopt:<ALGORITHM>"
+  SolverOptions options;
+  NloptOptions nlopt;
+  ControlLossSettings control;
+  double zero_tol = 1e-2;
+  bool json = false;
+  std::string out;
+  std::vector<double> umin, umax;  // empty: the problem's own bounds
+};
+
+void declareRunFlags(ArgParser& args);
+RunSettings readRunSettings(const ArgParser& args);
+// The flag help shared by both commands.
+const char* runFlagsHelp();
+
+// The NLopt algorithm of a solver name ("lbfgs" -> "LD_LBFGS", "nlopt:LD_MMA" -> "LD_MMA"),
+// or "" for the DDP family.
+std::string nloptAlgorithmOf(const std::string& solver);
+// Throws UsageError unless `solver` names a DDP-family solver or a gradient NLopt algorithm.
+void checkSolverName(const std::string& solver);
+
+// Replaces the problem's bounds by --umin/--umax where given.
+template <class Problem>
+Problem withBounds(Problem problem, const RunSettings& s) {
+  auto expand = [](const std::vector<double>& v, const char* flag,
+                   const typename Problem::Control& fallback) {
+    if (v.empty()) return fallback;
+    if (v.size() != 1 && v.size() != static_cast<std::size_t>(Problem::NU))
+      throw UsageError(concat(flag, " needs ", perControlCount(Problem::NU), ", got ", v.size()));
+    typename Problem::Control out;
+    for (int i = 0; i < Problem::NU; ++i) out[i] = v.size() == 1 ? v[0] : v[i];
+    return out;
+  };
+  if (!s.umin.empty() || !s.umax.empty())
+    problem.setControlBounds(expand(s.umin, "--umin", problem.lower),
+                             expand(s.umax, "--umax", problem.upper));
+  return problem;
+}
+
+template <class Settings>
+void applyHorizon(const ArgParser& args, Settings& s) {
+  s.knots = args.integer("--T", s.knots);
+  s.dt = args.number("--dt", s.dt);
+  if (args.has("--integrator")) s.integrator = parseIntegrator(args.value("--integrator", ""));
+}
+
+// Builds the problem named by --problem and calls f(problem, goal, integrator name).
+template <class F>
+void withProblem(const ArgParser& args, const RunSettings& run, F&& f) {
+  if (run.problem == "cartpole") {
+    CartPoleSwingUpSettings s;
+    s.control = run.control;
+    applyHorizon(args, s);
+    f(withBounds(makeCartPoleSwingUp(s), run), cartPoleGoal(), to_string(s.integrator));
+  } else if (run.problem == "pendulum") {
+    PendulumSwingUpSettings s;
+    s.control = run.control;
+    applyHorizon(args, s);
+    f(withBounds(makePendulumSwingUp(s), run), pendulumGoal(), to_string(s.integrator));
+  } else if (run.problem == "double-integrator") {
+    DoubleIntegratorReachSettings s;
+    s.control = run.control;
+    applyHorizon(args, s);
+    f(withBounds(makeDoubleIntegratorReach(s), run), doubleIntegratorGoal(),
+      to_string(s.integrator));
+  } else {
+    throw UsageError("unknown problem '" + run.problem +
+                     "': expected one of cartpole, pendulum, double-integrator");
+  }
+}
+
+}  // namespace jetddp

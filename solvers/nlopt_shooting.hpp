@@ -1,0 +1,295 @@
+// Single shooting with NLopt: minimise J(X(U), U) over the controls U only.
+//
+// Decision vector: U = (u_0 .. u_{N-2}), (N-1) * NU numbers. States come from the rollout
+// x_0 = x0, x_{t+1} = step(x_t, u_t). The objective is exactly the problem's cost (same
+// terms, same dt weighting) and its gradient comes from the adjoint recursion over the
+// rollout with the same Jet Jacobians the DDP solvers use (no finite differences):
+//   lambda_{N-1} = dh/dx(x_{N-1})
+//   dJ/du_t      = dt dl/du(x_t, u_t) + Fu_t^T lambda_{t+1}
+//   lambda_t     = dt dl/dx(x_t, u_t) + Fx_t^T lambda_{t+1}          (t = N-2 .. 0)
+// Control limits become NLopt bound constraints; a start point outside them is projected.
+// Any gradient-based NLopt algorithm may be named ("LD_LBFGS" default, "LD_MMA",
+// "LD_SLSQP", "LD_TNEWTON_PRECOND_RESTART", "LD_VAR2", ...); derivative-free ones are
+// rejected. Nothing throws out of the objective callback: a non-finite value is recorded,
+// NLopt is told to stop, and the result says so. Return codes map onto SolverStatus.
+//
+//   jetddp::NloptOptions o;  o.algorithm = "LD_LBFGS";  o.max_evaluations = 2000;
+//   jetddp::NloptShootingSolver<Model> solver(problem, o);
+//   jetddp::SolverResult r = solver.solve();          // history: one record per evaluation
+#pragma once
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "autodiff/dynamics_derivatives.hpp"
+#include "core/error.hpp"
+#include "core/shooting_problem.hpp"
+#include "core/solver_status.hpp"
+
+namespace jetddp {
+
+struct NloptOptions {
+  std::string algorithm = "LD_LBFGS";
+  int max_evaluations = 5000;
+  // NLopt's own stopping rule can fire on a stall; a stop is reported as converged only
+  // when the projected gradient (inf-norm, per control) is also below this.
+  double gradient_tolerance = 1e-5;
+  double ftol_rel = 1e-10;
+  double ftol_abs = 0.0;
+  double xtol_rel = 0.0;
+  int lbfgs_memory = 20;  // L-BFGS pairs kept; 0: NLopt's heuristic (slow for large n)
+
+  void validate() const {
+    require(max_evaluations > 0, "NloptOptions: max_evaluations must be > 0, got ",
+            max_evaluations);
+    require(gradient_tolerance >= 0.0, "NloptOptions: gradient_tolerance must be >= 0, got ",
+            gradient_tolerance);
+    require(ftol_rel >= 0.0 && ftol_abs >= 0.0 && xtol_rel >= 0.0,
+            "NloptOptions: tolerances must be >= 0");
+    require(lbfgs_memory >= 0, "NloptOptions: lbfgs_memory must be >= 0, got ", lbfgs_memory);
+  }
+};
+
+// NLopt's algorithm by name ("LD_LBFGS"); InvalidInput for unknown or derivative-free names.
+inline nlopt_algorithm parseGradientAlgorithm(const std::string& name) {
+  const int code = nlopt_algorithm_from_string(name.c_str());
+  require(code >= 0, "unknown NLopt algorithm '", name,
+          "': expected a name such as LD_LBFGS, LD_MMA, LD_SLSQP, LD_TNEWTON_PRECOND_RESTART");
+  const std::string canonical = nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(code));
+  const bool gradient_based = canonical.rfind("LD_", 0) == 0 || canonical.rfind("GD_", 0) == 0;
+  require(gradient_based, "NLopt algorithm '", name,
+          "' is derivative-free; single shooting uses the exact gradient: choose an LD_ "
+          "algorithm (e.g. LD_LBFGS)");
+  return static_cast<nlopt_algorithm>(code);
+}
+
+template <class Model>
+class NloptShootingSolver {
+ public:
+  using Problem = ShootingProblem<Model>;
+  using Traits = ModelTraits<Model>;
+  static constexpr int NX = Traits::NX;
+  static constexpr int NDX = Traits::NDX;
+  static constexpr int NU = Traits::NU;
+  using TrajectoryType = Trajectory<NX, NU>;
+
+  NloptShootingSolver(const Problem& problem, const NloptOptions& options = NloptOptions())
+      : problem_(problem), options_(options), algorithm_(parseGradientAlgorithm(options.algorithm)) {
+    problem_.validate();
+    options_.validate();
+    traj_ = TrajectoryType(problem_.knots);
+    const std::size_t n = static_cast<std::size_t>(problem_.knots - 1);
+    Fx_.resize(n);
+    Fu_.resize(n);
+  }
+
+  const TrajectoryType& solution() const { return traj_; }
+
+  // J(U) and, when `gradient` is given, dJ/dU by the adjoint recursion; U stacked per knot
+  // ((N-1) * NU values). The rollout is left in solution().
+  double costAndGradient(const std::vector<double>& U, std::vector<double>* gradient) {
+    require(U.size() == static_cast<std::size_t>((problem_.knots - 1) * NU),
+            "costAndGradient: U has ", U.size(), " values, expected ", (problem_.knots - 1) * NU);
+    if (gradient != nullptr) gradient->resize(U.size());
+    history_.clear();
+    error_.clear();
+    start_ = Clock::now();
+    return evaluate(static_cast<unsigned>(U.size()), U.data(),
+                    gradient != nullptr ? gradient->data() : nullptr);
+  }
+
+  SolverResult solve() { return solve(TrajectoryType(problem_.knots)); }
+
+  // Solves from the controls of `guess` (its states are ignored: single shooting).
+  SolverResult solve(const TrajectoryType& guess) {
+    problem_.validateTrajectory(guess, "NloptShootingSolver::solve");
+    const unsigned n = static_cast<unsigned>((problem_.knots - 1) * NU);
+    std::vector<double> u(n), lower(n, -HUGE_VAL), upper(n, HUGE_VAL);
+    for (int t = 0; t + 1 < problem_.knots; ++t)
+      for (int i = 0; i < NU; ++i) {
+        const std::size_t k = static_cast<std::size_t>(t * NU + i);
+        u[k] = guess.U[t][i];
+        if (problem_.has_bounds) {
+          lower[k] = problem_.lower[i];
+          upper[k] = problem_.upper[i];
+          u[k] = std::min(std::max(u[k], lower[k]), upper[k]);  // project the start point
+        }
+      }
+
+    nlopt_opt opt = nlopt_create(algorithm_, n);
+    opt_ = opt;
+    SolverResult result;
+    if (opt == nullptr) {
+      result.status = SolverStatus::Failed;
+      result.message = "NLopt could not create the optimiser (out of memory?)";
+      return result;
+    }
+    nlopt_set_min_objective(opt, &NloptShootingSolver::objective, this);
+    if (problem_.has_bounds) {
+      nlopt_set_lower_bounds(opt, lower.data());
+      nlopt_set_upper_bounds(opt, upper.data());
+    }
+    nlopt_set_maxeval(opt, options_.max_evaluations);
+    nlopt_set_ftol_rel(opt, options_.ftol_rel);
+    nlopt_set_ftol_abs(opt, options_.ftol_abs);
+    nlopt_set_xtol_rel(opt, options_.xtol_rel);
+    if (options_.lbfgs_memory > 0) nlopt_set_vector_storage(opt, static_cast<unsigned>(options_.lbfgs_memory));
+
+    history_.clear();
+    history_.reserve(static_cast<std::size_t>(options_.max_evaluations) + 8);
+    error_.clear();
+    start_ = Clock::now();
+    double final_cost = HUGE_VAL;
+    const nlopt_result code = nlopt_optimize(opt, u.data(), &final_cost);
+    nlopt_destroy(opt);
+    opt_ = nullptr;
+
+    // NLopt leaves the best point in u; make the trajectory its rollout.
+    for (int t = 0; t + 1 < problem_.knots; ++t)
+      for (int i = 0; i < NU; ++i) traj_.U[t][i] = u[static_cast<std::size_t>(t * NU + i)];
+    result.iterations = static_cast<int>(history_.size());
+    projected_gradient_ = NAN;
+    if (error_.empty()) {
+      std::vector<double> g(n);
+      evaluate(n, u.data(), g.data());
+      projected_gradient_ = 0.0;
+      for (unsigned k = 0; k < n; ++k) {
+        // A bound that the gradient pushes against is optimal for that component.
+        const bool held = (u[k] <= lower[k] && g[k] > 0.0) || (u[k] >= upper[k] && g[k] < 0.0);
+        if (!held) projected_gradient_ = std::max(projected_gradient_, std::abs(g[k]));
+      }
+      history_.pop_back();  // the check is not one of NLopt's evaluations
+    }
+    problem_.rollout(traj_);
+    result.cost = problem_.cost(traj_);
+    result.evaluations = result.iterations;
+    result.history = history_;
+    result.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    mapStatus(code, result);
+    return result;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  void mapStatus(nlopt_result code, SolverResult& r) const {
+    const std::string name = nlopt_result_to_string(code);
+    if (!error_.empty()) {
+      r.status = SolverStatus::NonFinite;
+      r.message = error_ + " (NLopt " + name + ")";
+    } else if (code == NLOPT_FTOL_REACHED || code == NLOPT_XTOL_REACHED ||
+               code == NLOPT_STOPVAL_REACHED || code == NLOPT_SUCCESS) {
+      const bool stationary = projected_gradient_ <= options_.gradient_tolerance;
+      r.status = stationary ? SolverStatus::Converged : SolverStatus::Stalled;
+      r.message = concat("NLopt ", name, ", projected gradient ", projected_gradient_,
+                         stationary ? " <= " : " > ", options_.gradient_tolerance);
+    } else if (code == NLOPT_MAXEVAL_REACHED || code == NLOPT_MAXTIME_REACHED) {
+      r.status = SolverStatus::MaxIterations;
+      r.message = concat("NLopt ", name, " after ", history_.size(), " evaluations");
+    } else if (code == NLOPT_ROUNDOFF_LIMITED) {
+      r.status = SolverStatus::RoundoffLimited;
+      r.message = "NLopt ROUNDOFF_LIMITED: no further progress in floating point";
+    } else if (code == NLOPT_FORCED_STOP) {
+      r.status = SolverStatus::StoppedByCallback;
+      r.message = "NLopt FORCED_STOP";
+    } else {
+      r.status = SolverStatus::Failed;
+      r.message = "NLopt " + name;
+    }
+    if (r.status == SolverStatus::Converged && !std::isfinite(r.cost)) {
+      r.status = SolverStatus::NonFinite;
+      r.message = "the solution has a non-finite cost";
+    }
+  }
+
+  static double objective(unsigned n, const double* u, double* grad, void* data) {
+    auto* self = static_cast<NloptShootingSolver*>(data);
+    // Never let an exception cross NLopt's C frames: record it and stop.
+    try {
+      return self->evaluate(n, u, grad);
+    } catch (const std::exception& e) {
+      self->error_ = std::string("exception in the objective: ") + e.what();
+    } catch (...) {
+      self->error_ = "unknown exception in the objective";
+    }
+    self->stop(grad, n);
+    return HUGE_VAL;
+  }
+
+  void stop(double* grad, unsigned n) {
+    if (grad != nullptr)
+      for (unsigned i = 0; i < n; ++i) grad[i] = 0.0;
+    // NLopt may still call a few more times; each is answered without evaluating.
+    if (opt_ != nullptr) nlopt_force_stop(opt_);
+  }
+
+  double evaluate(unsigned n, const double* u, double* grad) {
+    if (!error_.empty()) {  // stopping after an error: answer without evaluating
+      stop(grad, n);
+      return HUGE_VAL;
+    }
+    const int last = problem_.knots - 1;
+    const double dt = problem_.dt;
+    for (int t = 0; t < last; ++t)
+      for (int i = 0; i < NU; ++i) traj_.U[t][i] = u[t * NU + i];
+    traj_.X[0] = problem_.x0;
+    double cost = 0.0;
+    for (int t = 0; t < last; ++t) {
+      if (grad != nullptr) {
+        DynamicsDerivatives<Model>::firstOrder(problem_.model, traj_.X[t], traj_.U[t], dt,
+                                               traj_.X[t + 1], Fx_[t], Fu_[t]);
+      } else {
+        traj_.X[t + 1] = problem_.model.step(traj_.X[t], traj_.U[t], dt);
+      }
+      cost += problem_.runningCost(t, traj_.X[t], traj_.U[t]);
+    }
+    cost += problem_.terminalCost(traj_.X[last]);
+    if (grad != nullptr) {
+      // Adjoint (reverse) recursion.
+      CostDerivatives<NX, NDX, NU> L;
+      L.setZero();
+      const typename Traits::Control zero = Traits::Control::Zero();
+      for (const auto& term : problem_.terminal) term->addDerivatives(last, traj_.X[last], zero, 1.0, L);
+      typename Traits::Tangent lambda = L.Lx;
+      for (int t = last - 1; t >= 0; --t) {
+        L.setZero();
+        for (const auto& term : problem_.running) term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, L);
+        const typename Traits::Control g = L.Lu + Fu_[t].transpose() * lambda;
+        for (int i = 0; i < NU; ++i) grad[t * NU + i] = g[i];
+        lambda = L.Lx + Fx_[t].transpose() * lambda;
+      }
+    }
+    bool finite = std::isfinite(cost);
+    for (unsigned i = 0; grad != nullptr && finite && i < n; ++i) finite = std::isfinite(grad[i]);
+    IterationRecord record;
+    record.iteration = static_cast<int>(history_.size()) + 1;
+    record.cost = cost;
+    record.time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    history_.push_back(record);
+    if (!finite) {
+      error_ = concat("non-finite cost or gradient at evaluation ", record.iteration);
+      stop(grad, n);
+      return HUGE_VAL;
+    }
+    return cost;
+  }
+
+  Problem problem_;
+  NloptOptions options_;
+  nlopt_algorithm algorithm_;
+  TrajectoryType traj_;
+  std::vector<typename Traits::MatXX> Fx_;
+  std::vector<typename Traits::MatXU> Fu_;
+  std::vector<IterationRecord> history_;
+  std::string error_;
+  double projected_gradient_ = NAN;
+  nlopt_opt opt_ = nullptr;  // the optimiser of the running solve(), for force_stop
+  Clock::time_point start_;
+};
+
+}  // namespace jetddp
