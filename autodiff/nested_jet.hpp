@@ -23,6 +23,8 @@
 
 #include <ceres/jet.h>
 
+#include "core/scalar_value.hpp"
+
 namespace ceres {
 
 template <int M, int N>
@@ -82,13 +84,6 @@ struct ConstantOf<ceres::Jet<Inner, N>> {
 template <class T>
 T constant(double v) {
   return ConstantOf<T>::make(v);
-}
-
-// valueOf(x): the plain double value of a double, Jet or nested Jet.
-inline double valueOf(double x) { return x; }
-template <class Inner, int N>
-double valueOf(const ceres::Jet<Inner, N>& x) {
-  return valueOf(x.a);
 }
 
 }  // namespace jetddp

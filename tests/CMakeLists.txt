@@ -11,7 +11,8 @@ endfunction()
 
 jetddp_add_test(test_core
   core/shooting_problem_test.cpp
-  core/state_space_test.cpp)
+  core/state_space_test.cpp
+  core/rigid_body_state_space_test.cpp)
 jetddp_add_test(test_losses
   losses/loss_derivatives_test.cpp
   losses/elementwise_loss_test.cpp)
