@@ -20,7 +20,8 @@ jetddp_add_test(test_autodiff
   autodiff/dynamics_derivatives_test.cpp
   autodiff/cost_derivatives_test.cpp)
 jetddp_add_test(test_models
-  models/models_test.cpp)
+  models/models_test.cpp
+  models/thruster_rigid_body_test.cpp)
 jetddp_add_test(test_solvers
   solvers/lqr_test.cpp
   solvers/cartpole_swingup_test.cpp
