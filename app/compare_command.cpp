@@ -82,25 +82,24 @@ std::string convergenceCsv(const std::vector<IterationRecord>& history) {
 }  // namespace
 
 int runCompareCommand(int argc, const char* const* argv, int first) {
-  ArgParser args;
-  declareRunFlags(args);
-  args.declareValue("--solvers");
-  RunSettings settings;
-  std::vector<SolveSummary> rows;
-  try {
+  return reportingErrors("compare", [&] {
+    ArgParser args;
+    declareRunFlags(args);
+    args.declareValue("--solvers");
     args.parse(argc, argv, first);
     if (args.has("--help")) {
       std::cout << compareUsage();
       return 0;
     }
     if (args.has("--solver")) throw UsageError("compare takes --solvers (a list), not --solver");
-    settings = readRunSettings(args);
+    const RunSettings settings = readRunSettings(args);
     const std::vector<std::string> solvers =
         splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs"));
     if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
     for (const auto& solver : solvers) checkSolverName(solver);
     const std::filesystem::path dir =
         makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
+    std::vector<SolveSummary> rows;
     withProblem(args, settings, [&](const auto& problem, const auto& goal,
                                     const std::string& integrator) {
       for (const auto& solver : solvers) {
@@ -111,28 +110,21 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
       }
     });
     writeFile(dir / "compare.csv", compareCsv(rows));
-  } catch (const UsageError& e) {
-    std::cerr << "jetddp compare: " << e.what() << " (see jetddp compare --help)\n";
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "jetddp compare: " << e.what() << "\n";
-    return 1;
-  } catch (const InvalidInput& e) {
-    std::cerr << "jetddp compare: " << e.what() << " (see jetddp compare --help)\n";
-    return 2;
-  }
-  if (settings.json) {
-    std::cout << "[\n";
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      std::cout << summaryJson(rows[i]).substr(0, summaryJson(rows[i]).size() - 1)
-                << (i + 1 < rows.size() ? ",\n" : "\n");
-    std::cout << "]\n";
-  } else {
-    std::cout << "jetddp compare on " << settings.problem << ", loss "
-              << to_string(settings.control.loss) << "\n"
-              << table(rows);
-  }
-  return 0;
+    if (settings.json) {
+      std::cout << "[\n";
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        std::string json = summaryJson(rows[i]);
+        json.pop_back();  // the trailing newline
+        std::cout << json << (i + 1 < rows.size() ? ",\n" : "\n");
+      }
+      std::cout << "]\n";
+    } else {
+      std::cout << "jetddp compare on " << settings.problem << ", loss "
+                << to_string(settings.control.loss) << "\n"
+                << table(rows);
+    }
+    return 0;
+  });
 }
 
 }  // namespace jetddp

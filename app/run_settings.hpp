@@ -8,10 +8,12 @@
 //   });
 #pragma once
 
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/arg_parser.hpp"
+#include "app/summary.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/control_loss_settings.hpp"
 #include "problems/double_integrator_reach.hpp"
@@ -43,6 +45,27 @@ const char* runFlagsHelp();
 std::string nloptAlgorithmOf(const std::string& solver);
 // Throws UsageError unless `solver` names a DDP-family solver or a gradient NLopt algorithm.
 void checkSolverName(const std::string& solver);
+
+// Runs a command's body and turns its errors into the program's exit codes: usage errors
+// and invalid values (the library's validation of the user's input) give 2 and one line on
+// stderr, unwritable output gives 1; otherwise the body's own code.
+template <class Body>
+int reportingErrors(const char* command, Body&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "jetddp " << command << ": " << e.what() << " (see jetddp " << command
+              << " --help)\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "jetddp " << command << ": " << e.what() << "\n";
+    return 1;
+  } catch (const InvalidInput& e) {
+    std::cerr << "jetddp " << command << ": " << e.what() << " (see jetddp " << command
+              << " --help)\n";
+    return 2;
+  }
+}
 
 // Replaces the problem's bounds by --umin/--umax where given.
 template <class Problem>

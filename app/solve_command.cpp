@@ -27,18 +27,17 @@ Exit code: 0 converged, 3 stopped without converging, 2 bad usage, 1 other error
 }
 
 int runSolveCommand(int argc, const char* const* argv, int first) {
-  ArgParser args;
-  declareRunFlags(args);
-  RunSettings settings;
-  SolveSummary summary;
-  try {
+  return reportingErrors("solve", [&] {
+    ArgParser args;
+    declareRunFlags(args);
     args.parse(argc, argv, first);
     if (args.has("--help")) {
       std::cout << solveUsage();
       return 0;
     }
-    settings = readRunSettings(args);
+    const RunSettings settings = readRunSettings(args);
     checkSolverName(settings.solver);
+    SolveSummary summary;
     withProblem(args, settings, [&](const auto& problem, const auto& goal,
                                     const std::string& integrator) {
       const auto run = runSolver(problem, goal, settings, settings.solver, integrator);
@@ -50,19 +49,9 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
         writeFile(dir / "iterations.csv", iterationsCsv(run.result.history));
       }
     });
-  } catch (const UsageError& e) {
-    std::cerr << "jetddp solve: " << e.what() << " (see jetddp solve --help)\n";
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "jetddp solve: " << e.what() << "\n";
-    return 1;
-  } catch (const InvalidInput& e) {
-    // Bad values reach the library's validation: still the user's input.
-    std::cerr << "jetddp solve: " << e.what() << " (see jetddp solve --help)\n";
-    return 2;
-  }
-  std::cout << (settings.json ? summaryJson(summary) : summaryText(summary));
-  return summary.converged ? 0 : 3;
+    std::cout << (settings.json ? summaryJson(summary) : summaryText(summary));
+    return summary.converged ? 0 : 3;
+  });
 }
 
 }  // namespace jetddp

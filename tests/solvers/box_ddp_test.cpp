@@ -8,19 +8,10 @@
 #include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/solvers/cartpole_solver_options.hpp"
 
 namespace jetddp {
 namespace {
-
-SolverOptions cartPoleOptions(SolverKind kind) {
-  SolverOptions o;
-  o.kind = kind;
-  o.reg_init = 0.1;
-  o.max_iterations = 1000;
-  o.gradient_tolerance = 1e-5;
-  o.cost_tolerance = 1e-6;
-  return o;
-}
 
 TEST(BoxDdp, EqualsUnconstrainedSolverWhenBoundsNeverBind) {
   CartPoleSwingUpSettings s;

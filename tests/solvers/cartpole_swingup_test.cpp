@@ -7,6 +7,7 @@
 #include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/solvers/cartpole_solver_options.hpp"
 
 namespace jetddp {
 namespace {
@@ -21,13 +22,7 @@ Outcome solve(LossKind loss, SolverKind kind) {
   CartPoleSwingUpSettings s;
   s.control.loss = loss;
   const auto problem = makeCartPoleSwingUp(s);
-  SolverOptions o;
-  o.kind = kind;
-  o.reg_init = 0.1;
-  o.max_iterations = 1000;
-  o.gradient_tolerance = 1e-5;
-  o.cost_tolerance = 1e-6;
-  DdpSolver<CartPoleModel> solver(problem, o);
+  DdpSolver<CartPoleModel> solver(problem, cartPoleOptions(kind));
   Outcome out{solver.solve(), solver.solution(), 0};
   out.zeros = countZeroControls(out.traj.U, s.control.makeLoss<1>().beta());
   return out;
