@@ -8,13 +8,16 @@ void declareRunFlags(ArgParser& args) {
   for (const char* flag : {"--problem", "--solver", "--loss", "--beta", "--lambda", "--T", "--dt",
                            "--integrator", "--max-iter", "--gradient-tol", "--cost-tol",
                            "--reg-init", "--hessian-floor", "--curvature", "--zero-tol", "--out",
-                           "--umin", "--umax", "--lbfgs-memory", "--nlopt-ftol"})
+                           "--umin", "--umax", "--lbfgs-memory", "--nlopt-ftol", "--urdf",
+                           "--reference"})
     args.declareValue(flag);
   for (const char* flag : {"--clamp", "--json", "--verbose", "--help"}) args.declareSwitch(flag);
 }
 
 const char* runFlagsHelp() {
-  return R"(  --problem P        cartpole | pendulum | double-integrator      (default cartpole)
+  return R"(  --problem P        cartpole | pendulum | double-integrator | satellite (default cartpole)
+  --urdf PATH        satellite: the model (default: the shipped one)
+  --reference PATH   satellite: per-knot tracking reference CSV (default: generated stages)
   --loss L           l2 | l1 | smoothl1 | huber | pseudohuber     (default huber)
   --beta B[,B..]     loss shape, one value or one per control     (default 1e-3)
   --lambda L[,L..]   loss weight; default per loss: huber 25, pseudohuber 25,
@@ -70,11 +73,15 @@ RunSettings readRunSettings(const ArgParser& args) {
   RunSettings s;
   s.problem = args.value("--problem", s.problem);
   s.solver = args.value("--solver", s.solver);
-  const int max_iter = args.integer("--max-iter", 1000);
+  // The satellite's settings of the spec (section 5) differ from the cart-pole's.
+  const bool satellite = s.problem == "satellite";
+  const int max_iter = args.integer("--max-iter", satellite ? 200 : 1000);
   s.options.max_iterations = max_iter;
   s.options.gradient_tolerance = args.number("--gradient-tol", 1e-5);
-  s.options.cost_tolerance = args.number("--cost-tol", 1e-6);
-  s.options.reg_init = args.number("--reg-init", 0.1);
+  s.options.cost_tolerance = args.number("--cost-tol", satellite ? 1e-5 : 1e-6);
+  s.options.reg_init = args.number("--reg-init", satellite ? 10.0 : 0.1);
+  s.urdf = args.value("--urdf", "");
+  s.reference = args.value("--reference", "");
   s.options.clamp_controls = args.has("--clamp");
   if (args.has("--verbose")) s.options.log = &std::cerr;
   // NLopt counts objective evaluations, several per quasi-Newton iteration.
@@ -83,8 +90,8 @@ RunSettings readRunSettings(const ArgParser& args) {
   s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel);
   s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory);
   s.control.loss = parseLossKind(args.value("--loss", "huber"));
-  s.control.beta = args.numbers("--beta", {1e-3});
-  s.control.lambda = args.numbers("--lambda", {});
+  s.control.beta = args.numbers("--beta", {satellite ? 1.0 : 1e-3});
+  s.control.lambda = args.numbers("--lambda", satellite ? std::vector<double>{1e-3} : std::vector<double>{});
   s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor);
   s.control.curvature = parseCurvatureModel(args.value("--curvature", "exact"));
   s.zero_tol = args.number("--zero-tol", 1e-2);

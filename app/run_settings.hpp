@@ -18,6 +18,7 @@
 #include "problems/control_loss_settings.hpp"
 #include "problems/double_integrator_reach.hpp"
 #include "problems/pendulum_swingup.hpp"
+#include "problems/satellite_tracking.hpp"
 #include "solvers/nlopt_shooting.hpp"
 #include "solvers/solver_options.hpp"
 
@@ -33,6 +34,7 @@ struct RunSettings {
   bool json = false;
   std::string out;
   std::vector<double> umin, umax;  // empty: the problem's own bounds
+  std::string urdf, reference;     // satellite: model and tracking reference files
 };
 
 void declareRunFlags(ArgParser& args);
@@ -111,9 +113,21 @@ void withProblem(const ArgParser& args, const RunSettings& run, F&& f) {
     applyHorizon(args, s);
     f(withBounds(makeDoubleIntegratorReach(s), run), doubleIntegratorGoal(),
       to_string(s.integrator));
+  } else if (run.problem == "satellite") {
+    SatelliteTrackingSettings s;
+    s.control = run.control;
+    s.urdf = run.urdf;
+    s.reference_csv = run.reference;
+    s.knots = args.integer("--T", s.knots);
+    s.dt = args.number("--dt", s.dt);
+    if (args.has("--integrator"))
+      throw UsageError("the satellite integrates with semi-implicit Euler on SE(3) only");
+    std::vector<RigidBodyState> references;
+    const SatelliteProblem problem = withBounds(makeSatelliteTracking(s, &references), run);
+    f(problem, references.back(), "semi-implicit-euler");
   } else {
     throw UsageError("unknown problem '" + run.problem +
-                     "': expected one of cartpole, pendulum, double-integrator");
+                     "': expected one of cartpole, pendulum, double-integrator, satellite");
   }
 }
 

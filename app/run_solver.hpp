@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "app/problem_extras.hpp"
 #include "app/run_settings.hpp"
 #include "app/summary.hpp"
 #include "losses/sparsity.hpp"
@@ -88,6 +89,7 @@ SolveRun<Problem::NX, Problem::NU> runSolver(const Problem& problem,
   }
   s.solve_time_s = result.wall_time_s;
   s.time_per_iteration_s = result.iterations ? result.wall_time_s / result.iterations : 0.0;
+  s.extras = problemExtras(problem, traj, goal);
   return run;
 }
 

@@ -39,6 +39,10 @@ std::string summaryJson(const SolveSummary& s) {
       .field("umax", s.umax)
       .field("solve_time_s", s.solve_time_s)
       .field("time_per_iteration_s", s.time_per_iteration_s);
+  for (const auto& [name, values] : s.extras) {
+    if (values.size() == 1) w.field(name, values[0]);
+    else w.field(name, values);
+  }
   return w.str() + "\n";
 }
 
@@ -72,6 +76,11 @@ std::string summaryText(const SolveSummary& s) {
     out << " within [" << list(s.umin) << "] .. [" << list(s.umax) << "], bounds violation "
         << s.bounds_violation;
   out << "\n";
+  for (const auto& [name, values] : s.extras) {
+    std::string label = "  " + name;
+    label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');
+    out << label << list(values) << "\n";
+  }
   return out.str();
 }
 

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -44,6 +45,8 @@ struct SolveSummary {
   double bounds_violation = 0.0;  // largest amount by which a control leaves its box
   std::vector<double> umin, umax;
   double solve_time_s = 0.0, time_per_iteration_s = 0.0;
+  // Problem-specific fields (name, values), e.g. the satellite's thruster impulses.
+  std::vector<std::pair<std::string, std::vector<double>>> extras;
 };
 
 std::string summaryJson(const SolveSummary& s);

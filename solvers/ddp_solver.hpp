@@ -79,7 +79,12 @@ class DdpSolver {
     Vx_.resize(n);
     Vxx_.resize(n);
     gaps_.assign(n, Tangent::Zero());
-    if (options_.kind == SolverKind::Ddp) tensors_.resize(n - 1);
+    if (options_.kind == SolverKind::Ddp) {
+      require(kSecondOrderAvailable, "DdpSolver: full DDP differentiates the step twice with "
+              "nested Jets of ", NDX + NU, " variables; this model has more than ",
+              kMaxSecondOrderVariables, " (use ilqr, fddp, boxddp or boxfddp)");
+      tensors_.resize(n - 1);
+    }
     box_ = isBoxConstrained(options_.kind) && problem_.has_bounds;
     history_.reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
     nonnegative_cost_ = problem_.costIsNonNegative();
@@ -226,6 +231,10 @@ class DdpSolver {
  private:
   using Clock = std::chrono::steady_clock;
   using Derivatives = DynamicsDerivatives<Model>;
+  // Nested Jets hold (n+1)^2 doubles per scalar: past ~16 variables they neither fit the stack
+  // nor pay off, so full DDP is compiled only for small models.
+  static constexpr int kMaxSecondOrderVariables = 16;
+  static constexpr bool kSecondOrderAvailable = NDX + NU <= kMaxSecondOrderVariables;
 
   // Per-knot buffers, allocated once.
   struct KnotData {
@@ -293,9 +302,11 @@ class DdpSolver {
       State x_next;
       Derivatives::firstOrder(problem_.model, traj_.X[t], traj_.U[t], dt, x_next, d.Fx, d.Fu);
       if (!feasible_) gaps_[t + 1] = Space::difference(traj_.X[t + 1], x_next);
-      if (!tensors_.empty())
-        Derivatives::secondOrder(problem_.model, traj_.X[t], traj_.U[t], dt,
-                                 tensors_[static_cast<std::size_t>(t)]);
+      if constexpr (kSecondOrderAvailable) {
+        if (!tensors_.empty())
+          Derivatives::secondOrder(problem_.model, traj_.X[t], traj_.U[t], dt,
+                                   tensors_[static_cast<std::size_t>(t)]);
+      }
       d.L.setZero();
       for (const auto& term : problem_.running)
         term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
@@ -327,8 +338,11 @@ class DdpSolver {
       Qxx_.noalias() = d.L.Lxx + d.Fx.transpose() * VxxFx_;
       d.Qux.noalias() = d.L.Lux + d.Fu.transpose() * VxxFx_;
       d.Quu.noalias() = d.L.Luu + d.Fu.transpose() * Vxx_next * d.Fu;
-      if (!tensors_.empty())
-        Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux, d.Quu);
+      if constexpr (kSecondOrderAvailable) {
+        if (!tensors_.empty())
+          Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux,
+                                d.Quu);
+      }
       d.Quu.diagonal().array() += mu_;
       if (!(box_ ? boxGains(t, d) : newtonGains(d))) return false;
       Tangent& Vx = Vx_[t];

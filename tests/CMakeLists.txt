@@ -21,7 +21,10 @@ jetddp_add_test(test_autodiff
   autodiff/cost_derivatives_test.cpp)
 jetddp_add_test(test_models
   models/models_test.cpp
-  models/thruster_rigid_body_test.cpp)
+  models/thruster_rigid_body_test.cpp
+  models/satellite_test.cpp)
+target_compile_definitions(test_models PRIVATE
+  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
 jetddp_add_test(test_solvers
   solvers/lqr_test.cpp
   solvers/cartpole_swingup_test.cpp
@@ -29,7 +32,8 @@ jetddp_add_test(test_solvers
   solvers/solver_status_test.cpp
   solvers/box_qp_test.cpp
   solvers/box_ddp_test.cpp
-  solvers/nlopt_shooting_test.cpp)
+  solvers/nlopt_shooting_test.cpp
+  solvers/satellite_tracking_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)

@@ -170,3 +170,20 @@ TEST(Cli, SolveWithNloptAndBadAlgorithms) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, SatelliteSolveMeetsTheSpec) {
+  const ProgramRun r = run("solve --problem satellite --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(jsonNumber(r.out, "bounds_violation"), 0.0);
+  EXPECT_EQ(jsonNumber(r.out, "num_controls"), 1399 * 18);
+  EXPECT_LT(jsonNumber(r.out, "final_position_error_m"), 0.1);
+  EXPECT_LT(jsonNumber(r.out, "final_orientation_error_rad"), 0.05);
+  EXPECT_NE(r.out.find("\"thruster_impulse_Ns\": ["), std::string::npos);
+  EXPECT_NE(r.out.find("\"stage_end_position_error_m\": ["), std::string::npos);
+  EXPECT_EQ(run("solve --problem satellite --urdf /nonexistent.urdf").code, 2);
+  EXPECT_EQ(run("solve --problem satellite --integrator rk4").code, 2);
+}
+
+}  // namespace

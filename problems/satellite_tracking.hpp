@@ -1,0 +1,87 @@
+// Experiment B of the paper: the satellite tracking a 4-stage reference (spec section 5).
+//
+//   T = 1400 knots, dt = 0.1 s, semi-implicit Euler on SE(3); 18 thrusters with limits
+//   [0, 200] N (bot_0, top_0) and [0, 50] N (the 16 steering thrusters); running tracking cost
+//   Q = 10 on the position and orientation tangent components (velocities 0), terminal
+//   Qf = 1e4 I; control cost lambda * Huber(u; beta = 1) with lambda = 1e-3, R = 0.
+//   Reference: 4 stages of 350 knots, each a 50-knot hold then a 300-knot ramp: rotate 90 deg
+//   about y (back to upright), +5 m in z, +5 m in x, -5 m in z; or a CSV file.
+//   x0 = the first reference state.
+//
+//   jetddp::SatelliteTrackingSettings s;   s.reference_csv = "../shared/reference/...csv";
+//   auto problem = jetddp::makeSatelliteTracking(s);
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/shooting_problem.hpp"
+#include "costs/control_loss_cost.hpp"
+#include "costs/state_tracking_cost.hpp"
+#include "models/satellite.hpp"
+#include "models/satellite_urdf.hpp"
+#include "problems/control_loss_settings.hpp"
+#include "problems/tracking_reference.hpp"
+
+namespace jetddp {
+
+struct SatelliteTrackingSettings {
+  int knots = 1400;
+  double dt = 0.1;
+  double tracking_weight = 10.0;
+  double terminal_weight = 1e4;
+  double main_thrust_limit = 200.0;
+  double steering_thrust_limit = 50.0;
+  std::string urdf;           // empty: the shipped model (defaultSatellite())
+  std::string reference_csv;  // empty: the generated 4-stage reference
+  ControlLossSettings control = [] {
+    ControlLossSettings c;
+    c.loss = LossKind::Huber;
+    c.beta = {1.0};
+    c.lambda = {1e-3};
+    return c;
+  }();
+};
+
+using SatelliteProblem = ShootingProblem<SatelliteModel>;
+
+inline std::vector<RigidBodyState> defaultSatelliteReference(int knots) {
+  RigidBodyState start = RigidBodyState::Zero();
+  start.segment<4>(3) << 0.0, std::sqrt(0.5), 0.0, std::sqrt(0.5);  // 90 deg about y
+  const std::vector<StageMotion> stages = {{{0, 0, 0}, {0, -M_PI / 2, 0}},
+                                           {{0, 0, 5}, {0, 0, 0}},
+                                           {{5, 0, 0}, {0, 0, 0}},
+                                           {{0, 0, -5}, {0, 0, 0}}};
+  return stagedReference(start, stages, 50, 300, knots);
+}
+
+// `references` (optional) receives the per-knot reference.
+inline SatelliteProblem makeSatelliteTracking(const SatelliteTrackingSettings& s = {},
+                                              std::vector<RigidBodyState>* references = nullptr) {
+  const SatelliteModel model = s.urdf.empty() ? defaultSatellite() : loadSatelliteUrdf(s.urdf);
+  std::vector<RigidBodyState> refs = s.reference_csv.empty()
+                                         ? defaultSatelliteReference(s.knots)
+                                         : loadRigidBodyReference(s.reference_csv);
+  require(static_cast<int>(refs.size()) >= s.knots, "satellite: the reference has ", refs.size(),
+          " knots, expected at least ", s.knots);
+  refs.resize(static_cast<std::size_t>(s.knots));
+  if (references != nullptr) *references = refs;
+  SatelliteProblem problem(model, s.knots, s.dt, refs.front());
+  using Space = RigidBodyStateSpace;
+  Eigen::Matrix<double, 12, 1> Q = Eigen::Matrix<double, 12, 1>::Zero();
+  Q.head<6>().setConstant(s.tracking_weight);
+  problem.running.push_back(std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(refs, Q));
+  problem.running.push_back(std::make_shared<ControlLossCost<13, 12, kSatelliteThrusters>>(
+      Eigen::Matrix<double, kSatelliteThrusters, 1>::Zero(),
+      s.control.makeLoss<kSatelliteThrusters>()));
+  problem.terminal.push_back(std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(
+      refs.back(), Eigen::Matrix<double, 12, 1>::Constant(s.terminal_weight)));
+  Eigen::Matrix<double, kSatelliteThrusters, 1> upper =
+      Eigen::Matrix<double, kSatelliteThrusters, 1>::Constant(s.steering_thrust_limit);
+  upper.head<2>().setConstant(s.main_thrust_limit);
+  problem.setControlBounds(Eigen::Matrix<double, kSatelliteThrusters, 1>::Zero(), upper);
+  return problem;
+}
+
+}  // namespace jetddp

@@ -1,0 +1,102 @@
+// Per-knot rigid-body references: read from CSV, or generated from hold-then-ramp stages.
+//
+// CSV (like com_tracking_reference.csv): '#' comment lines, one header line, then one row per
+// knot with 13 numbers px py pz qx qy qz qw vx vy vz wx wy wz. The quaternion is normalised;
+// errors name the file and line ("expected 13 columns, got 12").
+// Stages: starting from `start`, stage k holds its start pose for `hold` knots, then ramps to
+// the next pose over `ramp` knots: position linearly, orientation by slerp; velocities zero.
+//
+//   auto refs = jetddp::loadRigidBodyReference("com_tracking_reference.csv");
+//   auto gen  = jetddp::stagedReference(start, {{{0,0,0}, {0,-M_PI/2,0}}, ...}, 50, 300, 1400);
+#pragma once
+
+#include <Eigen/Geometry>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/rigid_body_state_space.hpp"
+
+namespace jetddp {
+
+using RigidBodyState = Eigen::Matrix<double, 13, 1>;
+
+inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& path) {
+  std::ifstream file(path);
+  require(file.good(), "reference ", path, ": cannot open the file");
+  std::vector<RigidBodyState> refs;
+  std::string line;
+  bool header_seen = false;
+  for (int number = 1; std::getline(file, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header_seen) {  // the column names
+      header_seen = true;
+      continue;
+    }
+    std::stringstream row(line);
+    std::vector<double> values;
+    for (std::string cell; std::getline(row, cell, ',');) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      require(end != cell.c_str() && *end == '\0', "reference ", path, " line ", number,
+              ": '", cell, "' is not a number");
+      values.push_back(v);
+    }
+    require(values.size() == 13, "reference ", path, " line ", number,
+            ": expected 13 columns, got ", values.size());
+    RigidBodyState x = Eigen::Map<const RigidBodyState>(values.data());
+    const double norm = x.segment<4>(3).norm();
+    require(norm > 1e-9, "reference ", path, " line ", number, ": zero quaternion");
+    x.segment<4>(3) /= norm;
+    refs.push_back(x);
+  }
+  require(!refs.empty(), "reference ", path, ": no data rows");
+  return refs;
+}
+
+// A target pose of a stage: position change and rotation (axis * angle, body frame) relative
+// to the stage's start.
+struct StageMotion {
+  Eigen::Vector3d translation;
+  Eigen::Vector3d rotation;
+};
+
+inline std::vector<RigidBodyState> stagedReference(const RigidBodyState& start,
+                                                   const std::vector<StageMotion>& stages,
+                                                   int hold, int ramp, int knots) {
+  require(hold >= 0 && ramp > 0, "staged reference: need hold >= 0 and ramp > 0");
+  require(knots >= 1, "staged reference: needs at least one knot");
+  std::vector<Eigen::Vector3d> positions = {start.head<3>()};
+  std::vector<Eigen::Quaterniond> orientations = {
+      Eigen::Quaterniond(start[6], start[3], start[4], start[5]).normalized()};
+  for (const StageMotion& s : stages) {
+    positions.push_back(positions.back() + s.translation);
+    const double angle = s.rotation.norm();
+    const Eigen::Quaterniond dq =
+        angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, s.rotation / angle))
+                  : Eigen::Quaterniond::Identity();
+    orientations.push_back(orientations.back() * dq);
+  }
+  const int length = hold + ramp;
+  std::vector<RigidBodyState> refs(static_cast<std::size_t>(knots), RigidBodyState::Zero());
+  for (int t = 0; t < knots; ++t) {
+    int s = t / length;
+    const int tau = t - s * length;
+    double fraction = tau <= hold ? 0.0 : static_cast<double>(tau - hold) / ramp;
+    if (s >= static_cast<int>(stages.size())) {  // after the last stage: hold its end pose
+      s = static_cast<int>(stages.size());
+      fraction = 0.0;
+    }
+    const std::size_t a = static_cast<std::size_t>(s);
+    const std::size_t b = std::min(a + 1, positions.size() - 1);
+    RigidBodyState& x = refs[static_cast<std::size_t>(t)];
+    x.head<3>() = (1.0 - fraction) * positions[a] + fraction * positions[b];
+    const Eigen::Quaterniond q = orientations[a].slerp(fraction, orientations[b]);
+    x.segment<4>(3) << q.x(), q.y(), q.z(), q.w();
+  }
+  return refs;
+}
+
+}  // namespace jetddp
