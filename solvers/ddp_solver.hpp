@@ -334,10 +334,13 @@ class DdpSolver {
       const MatXX& Vxx_next = Vxx_[t + 1];
       Qx_.noalias() = d.L.Lx + d.Fx.transpose() * Vx_next;
       d.Qu.noalias() = d.L.Lu + d.Fu.transpose() * Vx_next;
-      VxxFx_.noalias() = Vxx_next * d.Fx;
-      Qxx_.noalias() = d.L.Lxx + d.Fx.transpose() * VxxFx_;
-      d.Qux.noalias() = d.L.Lux + d.Fu.transpose() * VxxFx_;
-      d.Quu.noalias() = d.L.Luu + d.Fu.transpose() * Vxx_next * d.Fu;
+      // lazyProduct: coefficient-based products. For these fixed sizes (up to 38 x 76) Eigen's
+      // default picks its blocked GEMM kernel, whose packing costs more than the arithmetic.
+      VxxFx_ = Vxx_next.lazyProduct(d.Fx);
+      VxxFu_ = Vxx_next.lazyProduct(d.Fu);
+      Qxx_ = d.L.Lxx + d.Fx.transpose().lazyProduct(VxxFx_);
+      d.Qux = d.L.Lux + d.Fu.transpose().lazyProduct(VxxFx_);
+      d.Quu = d.L.Luu + d.Fu.transpose().lazyProduct(VxxFu_);
       if constexpr (kSecondOrderAvailable) {
         if (!tensors_.empty())
           Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux,
@@ -348,10 +351,11 @@ class DdpSolver {
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
       Quuk_.noalias() = d.Quu * d.k;
-      QuuK_.noalias() = d.Quu * d.K;
+      QuuK_ = d.Quu.lazyProduct(d.K);
       Vx.noalias() = Qx_ + d.K.transpose() * (Quuk_ + d.Qu) + d.Qux.transpose() * d.k;
-      Vxx.noalias() = Qxx_ + d.K.transpose() * (QuuK_ + d.Qux);
-      Vxx.noalias() += d.Qux.transpose() * d.K;
+      QuuK_ += d.Qux;
+      Vxx = Qxx_ + d.K.transpose().lazyProduct(QuuK_);
+      Vxx += d.Qux.transpose().lazyProduct(d.K);
       // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
       Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
       Vxx.diagonal().array() += mu_;
@@ -458,6 +462,7 @@ class DdpSolver {
   MatUX QuuK_;
   Tangent Qx_;
   MatXX Qxx_, VxxFx_;
+  MatXU VxxFu_;
   double cost_ = 0.0, mu_ = 0.0, dg_ = 0.0, dq_ = 0.0, dv_ = 0.0;
   bool feasible_ = true;
   bool nonnegative_cost_ = false;
