@@ -10,8 +10,9 @@
 //       k = -(Quu + mu I)^-1 Qu,  K = -(Quu + mu I)^-1 Qux
 //       (box variants: k from the box QP  min 0.5 k^T Quu k + Qu^T k, lo - u <= k <= hi - u,
 //        warm-started at the previous k; K = -(Quu_FF)^-1 Qux_F on the free controls, 0 else)
-//       V_x  = Qx + K^T Quu k + K^T Qu + Qux^T k
-//       V_xx = Qxx + K^T Quu K + K^T Qux + Qux^T K + mu I       (Tassa 2014's general form)
+//       V_x  = Qx + K^T Quu k + K^T Qu + Qux^T k                 (Tassa 2014's general form)
+//       V_xx = Qxx + K^T Quu K + K^T Qux + Qux^T K + mu I = Qxx + Qux^T K + mu I
+//              (K_F = -Quu_FF^-1 Qux_F, K_C = 0)
 //  3. line search on alpha: u = u_t + alpha k + K (x^_t (-) x_t), x^_{t+1} = f(x^_t, u) with the
 //     gap kept open by (1 - alpha) (FDDP; DDP/iLQR stay feasible), accepted by the
 //     expected-improvement rule of Crocoddyl's FDDP:
@@ -351,11 +352,10 @@ class DdpSolver {
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
       Quuk_.noalias() = d.Quu * d.k;
-      QuuK_ = d.Quu.lazyProduct(d.K);
       Vx.noalias() = Qx_ + d.K.transpose() * (Quuk_ + d.Qu) + d.Qux.transpose() * d.k;
-      QuuK_ += d.Qux;
-      Vxx = Qxx_ + d.K.transpose().lazyProduct(QuuK_);
-      Vxx += d.Qux.transpose().lazyProduct(d.K);
+      // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
+      // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu).
+      Vxx = Qxx_ + d.Qux.transpose().lazyProduct(d.K);
       // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
       Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
       Vxx.diagonal().array() += mu_;
@@ -459,7 +459,6 @@ class DdpSolver {
   MatUX rhsK_;                               // Qux on the free controls (box variants)
   BoxQP<NU> box_qp_;
   Control Quuk_;
-  MatUX QuuK_;
   Tangent Qx_;
   MatXX Qxx_, VxxFx_;
   MatXU VxxFu_;
