@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "problems/cart_pole_swingup.hpp"
-#include "solvers/ddp_solver.hpp"
+#include "bench/time_per_iteration.hpp"
 
 namespace {
 
@@ -16,22 +16,7 @@ void cartPoleIterations(benchmark::State& state, jetddp::SolverKind kind, jetddp
   jetddp::CartPoleSwingUpSettings s;
   s.control.loss = loss;
   s.control.curvature = curvature;
-  const auto problem = jetddp::makeCartPoleSwingUp(s);
-  jetddp::SolverOptions o;
-  o.kind = kind;
-  o.reg_init = 0.1;
-  o.max_iterations = 100;
-  o.gradient_tolerance = 0.0;
-  o.cost_tolerance = 0.0;
-  jetddp::DdpSolver<jetddp::CartPoleModel> solver(problem, o);
-  double iterations = 0;
-  for (auto _ : state) {
-    const jetddp::SolverResult r = solver.solve();
-    iterations += r.iterations;
-    benchmark::DoNotOptimize(r.cost);
-  }
-  state.counters["per_iteration"] =
-      benchmark::Counter(iterations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  timePerIteration(state, jetddp::makeCartPoleSwingUp(s), kind, 0.1, 100);
 }
 
 }  // namespace

@@ -6,27 +6,12 @@
 #include <benchmark/benchmark.h>
 
 #include "problems/satellite_tracking.hpp"
-#include "solvers/ddp_solver.hpp"
+#include "bench/time_per_iteration.hpp"
 
 namespace {
 
 void satelliteBoxFddp(benchmark::State& state) {
-  const auto problem = jetddp::makeSatelliteTracking();
-  jetddp::SolverOptions o;
-  o.kind = jetddp::SolverKind::BoxFddp;
-  o.reg_init = 10.0;
-  o.max_iterations = 20;
-  o.gradient_tolerance = 0.0;
-  o.cost_tolerance = 0.0;
-  jetddp::DdpSolver<jetddp::SatelliteModel> solver(problem, o);
-  double iterations = 0;
-  for (auto _ : state) {
-    const jetddp::SolverResult r = solver.solve();
-    iterations += r.iterations;
-    benchmark::DoNotOptimize(r.cost);
-  }
-  state.counters["per_iteration"] =
-      benchmark::Counter(iterations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  timePerIteration(state, jetddp::makeSatelliteTracking(), jetddp::SolverKind::BoxFddp, 10.0, 20);
 }
 
 void satelliteJacobian(benchmark::State& state) {
