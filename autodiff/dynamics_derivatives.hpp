@@ -12,8 +12,10 @@
 //                   secondOrder so a solver computes the tensor once per trajectory and
 //                   contracts it in every (re-regularised) backward pass.
 //   addSecondOrder: both in one call.
-// Sizes are compile-time (fixed Jets). For runtime-sized models the same seeding runs in
-// chunks of a fixed Jet width, each pass seeding a slice of z.
+// Sizes are compile-time (fixed Jets). A model with a member
+//   void linearize(x, u, dt, x_next, Fx, Fu) const
+// supplies its own first-order derivatives (large linear models, where a Jet pass would only
+// rediscover constants): firstOrder then calls it. Such models must be Euclidean.
 //
 //   Model::State xn; Fx_t Fx; Fu_t Fu;
 //   jetddp::DynamicsDerivatives<Model>::firstOrder(model, x, u, dt, xn, Fx, Fu);
@@ -23,12 +25,25 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <type_traits>
+#include <utility>
 
 #include "autodiff/nested_jet.hpp"
 #include "core/inline.hpp"
 #include "core/model_traits.hpp"
 
 namespace jetddp {
+
+template <class Model, class = void>
+struct HasLinearize : std::false_type {};
+template <class Model>
+struct HasLinearize<Model, std::void_t<decltype(std::declval<const Model&>().linearize(
+                               std::declval<const typename ModelTraits<Model>::State&>(),
+                               std::declval<const typename ModelTraits<Model>::Control&>(), 0.0,
+                               std::declval<typename ModelTraits<Model>::State&>(),
+                               std::declval<typename ModelTraits<Model>::MatXX&>(),
+                               std::declval<typename ModelTraits<Model>::MatXU&>()))>>
+    : std::true_type {};
 
 template <class Model>
 struct DynamicsDerivatives {
@@ -47,6 +62,18 @@ struct DynamicsDerivatives {
   JETDDP_FLATTEN static void firstOrder(const Model& model, const State& x, const Control& u, double dt,
                          State& x_next, typename Traits::MatXX& Fx,
                          typename Traits::MatXU& Fu) {
+    if constexpr (HasLinearize<Model>::value) {
+      static_assert(NX == NDX, "a model with linearize() must have a Euclidean state");
+      model.linearize(x, u, dt, x_next, Fx, Fu);
+    } else {
+      jetFirstOrder(model, x, u, dt, x_next, Fx, Fu);
+    }
+  }
+
+  // The Jet pass, also when the model has linearize (the derivative checker compares both).
+  JETDDP_FLATTEN static void jetFirstOrder(const Model& model, const State& x, const Control& u,
+                                           double dt, State& x_next, typename Traits::MatXX& Fx,
+                                           typename Traits::MatXU& Fu) {
     Eigen::Matrix<Jet, NDX, 1> dx;
     for (int i = 0; i < NDX; ++i) dx[i] = Jet(0.0, i);
     Eigen::Matrix<Jet, NU, 1> uj;

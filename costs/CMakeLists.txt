@@ -1,2 +1,2 @@
 add_library(jetddp_costs INTERFACE)
-target_link_libraries(jetddp_costs INTERFACE jetddp_core jetddp_autodiff jetddp_losses)
+target_link_libraries(jetddp_costs INTERFACE jetddp_core jetddp_autodiff jetddp_losses jetddp_models)

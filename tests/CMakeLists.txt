@@ -22,9 +22,11 @@ jetddp_add_test(test_autodiff
 jetddp_add_test(test_models
   models/models_test.cpp
   models/thruster_rigid_body_test.cpp
-  models/satellite_test.cpp)
+  models/satellite_test.cpp
+  models/kinematic_tree_test.cpp)
 target_compile_definitions(test_models PRIVATE
-  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
+  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
+  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
 jetddp_add_test(test_solvers
   solvers/lqr_test.cpp
   solvers/cartpole_swingup_test.cpp
