@@ -9,16 +9,23 @@ void declareRunFlags(ArgParser& args) {
                            "--integrator", "--max-iter", "--gradient-tol", "--cost-tol",
                            "--reg-init", "--hessian-floor", "--curvature", "--zero-tol", "--out",
                            "--umin", "--umax", "--lbfgs-memory", "--nlopt-ftol", "--urdf",
-                           "--reference"})
+                           "--reference", "--srdf", "--group", "--target"})
     args.declareValue(flag);
   for (const char* flag : {"--clamp", "--json", "--verbose", "--help"}) args.declareSwitch(flag);
 }
 
 const char* runFlagsHelp() {
-  return R"(  --problem P        cartpole | pendulum | double-integrator | satellite (default cartpole)
-  --urdf PATH        satellite: the model (default: the shipped one)
+  return R"(  --problem P        cartpole | pendulum | double-integrator | satellite | valkyrie
+                     (default cartpole)
+  --urdf PATH        satellite: the model (default: the shipped one); valkyrie: the robot
+                     (default ../shared/reference/valkyrie/valkyrie_sim.urdf)
   --reference PATH   satellite: per-knot tracking reference CSV (default: generated stages)
-  --loss L           l2 | l1 | smoothl1 | huber | pseudohuber     (default huber)
+  --srdf PATH        valkyrie: SRDF with the joint group (default: the URDF's path, .srdf)
+  --group G          valkyrie: SRDF group giving floating base and joint order (whole_body)
+  --target X,Y,Z     valkyrie: right palm target in m (default 0.5,0.2,0.9)
+  --loss L           l2 | l1 | smoothl1 | huber | pseudohuber     (default huber;
+                     valkyrie l2, with lambda 1 and |u| <= 50; pseudohuber lambda 1000,
+                     |u| <= 10)
   --beta B[,B..]     loss shape, one value or one per control     (default 1e-3)
   --lambda L[,L..]   loss weight; default per loss: huber 25, pseudohuber 25,
                      smoothl1 0.023, l1 0.025, l2 1e-3
@@ -73,14 +80,19 @@ RunSettings readRunSettings(const ArgParser& args) {
   RunSettings s;
   s.problem = args.value("--problem", s.problem);
   s.solver = args.value("--solver", s.solver);
-  // The satellite's settings of the spec (section 5) differ from the cart-pole's.
+  // The satellite's (section 5) and Valkyrie's (section 6) settings of the spec differ from
+  // the cart-pole's.
   const bool satellite = s.problem == "satellite";
-  const int max_iter = args.integer("--max-iter", satellite ? 200 : 1000);
+  const bool valkyrie = s.problem == "valkyrie";
+  const int max_iter = args.integer("--max-iter", satellite ? 200 : valkyrie ? 500 : 1000);
   s.options.max_iterations = max_iter;
-  s.options.gradient_tolerance = args.number("--gradient-tol", 1e-5);
+  s.options.gradient_tolerance = args.number("--gradient-tol", valkyrie ? 1e-4 : 1e-5);
   s.options.cost_tolerance = args.number("--cost-tol", satellite ? 1e-5 : 1e-6);
-  s.options.reg_init = args.number("--reg-init", satellite ? 10.0 : 0.1);
+  s.options.reg_init = args.number("--reg-init", satellite ? 10.0 : valkyrie ? 1e-3 : 0.1);
   s.urdf = args.value("--urdf", "");
+  s.srdf = args.value("--srdf", "");
+  s.group = args.value("--group", s.group);
+  s.target = args.numbers("--target", {});
   s.reference = args.value("--reference", "");
   s.options.clamp_controls = args.has("--clamp");
   if (args.has("--verbose")) s.options.log = &std::cerr;
@@ -89,9 +101,12 @@ RunSettings readRunSettings(const ArgParser& args) {
   s.nlopt.gradient_tolerance = s.options.gradient_tolerance;
   s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel);
   s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory);
-  s.control.loss = parseLossKind(args.value("--loss", "huber"));
+  s.control.loss = parseLossKind(args.value("--loss", valkyrie ? "l2" : "huber"));
   s.control.beta = args.numbers("--beta", {satellite ? 1.0 : 1e-3});
-  s.control.lambda = args.numbers("--lambda", satellite ? std::vector<double>{1e-3} : std::vector<double>{});
+  std::vector<double> lambda;
+  if (satellite) lambda = {1e-3};
+  if (valkyrie) lambda = {valkyrieDefaultLambda(s.control.loss)};
+  s.control.lambda = args.numbers("--lambda", lambda);
   s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor);
   s.control.curvature = parseCurvatureModel(args.value("--curvature", "exact"));
   s.zero_tol = args.number("--zero-tol", 1e-2);

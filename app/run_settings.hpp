@@ -19,6 +19,7 @@
 #include "problems/double_integrator_reach.hpp"
 #include "problems/pendulum_swingup.hpp"
 #include "problems/satellite_tracking.hpp"
+#include "problems/valkyrie_reach.hpp"
 #include "solvers/nlopt_shooting.hpp"
 #include "solvers/solver_options.hpp"
 
@@ -35,6 +36,8 @@ struct RunSettings {
   std::string out;
   std::vector<double> umin, umax;  // empty: the problem's own bounds
   std::string urdf, reference;     // satellite: model and tracking reference files
+  std::string srdf, group = "whole_body";  // valkyrie: joint group of the robot
+  std::vector<double> target;      // valkyrie: palm target (3 values), empty: the spec's
 };
 
 void declareRunFlags(ArgParser& args);
@@ -125,9 +128,29 @@ void withProblem(const ArgParser& args, const RunSettings& run, F&& f) {
     std::vector<RigidBodyState> references;
     const SatelliteProblem problem = withBounds(makeSatelliteTracking(s, &references), run);
     f(problem, references.back(), "semi-implicit-euler");
+  } else if (run.problem == "valkyrie") {
+    TreeReachSettings s = valkyrieReachSettings(run.control.loss);
+    s.control = run.control;
+    s.knots = args.integer("--T", s.knots);
+    s.dt = args.number("--dt", s.dt);
+    if (args.has("--integrator"))
+      throw UsageError("the valkyrie double integrator uses explicit Euler only");
+    if (!run.target.empty()) {
+      if (run.target.size() != 3)
+        throw UsageError(concat("--target needs 3 values (x,y,z in m), got ", run.target.size()));
+      s.target = {run.target[0], run.target[1], run.target[2]};
+    }
+    const std::string urdf = run.urdf.empty() ? defaultValkyrieUrdf() : run.urdf;
+    if (urdf.empty())
+      throw UsageError(
+          "valkyrie: ../shared/reference/valkyrie/valkyrie_sim.urdf not found; pass --urdf PATH "
+          "(and --srdf PATH for the joint group)");
+    const ValkyrieProblem problem =
+        withBounds(makeTreeReach<kValkyrieCoordinates>(loadValkyrie(urdf, run.srdf, run.group), s), run);
+    f(problem, problem.x0, "euler");
   } else {
     throw UsageError("unknown problem '" + run.problem +
-                     "': expected one of cartpole, pendulum, double-integrator, satellite");
+                     "': expected one of cartpole, pendulum, double-integrator, satellite, valkyrie");
   }
 }
 

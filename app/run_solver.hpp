@@ -89,7 +89,9 @@ SolveRun<Problem::NX, Problem::NU> runSolver(const Problem& problem,
   }
   s.solve_time_s = result.wall_time_s;
   s.time_per_iteration_s = result.iterations ? result.wall_time_s / result.iterations : 0.0;
-  s.extras = problemExtras(problem, traj, goal);
+  SummaryExtras extras = problemExtras(problem, traj, goal);
+  s.extras = std::move(extras.numbers);
+  s.name_extras = std::move(extras.names);
   return run;
 }
 

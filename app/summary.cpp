@@ -1,5 +1,6 @@
 #include "app/summary.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "app/json_writer.hpp"
@@ -43,13 +44,29 @@ std::string summaryJson(const SolveSummary& s) {
     if (values.size() == 1) w.field(name, values[0]);
     else w.field(name, values);
   }
+  for (const auto& [name, values] : s.name_extras) w.field(name, values);
   return w.str() + "\n";
 }
 
+// A readable list: a constant one as its value with a count, a long one elided in the middle
+// (the JSON and CSV files keep every value).
 static std::string list(const std::vector<double>& v) {
   std::ostringstream out;
   out.precision(6);
-  for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+  constexpr std::size_t kShown = 4;
+  const bool constant = v.size() > 2 && std::all_of(v.begin(), v.end(), [&](double x) { return x == v[0]; });
+  if (constant) {
+    out << v[0] << " x " << v.size();
+    return out.str();
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v.size() > 3 * kShown && i == kShown) {
+      out << ", ... (" << v.size() << " values)";
+      i = v.size() - kShown - 1;
+      continue;
+    }
+    out << (i ? ", " : "") << v[i];
+  }
   return out.str();
 }
 
@@ -80,6 +97,13 @@ std::string summaryText(const SolveSummary& s) {
     std::string label = "  " + name;
     label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');
     out << label << list(values) << "\n";
+  }
+  for (const auto& [name, values] : s.name_extras) {
+    std::string label = "  " + name;
+    label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');
+    out << label;
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
+    out << "\n";
   }
   return out.str();
 }

@@ -47,6 +47,7 @@ struct SolveSummary {
   double solve_time_s = 0.0, time_per_iteration_s = 0.0;
   // Problem-specific fields (name, values), e.g. the satellite's thruster impulses.
   std::vector<std::pair<std::string, std::vector<double>>> extras;
+  std::vector<std::pair<std::string, std::vector<std::string>>> name_extras;  // e.g. joint names
 };
 
 std::string summaryJson(const SolveSummary& s);

@@ -333,8 +333,8 @@ class DdpSolver {
       KnotData& d = knots_[static_cast<std::size_t>(t)];
       const Tangent& Vx_next = Vx_[t + 1];
       const MatXX& Vxx_next = Vxx_[t + 1];
-      Qx_.noalias() = d.L.Lx + d.Fx.transpose() * Vx_next;
-      d.Qu.noalias() = d.L.Lu + d.Fu.transpose() * Vx_next;
+      Qx_.noalias() = d.L.Lx + d.Fx.transpose().lazyProduct(Vx_next);
+      d.Qu.noalias() = d.L.Lu + d.Fu.transpose().lazyProduct(Vx_next);
       // lazyProduct: coefficient-based products. For these fixed sizes (up to 38 x 76) Eigen's
       // default picks its blocked GEMM kernel, whose packing costs more than the arithmetic.
       VxxFx_ = Vxx_next.lazyProduct(d.Fx);
@@ -352,7 +352,7 @@ class DdpSolver {
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
       Quuk_.noalias() = d.Quu * d.k;
-      Vx.noalias() = Qx_ + d.K.transpose() * (Quuk_ + d.Qu) + d.Qux.transpose() * d.k;
+      Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_ + d.Qu) + d.Qux.transpose().lazyProduct(d.k);
       // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
       // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu).
       Vxx = Qxx_ + d.Qux.transpose().lazyProduct(d.K);

@@ -259,9 +259,9 @@ class NloptShootingSolver {
       for (int t = last - 1; t >= 0; --t) {
         L.setZero();
         for (const auto& term : problem_.running) term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, L);
-        const typename Traits::Control g = L.Lu + Fu_[t].transpose() * lambda;
+        const typename Traits::Control g = L.Lu + Fu_[t].transpose().lazyProduct(lambda);
         for (int i = 0; i < NU; ++i) grad[t * NU + i] = g[i];
-        lambda = L.Lx + Fx_[t].transpose() * lambda;
+        lambda = L.Lx + Fx_[t].transpose().lazyProduct(lambda);
       }
     }
     bool finite = std::isfinite(cost);

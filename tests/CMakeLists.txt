@@ -23,7 +23,8 @@ jetddp_add_test(test_models
   models/models_test.cpp
   models/thruster_rigid_body_test.cpp
   models/satellite_test.cpp
-  models/kinematic_tree_test.cpp)
+  models/kinematic_tree_test.cpp
+  costs/tree_costs_test.cpp)
 target_compile_definitions(test_models PRIVATE
   JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
   JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
@@ -35,7 +36,11 @@ jetddp_add_test(test_solvers
   solvers/box_qp_test.cpp
   solvers/box_ddp_test.cpp
   solvers/nlopt_shooting_test.cpp
-  solvers/satellite_tracking_test.cpp)
+  solvers/satellite_tracking_test.cpp
+  solvers/valkyrie_reach_test.cpp)
+target_compile_definitions(test_solvers PRIVATE
+  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
+  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)
