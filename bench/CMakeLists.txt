@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
-foreach(bench bench_cartpole_solvers bench_derivatives bench_box_qp bench_satellite)
+foreach(bench bench_cartpole_solvers bench_derivatives bench_box_qp bench_satellite
+              bench_valkyrie)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE jetddp::jetddp benchmark::benchmark jetddp_warnings)
 endforeach()

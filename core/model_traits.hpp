@@ -11,6 +11,10 @@
 //   };
 //
 // x_{t+1} = step(x_t, u_t, dt). T is double for values, ceres::Jet for derivatives.
+// Optionally a Euclidean model may also define
+//   void linearize(x, u, dt, x_next, Fx, Fu) const;
+// to supply its Jacobians directly (large linear models, e.g. the 76-state joint-space double
+// integrator); the solvers then skip the Jet pass (autodiff/dynamics_derivatives.hpp).
 // Continuous models (xdot(x, u)) become step models with jetddp::Discretized
 // (models/integrators.hpp). ModelTraits<M> gives NX, NDX (tangent size), NU and the
 // fixed-size vector and matrix types the solvers use.

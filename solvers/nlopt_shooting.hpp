@@ -261,7 +261,9 @@ class NloptShootingSolver {
         for (const auto& term : problem_.running) term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, L);
         const typename Traits::Control g = L.Lu + Fu_[t].transpose().lazyProduct(lambda);
         for (int i = 0; i < NU; ++i) grad[t * NU + i] = g[i];
-        lambda = L.Lx + Fx_[t].transpose().lazyProduct(lambda);
+        // Into L.Lx first: a lazy product must not write the vector it reads.
+        L.Lx.noalias() += Fx_[t].transpose().lazyProduct(lambda);
+        lambda = L.Lx;
       }
     }
     bool finite = std::isfinite(cost);

@@ -46,5 +46,7 @@ jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)
 jetddp_add_test(test_app
   app/cli_test.cpp)
-target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>")
+target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>"
+  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
+  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
 add_dependencies(test_app jetddp_cli)

@@ -187,3 +187,43 @@ TEST(Cli, SatelliteSolveMeetsTheSpec) {
 }
 
 }  // namespace
+
+const std::string kValkyrieUrdf = std::string(JETDDP_REFERENCE_DIR) + "/valkyrie/valkyrie_sim.urdf";
+
+TEST(Cli, ValkyrieL2AndPseudoHuber) {
+  if (!std::filesystem::exists(kValkyrieUrdf)) GTEST_SKIP() << "reference data absent: " << kValkyrieUrdf;
+  const ProgramRun l2 = run("solve --problem valkyrie --urdf " + kValkyrieUrdf + " --json");
+  ASSERT_EQ(l2.code, 0) << l2.out;
+  const ProgramRun ph =
+      run("solve --problem valkyrie --urdf " + kValkyrieUrdf + " --loss pseudohuber --json");
+  ASSERT_EQ(ph.code, 0) << ph.out;
+  for (const ProgramRun* r : {&l2, &ph}) {
+    EXPECT_NE(r->out.find("\"problem\": \"valkyrie\""), std::string::npos);
+    EXPECT_NE(r->out.find("\"active_joint_names\": ["), std::string::npos);
+    EXPECT_NE(r->out.find("\"hold_links\": [\"leftFoot\", \"rightFoot\"]"), std::string::npos);
+    EXPECT_LT(jsonNumber(r->out, "palm_error"), 0.01);
+    EXPECT_EQ(jsonNumber(r->out, "num_controls"), 20 * 38);
+    EXPECT_LT(jsonNumber(r->out, "solve_time_s"), 60.0);
+    EXPECT_EQ(jsonNumber(r->out, "bounds_violation"), 0.0);
+  }
+  EXPECT_NE(l2.out.find("\"loss\": \"l2\""), std::string::npos);
+  EXPECT_LE(jsonNumber(l2.out, "max_abs_control"), 50.0);
+  EXPECT_LE(jsonNumber(ph.out, "max_abs_control"), 10.0);
+  EXPECT_LE(2 * jsonNumber(ph.out, "active_joints"), jsonNumber(l2.out, "active_joints"));
+}
+
+TEST(Cli, ValkyrieBadInput) {
+  const ProgramRun missing = run("solve --problem valkyrie --urdf /no/such.urdf");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("URDF /no/such.urdf: cannot open the file"), std::string::npos)
+      << missing.out;
+  const std::string robot = std::string(JETDDP_ROBOTS_DIR) + "/branch_robot.urdf";
+  const ProgramRun small = run("solve --problem valkyrie --urdf " + robot);
+  EXPECT_EQ(small.code, 2);
+  EXPECT_NE(small.out.find("has 10 generalised coordinates, expected 38"), std::string::npos)
+      << small.out;
+  const ProgramRun target = run("solve --problem valkyrie --urdf " + robot + " --target 1,2");
+  EXPECT_EQ(target.code, 2);
+  EXPECT_NE(target.out.find("--target needs 3 values (x,y,z in m), got 2"), std::string::npos)
+      << target.out;
+}
