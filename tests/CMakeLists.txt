@@ -44,6 +44,8 @@ target_compile_definitions(test_solvers PRIVATE
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)
+target_compile_definitions(test_no_allocation PRIVATE
+  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
 jetddp_add_test(test_app
   app/cli_test.cpp)
 target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>"

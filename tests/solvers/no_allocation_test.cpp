@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "models/kinematic_tree_urdf.hpp"
 #include "problems/cart_pole_swingup.hpp"
+#include "problems/tree_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 
 namespace {
@@ -68,6 +70,37 @@ TEST(NoAllocation, DdpIterationsDoNotAllocate) {
 }
 TEST(NoAllocation, IlqrIterationsDoNotAllocate) {
   EXPECT_EQ(allocationsDuringIterations(SolverKind::Ilqr, false), 0);
+}
+
+// Kinematic-tree costs (chunked Jets over chains) and the box QP with 10 controls.
+TEST(NoAllocation, TreeReachBoxFddpIterationsDoNotAllocate) {
+  const std::string dir = JETDDP_ROBOTS_DIR;
+  const auto tree = std::make_shared<const KinematicTree>(
+      loadKinematicTree(dir + "/branch_robot.urdf", dir + "/branch_robot.srdf", "whole_body"));
+  TreeReachSettings s;
+  s.start = {0, 0, 0.5, 0, 0, 0, 0.3, 0, 0, 0.1};
+  s.reach_link = "hand";
+  s.target = {0.3, -0.2, 1.0};
+  s.hold_links = {"foot"};
+  s.control.loss = LossKind::PseudoHuber;
+  s.control.lambda = {1000.0};
+  s.control_limit = 10.0;
+  const TreeReachProblem<10> problem = makeTreeReach<10>(tree, s);
+  SolverOptions o;
+  o.kind = SolverKind::BoxFddp;
+  o.max_iterations = 20;
+  o.gradient_tolerance = 0.0;
+  o.cost_tolerance = 0.0;
+  DdpSolver<JointSpaceDoubleIntegrator<10>> solver(problem, o);
+  long at_first = -1, at_last = -1;
+  solver.setCallback([&](const IterationRecord& r) {
+    if (r.iteration == 1) at_first = g_allocations.load();
+    at_last = g_allocations.load();
+    return true;
+  });
+  const SolverResult r = solver.solve();
+  EXPECT_GT(r.iterations, 10);
+  EXPECT_EQ(at_last - at_first, 0);
 }
 
 }  // namespace
