@@ -3,6 +3,8 @@ add_executable(jetddp_cli
   arg_parser.cpp
   solve_command.cpp
   compare_command.cpp
+  grid_command.cpp
+  grid_axis.cpp
   run_settings.cpp
   summary.cpp
   json_writer.cpp)

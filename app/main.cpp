@@ -2,12 +2,14 @@
 //
 //   jetddp solve [flags]     solve a reference problem (jetddp solve --help)
 //   jetddp compare [flags]   several solvers on one problem (jetddp compare --help)
+//   jetddp grid [flags]      a (loss, beta, lambda) grid of solves (jetddp grid --help)
 //   jetddp --help | --version
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "app/compare_command.hpp"
+#include "app/grid_command.hpp"
 #include "app/solve_command.hpp"
 
 namespace {
@@ -17,8 +19,10 @@ const char* kUsage = R"(usage: jetddp <command> [flags]
 Sparsity-inducing optimal control via differential dynamic programming.
 
 commands:
-  solve      solve a reference problem (cart-pole, pendulum, double integrator)
+  solve      solve a reference problem (cart-pole, pendulum, double integrator,
+             satellite, valkyrie)
   compare    run several solvers (DDP family, NLopt L-BFGS) on the identical problem
+  grid       solve a (loss, beta, lambda) grid in parallel, one CSV row per cell
 
   jetddp <command> --help   flags of a command
   jetddp --version          print the version
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
     }
     if (command == "solve") return jetddp::runSolveCommand(argc, argv, 2);
     if (command == "compare") return jetddp::runCompareCommand(argc, argv, 2);
+    if (command == "grid") return jetddp::runGridCommand(argc, argv, 2);
     std::cerr << "jetddp: unknown command '" << command << "' (try jetddp --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -76,7 +76,13 @@ void checkSolverName(const std::string& solver) {
   }
 }
 
-RunSettings readRunSettings(const ArgParser& args) {
+std::vector<double> problemDefaultLambda(const std::string& problem, LossKind loss) {
+  if (problem == "satellite") return {1e-3};
+  if (problem == "valkyrie") return {valkyrieDefaultLambda(loss)};
+  return {};  // ControlLossSettings::lambdaOrDefault: the cart-pole's per-loss defaults
+}
+
+RunSettings readRunSettings(const ArgParser& args, bool loss_from_caller) {
   RunSettings s;
   s.problem = args.value("--problem", s.problem);
   s.solver = args.value("--solver", s.solver);
@@ -101,12 +107,13 @@ RunSettings readRunSettings(const ArgParser& args) {
   s.nlopt.gradient_tolerance = s.options.gradient_tolerance;
   s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel);
   s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory);
-  s.control.loss = parseLossKind(args.value("--loss", valkyrie ? "l2" : "huber"));
-  s.control.beta = args.numbers("--beta", {satellite ? 1.0 : 1e-3});
-  std::vector<double> lambda;
-  if (satellite) lambda = {1e-3};
-  if (valkyrie) lambda = {valkyrieDefaultLambda(s.control.loss)};
-  s.control.lambda = args.numbers("--lambda", lambda);
+  s.control.loss = parseLossKind(loss_from_caller ? "huber" : args.value("--loss", valkyrie ? "l2" : "huber"));
+  s.control.beta = {satellite ? 1.0 : 1e-3};
+  s.control.lambda = problemDefaultLambda(s.problem, s.control.loss);
+  if (!loss_from_caller) {
+    s.control.beta = args.numbers("--beta", s.control.beta);
+    s.control.lambda = args.numbers("--lambda", s.control.lambda);
+  }
   s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor);
   s.control.curvature = parseCurvatureModel(args.value("--curvature", "exact"));
   s.zero_tol = args.number("--zero-tol", 1e-2);

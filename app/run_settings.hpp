@@ -41,7 +41,12 @@ struct RunSettings {
 };
 
 void declareRunFlags(ArgParser& args);
-RunSettings readRunSettings(const ArgParser& args);
+// With `loss_from_caller`, --loss, --beta and --lambda are left to the caller (jetddp grid,
+// whose values are lists and ranges).
+RunSettings readRunSettings(const ArgParser& args, bool loss_from_caller = false);
+// The control weight a problem uses when --lambda is not given (empty: the per-loss defaults
+// of control_loss_settings.hpp).
+std::vector<double> problemDefaultLambda(const std::string& problem, LossKind loss);
 // The flag help shared by both commands.
 const char* runFlagsHelp();
 

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
+#include <vector>
 #include <string>
 
 #include "app/problem_extras.hpp"
@@ -23,25 +25,35 @@ struct SolveRun {
   Trajectory<NX, NU> trajectory;
 };
 
+// Optional: `start` is an initial control sequence (knots - 1 controls, e.g. a neighbouring
+// grid cell's solution; empty: zeros); `stop`, when it becomes true, ends a DDP-family solve
+// after its current iteration (status stopped_by_callback).
 template <class Problem>
 SolveRun<Problem::NX, Problem::NU> runSolver(const Problem& problem,
                                              const typename Problem::State& goal,
                                              const RunSettings& c, const std::string& solver,
-                                             const std::string& integrator) {
+                                             const std::string& integrator,
+                                             const std::vector<typename Problem::Control>& start = {},
+                                             const std::atomic<bool>* stop = nullptr) {
   using Model = typename Problem::Model;
   SolveRun<Problem::NX, Problem::NU> run;
+  Trajectory<Problem::NX, Problem::NU> guess(problem.knots);
+  require(start.empty() || start.size() == guess.U.size(), "initial controls: got ", start.size(),
+          ", expected ", guess.U.size());
+  if (!start.empty()) guess.U = start;
   const std::string algorithm = nloptAlgorithmOf(solver);
   if (algorithm.empty()) {
     SolverOptions options = c.options;
     options.kind = parseSolverKind(solver);
     DdpSolver<Model> ddp(problem, options);
-    run.result = ddp.solve();
+    if (stop != nullptr) ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
+    run.result = ddp.solve(guess, false);
     run.trajectory = ddp.solution();
   } else {
     NloptOptions options = c.nlopt;
     options.algorithm = algorithm;
     NloptShootingSolver<Model> nlopt(problem, options);
-    run.result = nlopt.solve();
+    run.result = nlopt.solve(guess);
     run.trajectory = nlopt.solution();
   }
   const auto& traj = run.trajectory;

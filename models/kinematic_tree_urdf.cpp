@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -15,10 +16,14 @@ namespace jetddp {
 
 namespace {
 
+// console_bridge's handler and level are process-wide: one parse at a time (jetddp grid loads
+// models from several threads).
+std::mutex g_console_mutex;
+
 // Keeps urdfdom's first error message instead of printing it.
 class CapturedLog : public console_bridge::OutputHandler {
  public:
-  CapturedLog() : level_(console_bridge::getLogLevel()) {
+  CapturedLog() : lock_(g_console_mutex), level_(console_bridge::getLogLevel()) {
     console_bridge::useOutputHandler(this);
     console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
   }
@@ -35,6 +40,7 @@ class CapturedLog : public console_bridge::OutputHandler {
   const std::string& first() const { return first_; }
 
  private:
+  std::lock_guard<std::mutex> lock_;
   console_bridge::LogLevel level_;
   std::string first_;
 };

@@ -4,6 +4,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -22,9 +23,15 @@ SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& sou
                                   const std::vector<std::string>& thrusters) {
   require(static_cast<int>(thrusters.size()) == kSatelliteThrusters, "satellite URDF ", source,
           ": needs ", kSatelliteThrusters, " thrusters, got ", thrusters.size());
-  // urdfdom reports its parse errors on stderr and returns null: we report our own.
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  // urdfdom reports its parse errors on stderr and returns null: we report our own. The log
+  // level is process-wide: one parse at a time.
+  static std::mutex console_mutex;
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    const std::lock_guard<std::mutex> lock(console_mutex);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+    model = urdf::parseURDF(xml);
+  }
   require(model != nullptr, "satellite URDF ", source, ": not a valid URDF (malformed XML or model)");
   const urdf::LinkConstSharedPtr base = model->getRoot();
   require(base != nullptr && base->inertial != nullptr, "satellite URDF ", source,

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -226,4 +227,82 @@ TEST(Cli, ValkyrieBadInput) {
   EXPECT_EQ(target.code, 2);
   EXPECT_NE(target.out.find("--target needs 3 values (x,y,z in m), got 2"), std::string::npos)
       << target.out;
+}
+
+// The grid's rows without solve_time_s (column 12), which varies between runs.
+std::string withoutTimes(const std::string& path) {
+  std::ifstream in(path);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string field;
+    for (int column = 1; std::getline(ss, field, ','); ++column)
+      if (column != 12) out += field + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+const std::string kGrid = "grid --loss huber,pseudohuber --beta 1e-3:1e-1:3 --lambda 1,10 --quiet";
+
+TEST(Cli, GridRowsDoNotDependOnJobs) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_grid_jobs";
+  std::filesystem::create_directories(dir);
+  const ProgramRun one = run(kGrid + " --jobs 1 --out " + (dir / "one.csv").string());
+  ASSERT_EQ(one.code, 0) << one.out;
+  const ProgramRun two = run(kGrid + " --jobs 2 --out " + (dir / "two.csv").string());
+  ASSERT_EQ(two.code, 0) << two.out;
+  const std::string rows = withoutTimes((dir / "one.csv").string());
+  EXPECT_EQ(rows, withoutTimes((dir / "two.csv").string()));
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 2 * 3 * 2);
+  EXPECT_EQ(rows.rfind("loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
+                       "zero_controls_tol,final_state_error,",
+                       0),
+            0u);
+  EXPECT_NE(rows.find("\npseudohuber,0.10000000000000001,10,converged,"), std::string::npos) << rows;
+}
+
+TEST(Cli, GridResumeAfterAnInterruptGivesTheSameFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_grid_resume";
+  std::filesystem::create_directories(dir);
+  const std::string grid = "grid --loss huber,pseudohuber --beta 1e-3:1e-1:5 --lambda 1:100:6 --quiet";
+  const std::string full = (dir / "full.csv").string(), part = (dir / "part.csv").string();
+  ASSERT_EQ(run(grid + " --out " + full).code, 0);
+  // Ctrl-C (SIGINT) part way: exit code 130, the rows written are a prefix of the full file.
+  const std::string cmd = "timeout --preserve-status -s INT 0.4 " + std::string(JETDDP_CLI) + " " +
+                          grid + " --out " + part + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string partial = withoutTimes(part), complete = withoutTimes(full);
+  EXPECT_LT(partial.size(), complete.size());
+  EXPECT_EQ(complete.rfind(partial, 0), 0u);
+  const ProgramRun resumed = run(grid + " --out " + part + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(withoutTimes(part), complete);
+  // Resuming a finished file solves nothing and changes nothing.
+  ASSERT_EQ(run(grid + " --out " + part + " --resume").code, 0);
+  EXPECT_EQ(withoutTimes(part), complete);
+}
+
+TEST(Cli, GridWarmStartAndBadAxes) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_grid_warm";
+  std::filesystem::create_directories(dir);
+  const ProgramRun warm = run(kGrid + " --warm-start --jobs 2 --out " + (dir / "warm.csv").string());
+  ASSERT_EQ(warm.code, 0) << warm.out;
+  EXPECT_NE(withoutTimes((dir / "warm.csv").string()).find("huber,0.001,10,converged"), std::string::npos);
+  const ProgramRun range = run("grid --lambda 1:10");
+  EXPECT_EQ(range.code, 2);
+  EXPECT_NE(range.out.find("--lambda: a range is FIRST:LAST:COUNT, got '1:10'"), std::string::npos) << range.out;
+  const ProgramRun negative = run("grid --beta 0,1");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.out.find("--beta: values must be finite and > 0, got '0'"), std::string::npos);
+  const ProgramRun jobs = run("grid --jobs 0");
+  EXPECT_EQ(jobs.code, 2);
+  EXPECT_NE(jobs.out.find("--jobs must be in 1..256, got 0"), std::string::npos);
+  const std::string other = (dir / "other.csv").string();
+  { std::ofstream(other) << "a,b\n1,2\n"; }
+  const ProgramRun resume = run("grid --resume --out " + other);
+  EXPECT_EQ(resume.code, 2);
+  EXPECT_NE(resume.out.find("is not a jetddp grid file"), std::string::npos) << resume.out;
 }

@@ -1,0 +1,45 @@
+#include "app/grid_axis.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "app/arg_parser.hpp"
+#include "core/error.hpp"
+
+namespace jetddp {
+
+std::vector<double> parseGridAxis(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ':');) parts.push_back(item);
+    if (parts.size() != 3)
+      throw UsageError(concat(flag, ": a range is FIRST:LAST:COUNT, got '", text, "'"));
+    const double first = parseNumber(parts[0], flag), last = parseNumber(parts[1], flag);
+    const double count = parseNumber(parts[2], flag);
+    if (!(count >= 1.0) || count != std::floor(count) || count > 10000)
+      throw UsageError(concat(flag, ": range count must be an integer in 1..10000, got '", parts[2], "'"));
+    if (!(first > 0.0) || !(last > 0.0))
+      throw UsageError(concat(flag, ": a log range needs FIRST and LAST > 0, got '", text, "'"));
+    const int n = static_cast<int>(count);
+    for (int i = 0; i < n; ++i) {
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);
+      // Exact end points; log-spaced in between.
+      out.push_back(i == 0 ? first : i == n - 1 ? last
+                                                : std::pow(10.0, std::log10(first) + f * (std::log10(last) - std::log10(first))));
+    }
+  } else {
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ',');) {
+      const double v = parseNumber(item, flag);
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw UsageError(concat(flag, ": values must be finite and > 0, got '", item, "'"));
+      out.push_back(v);
+    }
+    if (out.empty()) throw UsageError(flag + ": needs at least one value");
+  }
+  return out;
+}
+
+}  // namespace jetddp

@@ -1,0 +1,315 @@
+#include "app/grid_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/grid_axis.hpp"
+#include "app/run_settings.hpp"
+#include "app/run_solver.hpp"
+#include "app/summary.hpp"
+
+namespace jetddp {
+
+namespace {
+
+const char* kHeader =
+    "loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
+    "zero_controls_tol,final_state_error,solve_time_s,converged,max_abs_control";
+
+std::string gridUsage() {
+  return std::string(R"(usage: jetddp grid [flags]
+
+Solves one problem for every (loss, beta, lambda) of a grid and writes one CSV row per cell:
+  )") + kHeader + R"(
+
+  --loss L[,L..]     losses of the grid                           (default huber)
+  --beta AXIS        list B1,B2,.. or log range FIRST:LAST:COUNT  (default: the problem's)
+  --lambda AXIS      list or log range                            (default: the loss's)
+  --solver S         one solver for every cell                    (default boxfddp)
+  --jobs N           cells solved in parallel (results do not depend on N)  (default 1)
+  --out FILE.csv     the results                                  (default grid.csv)
+  --resume           keep the rows already in FILE.csv and solve only the missing cells
+  --warm-start       start each cell from the previous lambda's solution (same loss
+                     and beta; cells then run in order along lambda)
+  --quiet            no progress on stderr
+)" + runFlagsHelp() + R"(
+Ctrl-C stops after the running cells; the rows written are kept (exit code 130).
+)";
+}
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+
+std::string number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+struct Cell {
+  LossKind loss;
+  double beta, lambda;
+  std::string key() const { return to_string(loss) + "," + number(beta) + "," + number(lambda); }
+};
+
+std::string rowOf(const Cell& c, const SolveSummary& s) {
+  std::ostringstream out;
+  out << c.key() << ',' << s.status << ',' << s.iterations << ',' << number(s.cost) << ','
+      << number(s.task_cost) << ',' << number(s.control_cost) << ',' << s.zero_controls << ','
+      << s.zero_controls_tol << ',' << number(s.final_state_error) << ','
+      << number(s.solve_time_s) << ',' << (s.converged ? 1 : 0) << ','
+      << number(s.max_abs_control) << '\n';
+  return out.str();
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// The keys (loss,beta,lambda) of the rows already in `path`.
+std::set<std::string> existingKeys(const std::string& path) {
+  std::set<std::string> keys;
+  std::ifstream in(path);
+  if (!in.good()) return keys;
+  std::string line;
+  if (!std::getline(in, line)) return keys;
+  if (line != kHeader)
+    throw UsageError(concat("--resume: ", path, " is not a jetddp grid file (its header differs)"));
+  while (std::getline(in, line)) {
+    const std::vector<std::string> fields = splitList(line);
+    if (fields.size() >= 3) keys.insert(fields[0] + "," + fields[1] + "," + fields[2]);
+  }
+  return keys;
+}
+
+std::string duration(double s) {
+  char buf[32];
+  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  return buf;
+}
+
+class Progress {
+ public:
+  Progress(int total, bool quiet) : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
+
+  void update(int done, bool final = false) {
+    if (quiet_ || total_ == 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (!final && since < (tty_ ? 0.2 : 5.0)) return;
+    last_ = now;
+    const double rate = elapsed > 0 ? done / elapsed : 0.0;
+    const std::string left = rate > 0 ? duration((total_ - done) / rate) + " left" : "";
+    char line[160];
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int filled = kWidth * done / total_;
+      std::snprintf(line, sizeof line, "\r  grid [%s%s] %d/%d cells, %.2f cells/s, %s   ",
+                    std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(), done,
+                    total_, rate, final ? "done" : left.c_str());
+      std::cerr << line << (final ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(line, sizeof line, "jetddp grid: %d/%d cells (%.0f%%), %.2f cells/s, %s\n", done,
+                    total_, 100.0 * done / total_, rate, final ? "done" : left.c_str());
+      std::cerr << line << std::flush;
+    }
+  }
+
+ private:
+  int total_;
+  bool quiet_, tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_ = start_;
+};
+
+}  // namespace
+
+int runGridCommand(int argc, const char* const* argv, int first) {
+  return reportingErrors("grid", [&] {
+    ArgParser args;
+    declareRunFlags(args);
+    args.declareValue("--jobs");
+    for (const char* flag : {"--resume", "--warm-start", "--quiet"}) args.declareSwitch(flag);
+    args.parse(argc, argv, first);
+    if (args.has("--help")) {
+      std::cout << gridUsage();
+      return 0;
+    }
+    RunSettings settings = readRunSettings(args, true);
+    settings.options.log = nullptr;  // one log per cell would interleave
+    checkSolverName(settings.solver);
+    const int jobs = args.integer("--jobs", 1);
+    if (jobs < 1 || jobs > 256) throw UsageError(concat("--jobs must be in 1..256, got ", jobs));
+    const std::string out = settings.out.empty() ? "grid.csv" : settings.out;
+    const bool warm = args.has("--warm-start");
+
+    std::vector<LossKind> losses;
+    for (const std::string& name : splitList(args.value("--loss", "huber"))) {
+      try {
+        losses.push_back(parseLossKind(name));
+      } catch (const InvalidInput& e) {
+        throw UsageError(e.what());
+      }
+    }
+    if (losses.empty()) throw UsageError("--loss needs at least one loss");
+    const std::vector<double> betas =
+        args.has("--beta") ? parseGridAxis(args.value("--beta", ""), "--beta") : settings.control.beta;
+    std::vector<Cell> cells;
+    for (LossKind loss : losses) {
+      std::vector<double> lambdas;
+      if (args.has("--lambda")) {
+        lambdas = parseGridAxis(args.value("--lambda", ""), "--lambda");
+      } else {
+        const std::vector<double> d = problemDefaultLambda(settings.problem, loss);
+        lambdas = d.empty() ? std::vector<double>{defaultLambda(loss)} : d;
+      }
+      for (double beta : betas)
+        for (double lambda : lambdas) cells.push_back({loss, beta, lambda});
+    }
+
+    const std::set<std::string> have = args.has("--resume") ? existingKeys(out) : std::set<std::string>{};
+    std::vector<bool> skip(cells.size(), false);
+    int to_solve = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      skip[i] = have.count(cells[i].key()) > 0;
+      to_solve += skip[i] ? 0 : 1;
+    }
+    std::ofstream file(out, have.empty() ? std::ios::trunc : std::ios::app);
+    if (!file.good()) throw OutputError(concat("cannot write ", out));
+    if (have.empty()) file << kHeader << '\n' << std::flush;
+
+    // Tasks: single cells, or with --warm-start the runs of cells that share loss and beta
+    // (solved in order along lambda, each from the previous solution).
+    std::vector<std::pair<std::size_t, std::size_t>> tasks;  // [begin, end) of cells
+    for (std::size_t i = 0; i < cells.size();) {
+      std::size_t j = i + 1;
+      while (warm && j < cells.size() && cells[j].loss == cells[i].loss && cells[j].beta == cells[i].beta) ++j;
+      tasks.push_back({i, j});
+      i = j;
+    }
+
+    std::vector<std::string> rows(cells.size());
+    std::vector<bool> done(cells.size(), false);
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::atomic<std::size_t> next_task{0};
+    std::string worker_error;
+
+    auto solveCell = [&](std::size_t i, std::vector<double>& previous) {
+      RunSettings cell = settings;
+      cell.control.loss = cells[i].loss;
+      cell.control.beta = {cells[i].beta};
+      cell.control.lambda = {cells[i].lambda};
+      std::string row;
+      withProblem(args, cell, [&](const auto& problem, const auto& goal, const std::string& integrator) {
+        using Problem = std::decay_t<decltype(problem)>;
+        using Control = typename Problem::Control;
+        std::vector<Control> start;
+        if (warm && previous.size() == static_cast<std::size_t>((problem.knots - 1) * Problem::NU)) {
+          start.resize(static_cast<std::size_t>(problem.knots - 1));
+          for (std::size_t t = 0; t < start.size(); ++t)
+            for (int k = 0; k < Problem::NU; ++k) start[t][k] = previous[t * Problem::NU + k];
+        }
+        const auto run = runSolver(problem, goal, cell, cell.solver, integrator, start, &g_interrupted);
+        if (run.result.status == SolverStatus::StoppedByCallback) return;  // interrupted: no row
+        previous.clear();
+        for (const auto& u : run.trajectory.U) previous.insert(previous.end(), u.data(), u.data() + Problem::NU);
+        row = rowOf(cells[i], run.summary);
+      });
+      return row;
+    };
+
+    auto worker = [&] {
+      try {
+        for (std::size_t t; !g_interrupted.load() && (t = next_task++) < tasks.size();) {
+          std::vector<double> previous;
+          for (std::size_t i = tasks[t].first; i < tasks[t].second && !g_interrupted.load(); ++i) {
+            const std::string row = skip[i] ? std::string() : solveCell(i, previous);
+            if (!skip[i] && row.empty()) break;  // interrupted mid-cell
+            const std::lock_guard<std::mutex> lock(mutex);
+            rows[i] = row;
+            done[i] = true;
+            changed.notify_all();
+          }
+        }
+      } catch (const std::exception& e) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (worker_error.empty()) worker_error = e.what();
+        g_interrupted.store(true);
+        changed.notify_all();
+      }
+    };
+
+    g_interrupted.store(false);
+    auto* previous_handler = std::signal(SIGINT, onInterrupt);
+    std::vector<std::thread> pool;
+    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(tasks.size())); ++k) pool.emplace_back(worker);
+
+    // Write rows in cell order as the prefix completes.
+    Progress progress(to_solve, args.has("--quiet"));
+    std::size_t written = 0;
+    int solved = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (written < cells.size()) {
+        changed.wait_for(lock, std::chrono::milliseconds(200));
+        while (written < cells.size() && done[written]) {
+          if (!skip[written]) {
+            file << rows[written] << std::flush;
+            ++solved;
+          }
+          ++written;
+        }
+        progress.update(solved);
+        if (g_interrupted.load()) break;
+      }
+    }
+    for (auto& thread : pool) thread.join();
+    // Cells finished after the interrupt, still in order.
+    while (written < cells.size() && done[written]) {
+      if (!skip[written]) {
+        file << rows[written];
+        ++solved;
+      }
+      ++written;
+    }
+    file.flush();
+    std::signal(SIGINT, previous_handler);
+    if (!file.good()) throw OutputError(concat("cannot write ", out));
+    if (!worker_error.empty()) throw InvalidInput(worker_error);
+    progress.update(solved, true);
+    if (written < cells.size()) {
+      std::cerr << "jetddp grid: interrupted; " << solved << " of " << to_solve
+                << " cells written to " << out << " (rerun with --resume to finish)\n";
+      return 130;
+    }
+    if (!args.has("--quiet"))
+      std::cerr << "jetddp grid: " << solved << " cells solved"
+                << (to_solve < static_cast<int>(cells.size())
+                        ? concat(", ", cells.size() - static_cast<std::size_t>(to_solve), " already in the file")
+                        : std::string())
+                << "; " << out << "\n";
+    return 0;
+  });
+}
+
+}  // namespace jetddp
