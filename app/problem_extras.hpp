@@ -5,7 +5,7 @@
 // (every 350 knots).
 // Tree reach (Valkyrie), from problems/tree_reach_report.hpp: active_joints (count) and
 // active_joint_names, palm_error (m), feet_drift_m and feet_rotation_drift (per held link),
-// hold_links, joint_limit_violation, max_joint_speed.
+// hold_links, joint_limit_violation, max_joint_speed, coordinate_names (state order).
 //   auto extras = jetddp::problemExtras(problem, trajectory, references);
 #pragma once
 
@@ -66,7 +66,9 @@ SummaryExtras problemExtras(const TreeReachProblem<NQ>& problem, const Trajector
                     {"feet_rotation_drift", r.hold_rotation_drift},
                     {"joint_limit_violation", {r.joint_limit_violation}},
                     {"max_joint_speed", {r.max_speed}}};
-  extras.names = {{"active_joint_names", r.active_joints}, {"hold_links", r.hold_links}};
+  extras.names = {{"active_joint_names", r.active_joints},
+                  {"hold_links", r.hold_links},
+                  {"coordinate_names", r.coordinate_names}};
   return extras;
 }
 

@@ -102,6 +102,10 @@ std::string summaryText(const SolveSummary& s) {
     std::string label = "  " + name;
     label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');
     out << label;
+    if (values.size() > 30) {
+      out << values.size() << " names (in the JSON summary)\n";
+      continue;
+    }
     for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
     out << "\n";
   }

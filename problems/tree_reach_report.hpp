@@ -1,5 +1,6 @@
 // What a tree-reach solution did (spec section 6's measures), from the problem's own terms.
 //
+//   coordinate_names     the NQ generalised coordinates, in state order
 //   active_joints        coordinates whose speed |qd_i| exceeds 1e-3 at some knot, by name
 //   reach_error          |p_reach(q_N) - p*| (m), the palm error
 //   hold_drift           per held link, max over knots of |p(q_t) - p0| (m)
@@ -24,6 +25,7 @@ namespace jetddp {
 constexpr double kActiveJointSpeed = 1e-3;
 
 struct TreeReachReport {
+  std::vector<std::string> coordinate_names;  // all NQ, in state order
   std::vector<std::string> active_joints;
   double reach_error = NAN;
   std::vector<std::string> hold_links;
@@ -41,6 +43,8 @@ TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem, const Traje
       tree = &reach->tree();
       r.reach_error = reach->distance(traj.X.back());
     }
+  for (int i = 0; i < NQ; ++i)
+    r.coordinate_names.push_back(tree != nullptr ? tree->coordinateNames()[i] : "q" + std::to_string(i));
   std::vector<double> speed(NQ, 0.0);
   for (const auto& x : traj.X)
     for (int i = 0; i < NQ; ++i) {
@@ -52,7 +56,7 @@ TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem, const Traje
   for (int i = 0; i < NQ; ++i) {
     r.max_speed = std::max(r.max_speed, speed[i]);
     if (speed[i] > kActiveJointSpeed)
-      r.active_joints.push_back(tree != nullptr ? tree->coordinateNames()[i] : "q" + std::to_string(i));
+      r.active_joints.push_back(r.coordinate_names[i]);
   }
   for (const auto& term : problem.running)
     if (const auto* hold = dynamic_cast<const FramePoseHoldCost<NQ>*>(term.get())) {
