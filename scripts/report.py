@@ -98,7 +98,8 @@ def cartpole_claims(data):
         rows.append(("Cart-pole: sparsity grows with lambda, at the price of task cost",
                      "largest vs smallest lambda gives more zeros (abs(u) <= 1e-2) and a higher task cost in "
                      + "; ".join(parts), verdict(holds_all)))
-    # A2: smaller beta needs much larger lambda to reach sparsity.
+    # A2: smaller beta needs much larger lambda to reach sparsity (the paper's zero criterion,
+    # abs(u) <= beta, with half the 199 controls as "sparse").
     parts, verdicts = [], []
     for loss, grid in grids.items():
         if not grid:
@@ -106,21 +107,25 @@ def cartpole_claims(data):
         betas = sorted({float(r["beta"]) for r in grid})
         needed = []
         for beta in betas:
-            line = sorted((float(r["lambda"]), int(r["zero_controls_tol"])) for r in grid if float(r["beta"]) == beta)
+            line = sorted((float(r["lambda"]), int(r["zero_controls"])) for r in grid if float(r["beta"]) == beta)
             reach = [lam for lam, z in line if z >= 100]
             needed.append(reach[0] if reach else float("inf"))
         parts.append("%s: %s" % (LABEL[loss], ", ".join("beta %s -> %s" % (g(b, 2), g(n, 2)) for b, n in zip(betas, needed))))
-        finite = [n for n in needed if n != float("inf")]
-        verdicts.append((loss, len(finite) >= 2 and needed[0] > needed[-1] and all(
-            a >= b for a, b in zip(needed, needed[1:]))))
+        reached = [n for n in needed if n != float("inf")]
+        verdicts.append((loss, len(reached) >= 2 and reached[0] >= 10 * reached[-1]
+                         and all(a >= b for a, b in zip(reached, reached[1:]))))
     if parts:
         ok = [LABEL[l] for l, v in verdicts if v]
         rows.append(("Cart-pole: smaller beta needs much larger lambda to reach sparsity",
-                     "smallest lambda with >= 100 of 199 zero controls: " + "; ".join(parts),
-                     "for %s" % ", ".join(ok) if ok else "no"))
-        notes.append("SmoothL1 behaves like |u| outside beta whatever beta is (l = |u| - beta/2), so its lambda "
-                     "is an L1 weight on its own; Huber (beta |u|) and PseudoHuber (~ beta |u|) scale their L1 "
-                     "part by beta, which is where the beta-lambda trade-off of the paper comes from.")
+                     "smallest lambda with >= 100 of 199 zero controls (abs(u) <= beta; inf: never in the grid): "
+                     + "; ".join(parts),
+                     "for %s; not for the others" % ", ".join(ok) if ok else "no"))
+        notes.append("SmoothL1 behaves like abs(u) outside beta whatever beta is (l = abs(u) - beta/2), so its lambda "
+                     "is an L1 weight on its own and the lambda needed for sparsity hardly depends on beta; Huber "
+                     "(beta abs(u)) and PseudoHuber (about beta abs(u)) scale their L1 part by beta, which is where the "
+                     "beta-lambda trade-off of the paper comes from. PseudoHuber has no kink: its gradient vanishes "
+                     "smoothly at 0, so it pulls small controls to zero only weakly and reaches half zeros (abs(u) <= "
+                     "beta) at few grid cells.")
     # A3: artefacts at small lambda, removed by a larger one.
     profile_rows, levels = [], []
     all_ok = True
@@ -143,8 +148,10 @@ def cartpole_claims(data):
                      "fewer reversals and more zeros at the larger lambda: %s; small-lambda task cost < 1e-5: %s; "
                      "tuned task cost < 1e-4: %s" % (verdict(all_ok), verdict(all(a < 1e-5 for a, _ in levels)),
                                                      verdict(all(b < 1e-4 for _, b in levels)))))
-        notes.append("Our tuned cart-pole task costs (3e-4 to 5e-4 at lambda 25) match what the spec reports for "
-                     "Crocoddyl's BoxFDDP on the same problem (3e-5 to 4e-4), not the paper's 1e-4 bound.")
+        notes.append("Our tuned cart-pole task costs (%s to %s) lie in the range the spec reports for Crocoddyl's "
+                     "BoxFDDP on the same problem (3e-5 to 4e-4), above the paper's 1e-4; the small-lambda ones (%s to "
+                     "%s) sit at the paper's 1e-5 level." % (g(min(b for _, b in levels), 2), g(max(b for _, b in levels), 2),
+                                                            g(min(a for a, _ in levels), 2), g(max(a for a, _ in levels), 2)))
     compare = read_grid(os.path.join(data, "cartpole_compare_huber", "compare.csv"))
     if compare:
         by = {r["solver"]: r for r in compare}
@@ -176,17 +183,23 @@ def satellite_claims(data):
         st, ut = tuned
         sl, ul = runs["1e-5"]
         rows.append(("Satellite: lambda = 1e-5 shows artefacts",
-                     "on/off switches (|u| crossing 1 N) summed over thrusters: %d at 1e-5 vs %d at 1e-3; zeros %d vs %d"
+                     "on/off switches (abs(u) crossing 1 N) summed over thrusters: %d at 1e-5 vs %d at 1e-3; zeros %d vs %d"
                      % (switches(ul, 1.0), switches(ut, 1.0), sl["zero_controls"], st["zero_controls"]),
                      verdict(switches(ul, 1.0) > switches(ut, 1.0))))
     if tuned[0] is not None and runs["1e-1"][0] is not None:
         st, ut = tuned
         sh, uh = runs["1e-1"]
         bt, bh = mean_burst(ut[:, 2:], 1.0), mean_burst(uh[:, 2:], 1.0)
+        holds = bh > bt and sh["zero_controls"] < st["zero_controls"]
         rows.append(("Satellite: lambda = 1e-1 gives longer bursts on the 50 N thrusters and slightly less sparsity than 1e-3",
                      "mean steering burst %s knots at 1e-1 vs %s at 1e-3; zeros %d vs %d of %d"
                      % (g(bh), g(bt), sh["zero_controls"], st["zero_controls"], st["num_controls"]),
-                     verdict(bh > bt and sh["zero_controls"] < st["zero_controls"])))
+                     verdict(holds)))
+        if not holds:
+            notes.append("Satellite at lambda 1e-1: a 100 times larger L1 weight makes our optimum use less steering "
+                         "impulse, in shorter bursts, with more zeros, which is what the loss predicts at a fixed task "
+                         "weight; we do not know what produced the paper's longer bursts (its figure may come from a "
+                         "run with other settings than the public configuration the spec restates).")
     timing = read_grid(os.path.join(data, "satellite_timing.csv"))
     if timing:
         mean = {}
@@ -203,6 +216,17 @@ def satellite_claims(data):
                      "mean solve time: " + ", ".join("%s %s s" % (LABEL[k], g(v)) for k, v in mean.items())
                      + "; %d of %d cells converged" % (converged, len(timing)),
                      "L2 fastest: %s; Huber slowest and PseudoHuber fastest of the sparse: %s" % (verdict(ok_l2), verdict(ok_order))))
+        iterations = {loss: statistics.mean(int(r["iterations"]) for r in timing if r["loss"] == loss) for loss in mean}
+        same = [(r["lambda"], r["iterations"], r["cost"]) for r in timing if r["loss"] == "huber"] == \
+            [(r["lambda"], r["iterations"], r["cost"]) for r in timing if r["loss"] == "smoothl1"]
+        if not ok_order:
+            notes.append("Satellite timing: mean iterations " + ", ".join("%s %s" % (LABEL[k], g(v)) for k, v in iterations.items())
+                         + ". With beta = 1, Huber(u) = beta SmoothL1(u) exactly, so the two are one problem"
+                         + (" (identical iterations and costs in every cell here)" if same else "")
+                         + " and no ordering between them can appear; the time differences are timing noise. "
+                         "PseudoHuber needs more iterations at small lambda in our BoxFDDP; the paper timed EXOTica's "
+                         "solvers, whose line search and regularisation schedule differ, which we believe explains "
+                         "the different order.")
     return rows, notes
 
 
