@@ -213,8 +213,10 @@ def plot_satellite_timing(data, out):
         if not mine:
             continue
         lam = [m[0] for m in mine]
-        axes[0].plot(lam, [m[1] for m in mine], "o-", label=LOSS_LABELS[loss])
-        axes[1].plot(lam, [m[2] for m in mine], "o-", label=LOSS_LABELS[loss])
+        # SmoothL1 dashed: at beta = 1 it is Huber exactly, and the curves overlap.
+        style = {"l2": "o-", "smoothl1": "s--", "huber": "o-", "pseudohuber": "^-"}[loss]
+        axes[0].plot(lam, [m[1] for m in mine], style, label=LOSS_LABELS[loss])
+        axes[1].plot(lam, [m[2] for m in mine], style, label=LOSS_LABELS[loss])
     for ax, label in zip(axes, ["solve time (s)", "iterations"]):
         ax.set_xscale("log")
         ax.set_xlabel("lambda (beta = 1)")
