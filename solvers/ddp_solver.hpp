@@ -293,6 +293,26 @@ class DdpSolver {
   void increaseRegularization() { mu_ = std::min(mu_ * options_.reg_factor, options_.reg_max); }
   void decreaseRegularization() { mu_ = std::max(mu_ / options_.reg_factor, options_.reg_min); }
 
+  // Matrix products of the backward pass. Up to ~48 tangent coordinates coefficient-based
+  // (lazy) products win: Eigen's blocked GEMM kernel packs its operands, which costs more than
+  // the arithmetic at cart-pole or satellite sizes; beyond, the blocked kernel is faster.
+  static constexpr bool kBlockedProducts = NDX >= 48;
+  template <class Out, class A, class B>
+  static void multiply(Out& out, const A& a, const B& b) {
+    if constexpr (kBlockedProducts) out.noalias() = a * b;
+    else out = a.lazyProduct(b);
+  }
+  // out = c + a b; the lazy form stays one fused loop (measurably faster than two passes).
+  template <class Out, class C, class A, class B>
+  static void sumProduct(Out& out, const C& c, const A& a, const B& b) {
+    if constexpr (kBlockedProducts) {
+      out = c;
+      out.noalias() += a * b;
+    } else {
+      out = c + a.lazyProduct(b);
+    }
+  }
+
   // Derivatives and gaps along the current trajectory. False on a non-finite value.
   bool computeDerivatives() {
     const int last = problem_.knots - 1;
@@ -335,13 +355,11 @@ class DdpSolver {
       const MatXX& Vxx_next = Vxx_[t + 1];
       Qx_.noalias() = d.L.Lx + d.Fx.transpose().lazyProduct(Vx_next);
       d.Qu.noalias() = d.L.Lu + d.Fu.transpose().lazyProduct(Vx_next);
-      // lazyProduct: coefficient-based products. For these fixed sizes (up to 38 x 76) Eigen's
-      // default picks its blocked GEMM kernel, whose packing costs more than the arithmetic.
-      VxxFx_ = Vxx_next.lazyProduct(d.Fx);
-      VxxFu_ = Vxx_next.lazyProduct(d.Fu);
-      Qxx_ = d.L.Lxx + d.Fx.transpose().lazyProduct(VxxFx_);
-      d.Qux = d.L.Lux + d.Fu.transpose().lazyProduct(VxxFx_);
-      d.Quu = d.L.Luu + d.Fu.transpose().lazyProduct(VxxFu_);
+      multiply(VxxFx_, Vxx_next, d.Fx);
+      multiply(VxxFu_, Vxx_next, d.Fu);
+      sumProduct(Qxx_, d.L.Lxx, d.Fx.transpose(), VxxFx_);
+      sumProduct(d.Qux, d.L.Lux, d.Fu.transpose(), VxxFx_);
+      sumProduct(d.Quu, d.L.Luu, d.Fu.transpose(), VxxFu_);
       if constexpr (kSecondOrderAvailable) {
         if (!tensors_.empty())
           Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux,
@@ -355,7 +373,7 @@ class DdpSolver {
       Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_ + d.Qu) + d.Qux.transpose().lazyProduct(d.k);
       // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
       // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu).
-      Vxx = Qxx_ + d.Qux.transpose().lazyProduct(d.K);
+      sumProduct(Vxx, Qxx_, d.Qux.transpose(), d.K);
       // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
       Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
       Vxx.diagonal().array() += mu_;
