@@ -1,49 +1,15 @@
 #include "models/kinematic_tree_urdf.hpp"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include <Eigen/Geometry>
-#include <fstream>
 #include <functional>
-#include <mutex>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "models/srdf_group.hpp"
+#include "models/urdf_reading.hpp"
 
 namespace jetddp {
 
 namespace {
-
-// console_bridge's handler and level are process-wide: one parse at a time (jetddp grid loads
-// models from several threads).
-std::mutex g_console_mutex;
-
-// Keeps urdfdom's first error message instead of printing it.
-class CapturedLog : public console_bridge::OutputHandler {
- public:
-  CapturedLog() : lock_(g_console_mutex), level_(console_bridge::getLogLevel()) {
-    console_bridge::useOutputHandler(this);
-    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
-  }
-  ~CapturedLog() override {
-    console_bridge::restorePreviousOutputHandler();
-    console_bridge::setLogLevel(level_);
-  }
-  CapturedLog(const CapturedLog&) = delete;
-  CapturedLog& operator=(const CapturedLog&) = delete;
-
-  void log(const std::string& text, console_bridge::LogLevel, const char*, int) override {
-    if (first_.empty()) first_ = text;
-  }
-  const std::string& first() const { return first_; }
-
- private:
-  std::lock_guard<std::mutex> lock_;
-  console_bridge::LogLevel level_;
-  std::string first_;
-};
 
 TreeJointType jointType(const urdf::Joint& joint, const std::string& source) {
   switch (joint.type) {
@@ -62,22 +28,15 @@ TreeJointType jointType(const urdf::Joint& joint, const std::string& source) {
 }  // namespace
 
 KinematicTree loadKinematicTree(const std::string& urdf_path, const KinematicTreeOptions& options) {
-  std::ifstream file(urdf_path);
-  require(file.good(), "URDF ", urdf_path, ": cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseKinematicTree(text.str(), urdf_path, options);
+  return parseKinematicTree(readModelFile("URDF", urdf_path), urdf_path, options);
 }
 
 KinematicTree parseKinematicTree(const std::string& xml, const std::string& source,
                                  const KinematicTreeOptions& options) {
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    CapturedLog log;
-    model = urdf::parseURDF(xml);
-    require(model != nullptr, "URDF ", source, ": not a valid URDF",
-            log.first().empty() ? std::string() : " (urdfdom: " + log.first() + ")");
-  }
+  std::string why;
+  const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, why);
+  require(model != nullptr, "URDF ", source, ": not a valid URDF",
+          why.empty() ? std::string() : " (urdfdom: " + why + ")");
   const urdf::LinkConstSharedPtr root = model->getRoot();
   require(root != nullptr, "URDF ", source, ": no root link");
   if (!options.floating_base_link.empty()) {

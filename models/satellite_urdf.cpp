@@ -1,37 +1,22 @@
 #include "models/satellite_urdf.hpp"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
-#include <fstream>
-#include <mutex>
-#include <sstream>
+#include <Eigen/Geometry>
 
 #include "core/error.hpp"
+#include "models/urdf_reading.hpp"
 
 namespace jetddp {
 
 SatelliteModel loadSatelliteUrdf(const std::string& path, const std::vector<std::string>& thrusters) {
-  std::ifstream file(path);
-  require(file.good(), "satellite URDF ", path, ": cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseSatelliteUrdf(text.str(), path, thrusters);
+  return parseSatelliteUrdf(readModelFile("satellite URDF", path), path, thrusters);
 }
 
 SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& source,
                                   const std::vector<std::string>& thrusters) {
   require(static_cast<int>(thrusters.size()) == kSatelliteThrusters, "satellite URDF ", source,
           ": needs ", kSatelliteThrusters, " thrusters, got ", thrusters.size());
-  // urdfdom reports its parse errors on stderr and returns null: we report our own. The log
-  // level is process-wide: one parse at a time.
-  static std::mutex console_mutex;
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    const std::lock_guard<std::mutex> lock(console_mutex);
-    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-    model = urdf::parseURDF(xml);
-  }
+  std::string why;  // urdfdom's reason; this loader's message stays its own
+  const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, why);
   require(model != nullptr, "satellite URDF ", source, ": not a valid URDF (malformed XML or model)");
   const urdf::LinkConstSharedPtr base = model->getRoot();
   require(base != nullptr && base->inertial != nullptr, "satellite URDF ", source,

@@ -2,11 +2,10 @@
 
 #include <tinyxml.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "models/urdf_reading.hpp"
 
 namespace jetddp {
 
@@ -88,11 +87,7 @@ class GroupReader {
 }  // namespace
 
 SrdfGroup readSrdfGroup(const std::string& path, const std::string& group) {
-  std::ifstream file(path);
-  require(file.good(), "SRDF ", path, ": cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseSrdfGroup(text.str(), path, group);
+  return parseSrdfGroup(readModelFile("SRDF", path), path, group);
 }
 
 SrdfGroup parseSrdfGroup(const std::string& xml, const std::string& source, const std::string& group) {
