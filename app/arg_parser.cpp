@@ -62,6 +62,14 @@ int ArgParser::integer(const std::string& name, int fallback) const {
   return static_cast<int>(v);
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 std::vector<double> ArgParser::numbers(const std::string& name,
                                        const std::vector<double>& fallback) const {
   const auto it = given_.find(name);

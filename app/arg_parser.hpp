@@ -41,6 +41,9 @@ class ArgParser {
   std::map<std::string, std::string> given_;
 };
 
+// The non-empty items of a comma-separated list ("boxfddp,lbfgs" -> {"boxfddp", "lbfgs"}).
+std::vector<std::string> splitList(const std::string& text);
+
 // Parses a whole string as a double; UsageError naming `what` otherwise.
 double parseNumber(const std::string& text, const std::string& what);
 

@@ -27,14 +27,6 @@ Writes compare.csv and convergence_<solver>.csv under --out (default jetddp_comp
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::string fileSafe(std::string name) {
   for (char& c : name)
     if (c == ':' || c == '/') c = '_';

@@ -75,14 +75,6 @@ std::string rowOf(const Cell& c, const SolveSummary& s) {
   return out.str();
 }
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // The keys (loss,beta,lambda) of the rows already in `path`.
 std::set<std::string> existingKeys(const std::string& path) {
   std::set<std::string> keys;

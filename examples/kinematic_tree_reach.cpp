@@ -6,10 +6,10 @@
 //
 //   build/examples/kinematic_tree_reach [robot.urdf robot.srdf]
 // Exits 1 if a run misses the target by more than 1 cm or PseudoHuber moves as many joints.
-#include <cmath>
 #include <iostream>
 
 #include "models/kinematic_tree_urdf.hpp"
+#include "problems/branch_robot_reach.hpp"
 #include "problems/tree_reach_report.hpp"
 #include "solvers/ddp_solver.hpp"
 
@@ -17,7 +17,7 @@ using namespace jetddp;
 
 namespace {
 
-constexpr int NQ = 10;  // floating base + waist, lift, shoulder, wrist
+constexpr int NQ = kBranchRobotCoordinates;  // floating base + shoulder, wrist, waist, lift
 
 TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree, const TreeReachSettings& s) {
   const TreeReachProblem<NQ> problem = makeTreeReach<NQ>(tree, s);
@@ -46,19 +46,10 @@ int main(int argc, char** argv) {
   const std::string srdf = argc > 2 ? argv[2] : dir + "/branch_robot.srdf";
   try {
     const auto tree = std::make_shared<const KinematicTree>(loadKinematicTree(urdf, srdf, "whole_body"));
-    TreeReachSettings s;
-    s.start = {0, 0, 0.5, 0, 0, 0, 0.3, 0, 0, 0.1};  // base, shoulder, wrist, waist, lift
-    s.reach_link = "hand";
-    s.target = {0.5 * std::cos(0.8), -0.2, 1.3 - 0.5 * std::sin(0.8)};  // shoulder at 0.8 rad
-    s.hold_links = {"foot"};
-    s.hold_weight = 1e4;
-    s.control.loss = LossKind::L2;
-    s.control.lambda = {1.0};
-    const TreeReachReport l2 = solve(tree, s);
-    s.control.loss = LossKind::PseudoHuber;
-    s.control.lambda = {1000.0};
-    s.control_limit = 10.0;
-    const TreeReachReport sparse = solve(tree, s);
+    // Start, target (where the shoulder alone at 0.8 rad puts the hand), foot hold and the
+    // per-loss weights and limits: problems/branch_robot_reach.hpp.
+    const TreeReachReport l2 = solve(tree, branchRobotReachSettings(LossKind::L2));
+    const TreeReachReport sparse = solve(tree, branchRobotReachSettings(LossKind::PseudoHuber));
     const bool ok = l2.reach_error < 0.01 && sparse.reach_error < 0.01 &&
                     sparse.active_joints.size() < l2.active_joints.size();
     return ok ? 0 : 1;

@@ -14,6 +14,8 @@
 #include "costs/joint_velocity_cost.hpp"
 #include "models/joint_space_double_integrator.hpp"
 #include "models/kinematic_tree_urdf.hpp"
+#include "problems/branch_robot_reach.hpp"
+#include "tests/support/error_of.hpp"
 
 namespace jetddp {
 namespace {
@@ -24,20 +26,7 @@ using Control = Eigen::Matrix<double, NQ, 1>;
 using Term = CostTerm<2 * NQ, 2 * NQ, NQ>;
 using Derivs = CostDerivatives<2 * NQ, 2 * NQ, NQ>;
 
-std::shared_ptr<const KinematicTree> robot() {
-  const std::string dir = JETDDP_ROBOTS_DIR;
-  return std::make_shared<const KinematicTree>(
-      loadKinematicTree(dir + "/branch_robot.urdf", dir + "/branch_robot.srdf", "whole_body"));
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::shared_ptr<const KinematicTree> robot() { return loadBranchRobot(JETDDP_ROBOTS_DIR); }
 
 State randomState(std::mt19937& rng) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);

@@ -12,6 +12,7 @@
 #include "models/kinematic_tree_urdf.hpp"
 #include "models/srdf_group.hpp"
 #include "problems/valkyrie_reach.hpp"
+#include "tests/support/error_of.hpp"
 
 namespace jetddp {
 namespace {
@@ -20,15 +21,6 @@ const std::string kRobots = JETDDP_ROBOTS_DIR;
 const std::string kReference = JETDDP_REFERENCE_DIR;
 const std::string kUrdf = kRobots + "/branch_robot.urdf";
 const std::string kSrdf = kRobots + "/branch_robot.srdf";
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 KinematicTree testRobot() { return loadKinematicTree(kUrdf, kSrdf, "whole_body"); }
 

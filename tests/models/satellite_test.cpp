@@ -8,6 +8,7 @@
 
 #include "models/satellite_urdf.hpp"
 #include "problems/satellite_tracking.hpp"
+#include "tests/support/error_of.hpp"
 
 namespace jetddp {
 namespace {
@@ -15,15 +16,6 @@ namespace {
 const std::string kReference = JETDDP_REFERENCE_DIR;
 
 std::string referenceFile(const std::string& name) { return kReference + "/satellite/" + name; }
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 TEST(Satellite, ShippedModelMatchesTheReferenceUrdf) {
   const std::string path = referenceFile("satellite.urdf");

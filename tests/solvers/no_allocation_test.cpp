@@ -6,9 +6,8 @@
 #include <cstdlib>
 #include <new>
 
-#include "models/kinematic_tree_urdf.hpp"
+#include "problems/branch_robot_reach.hpp"
 #include "problems/cart_pole_swingup.hpp"
-#include "problems/tree_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 
 namespace {
@@ -74,17 +73,10 @@ TEST(NoAllocation, IlqrIterationsDoNotAllocate) {
 
 // Kinematic-tree costs (chunked Jets over chains) and the box QP with 10 controls.
 TEST(NoAllocation, TreeReachBoxFddpIterationsDoNotAllocate) {
-  const std::string dir = JETDDP_ROBOTS_DIR;
-  const auto tree = std::make_shared<const KinematicTree>(
-      loadKinematicTree(dir + "/branch_robot.urdf", dir + "/branch_robot.srdf", "whole_body"));
-  TreeReachSettings s;
-  s.start = {0, 0, 0.5, 0, 0, 0, 0.3, 0, 0, 0.1};
-  s.reach_link = "hand";
+  const auto tree = loadBranchRobot(JETDDP_ROBOTS_DIR);
+  TreeReachSettings s = branchRobotReachSettings(LossKind::PseudoHuber);
   s.target = {0.3, -0.2, 1.0};
-  s.hold_links = {"foot"};
-  s.control.loss = LossKind::PseudoHuber;
-  s.control.lambda = {1000.0};
-  s.control_limit = 10.0;
+  s.hold_weight = 1e3;
   const TreeReachProblem<10> problem = makeTreeReach<10>(tree, s);
   SolverOptions o;
   o.kind = SolverKind::BoxFddp;

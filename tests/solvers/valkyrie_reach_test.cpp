@@ -2,10 +2,10 @@
 // (skipped without ../shared/reference), and the same problem on the shipped test robot.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 
+#include "problems/branch_robot_reach.hpp"
 #include "problems/tree_reach_report.hpp"
 #include "problems/valkyrie_reach.hpp"
 #include "solvers/ddp_solver.hpp"
@@ -74,23 +74,9 @@ TEST(ValkyrieReach, L2ReachesWithFeetHeldAndPseudoHuberMovesFarFewerJoints) {
 // The shipped robot reaching with its hand while its foot stays put: the sparse loss moves
 // fewer coordinates than L2.
 TEST(TreeReach, ShippedRobotReachesWithFewerJointsUnderPseudoHuber) {
-  const std::string dir = JETDDP_ROBOTS_DIR;
-  const auto tree = std::make_shared<const KinematicTree>(
-      loadKinematicTree(dir + "/branch_robot.urdf", dir + "/branch_robot.srdf", "whole_body"));
-  TreeReachSettings s;
-  s.start = {0, 0, 0.5, 0, 0, 0, 0.3, 0, 0, 0.1};
-  s.reach_link = "hand";
-  // Reachable by the shoulder alone (to 0.8 rad): hand = (0.5 cos 0.8, -0.2, 1.3 - 0.5 sin 0.8).
-  s.target = {0.5 * std::cos(0.8), -0.2, 1.3 - 0.5 * std::sin(0.8)};
-  s.hold_links = {"foot"};
-  s.hold_weight = 1e4;  // the foot is the base here: hold it firmly
-  s.control.loss = LossKind::L2;
-  s.control.lambda = {1.0};
-  const ReachRun l2 = solveReach<10>(tree, s);
-  s.control.loss = LossKind::PseudoHuber;
-  s.control.lambda = {1000.0};
-  s.control_limit = 10.0;
-  const ReachRun ph = solveReach<10>(tree, s);
+  const auto tree = loadBranchRobot(JETDDP_ROBOTS_DIR);
+  const ReachRun l2 = solveReach<10>(tree, branchRobotReachSettings(LossKind::L2));
+  const ReachRun ph = solveReach<10>(tree, branchRobotReachSettings(LossKind::PseudoHuber));
   for (const ReachRun* run : {&l2, &ph}) {
     EXPECT_EQ(run->result.status, SolverStatus::Converged) << run->result.message;
     EXPECT_LT(run->report.reach_error, 0.01);
