@@ -9,8 +9,8 @@
 //   (step(x (+) h e_j, u) (-) step(x (+) -h e_j, u)) / 2h   (dx columns; du columns likewise),
 // differences taken through the state space, so manifold models are checked in the tangent
 // space the solvers use. Second order: for a co-state lambda, the Hessian of lambda . g from
-// addSecondOrder against central differences of lambda^T [Fx Fu] (exact Jet first
-// derivatives). Relative error is |a - b| / max(1, |a|, |b|): absolute for small entries.
+// addSecondOrder against central differences of lambda^T dg/dz (exact Jet first derivatives
+// at perturbed points, in fixed tangent charts: valid on manifolds too). Relative error is |a - b| / max(1, |a|, |b|): absolute for small entries.
 #pragma once
 
 #include <Eigen/Core>
@@ -76,8 +76,30 @@ DerivativeCheck checkDynamicsDerivatives(const Model& model,
   return check;
 }
 
-// Checks addSecondOrder for the co-state `lambda` (Euclidean state spaces: the Jacobian of
-// the first-order terms is then the second derivative the contraction claims).
+// The Jacobian dg/dz of g(z) = step(x (+) z_x, u + z_u) (-) step(x, u) at any z (not only 0),
+// in the fixed charts at x and at step(x, u): one Jet pass seeded at z. Its central
+// differences in z are the second derivatives that secondOrder claims, on any state space.
+template <class Model>
+Eigen::Matrix<double, DynamicsDerivatives<Model>::NDX, DynamicsDerivatives<Model>::NZ>
+chartJacobian(const Model& model, const typename ModelTraits<Model>::State& x,
+              const typename ModelTraits<Model>::Control& u, double dt,
+              const Eigen::Matrix<double, DynamicsDerivatives<Model>::NZ, 1>& z) {
+  using D = DynamicsDerivatives<Model>;
+  using Jet = typename D::Jet;
+  const typename D::State x_next = model.step(x, u, dt);
+  Eigen::Matrix<Jet, D::NDX, 1> dx;
+  for (int i = 0; i < D::NDX; ++i) dx[i] = Jet(z[i], i);
+  Eigen::Matrix<Jet, D::NU, 1> uj;
+  for (int i = 0; i < D::NU; ++i) uj[i] = Jet(u[i] + z[D::NDX + i], D::NDX + i);
+  const Eigen::Matrix<Jet, D::NX, 1> fj = model.step(D::Space::integrate(x, dx), uj, dt);
+  const Eigen::Matrix<Jet, D::NDX, 1> g = D::Space::difference(x_next, fj);
+  Eigen::Matrix<double, D::NDX, D::NZ> J;
+  for (int i = 0; i < D::NDX; ++i) J.row(i) = g[i].v.transpose();
+  return J;
+}
+
+// Checks addSecondOrder for the co-state `lambda`: the Hessian of lambda . g(z) at z = 0
+// against central differences of lambda^T dg/dz (chartJacobian, exact Jet first derivatives).
 template <class Model>
 DerivativeCheck checkSecondOrderDerivatives(const Model& model,
                                             const typename ModelTraits<Model>::State& x,
@@ -87,34 +109,18 @@ DerivativeCheck checkSecondOrderDerivatives(const Model& model,
                                             double h = 1e-5) {
   using D = DynamicsDerivatives<Model>;
   using Traits = ModelTraits<Model>;
+  using Z = Eigen::Matrix<double, D::NZ, 1>;
   typename Traits::MatXX Hxx = Traits::MatXX::Zero();
   typename Traits::MatUX Hux = Traits::MatUX::Zero();
   typename Traits::MatUU Huu = Traits::MatUU::Zero();
   D::addSecondOrder(model, x, u, dt, lambda, Hxx, Hux, Huu);
 
-  // gradient(z) = [Fx Fu]^T lambda at z; its central difference is the Hessian column.
-  auto gradient = [&](const typename Traits::State& xs, const typename Traits::Control& us) {
-    typename Traits::State xn;
-    typename Traits::MatXX Fx;
-    typename Traits::MatXU Fu;
-    D::firstOrder(model, xs, us, dt, xn, Fx, Fu);
-    Eigen::Matrix<double, D::NZ, 1> grad;
-    grad.template head<D::NDX>() = Fx.transpose() * lambda;
-    grad.template tail<D::NU>() = Fu.transpose() * lambda;
-    return grad;
-  };
   DerivativeCheck check;
   for (int j = 0; j < D::NZ; ++j) {
-    typename Traits::State xp = x, xm = x;
-    typename Traits::Control up = u, um = u;
-    if (j < D::NDX) {
-      xp[j] += h;
-      xm[j] -= h;
-    } else {
-      up[j - D::NDX] += h;
-      um[j - D::NDX] -= h;
-    }
-    const Eigen::Matrix<double, D::NZ, 1> column = (gradient(xp, up) - gradient(xm, um)) / (2 * h);
+    const Z step = Z::Unit(j) * h;
+    const Z column = (chartJacobian(model, x, u, dt, step).transpose() * lambda -
+                      chartJacobian(model, x, u, dt, Z(-step)).transpose() * lambda) /
+                     (2 * h);
     for (int i = 0; i < D::NZ; ++i) {
       double analytic;
       if (i < D::NDX)

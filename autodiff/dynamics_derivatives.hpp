@@ -92,19 +92,19 @@ struct DynamicsDerivatives {
   using MatZZ = Eigen::Matrix<double, NZ, NZ>;
   using Tensor = std::array<MatZZ, NDX>;
 
-  JETDDP_FLATTEN static void secondOrder(const Model& model, const State& x, const Control& u, double dt,
+  // Forced inlining pays for small nested Jets (cart-pole: NZ = 5) but grows the function
+  // with (NZ + 1)^2 doubles per scalar operation: at NZ = 16 (the quadrotor) GCC 12 crashes
+  // with an internal compiler error (in gimple_duplicate_bb) on the flattened body. Larger
+  // models therefore get the ordinary, compiler-chosen inlining.
+  static constexpr int kMaxFlattenedSecondOrder = 8;
+
+  static void secondOrder(const Model& model, const State& x, const Control& u, double dt,
                           Tensor& H) {
-    const State x_next = model.step(x, u, dt);
-    // Seed each z_i on both levels: inner derivative e_i, outer derivative e_i.
-    Eigen::Matrix<Jet2, NDX, 1> dx;
-    for (int i = 0; i < NDX; ++i) dx[i] = Jet2(Jet(0.0, i), i);
-    Eigen::Matrix<Jet2, NU, 1> uj;
-    for (int i = 0; i < NU; ++i) uj[i] = Jet2(Jet(u[i], NDX + i), NDX + i);
-    const Eigen::Matrix<Jet2, NX, 1> xj = Space::integrate(x, dx);
-    const Eigen::Matrix<Jet2, NX, 1> fj = model.step(xj, uj, dt);
-    const Eigen::Matrix<Jet2, NDX, 1> g = Space::difference(x_next, fj);
-    for (int k = 0; k < NDX; ++k)
-      for (int a = 0; a < NZ; ++a) H[k].row(a) = g[k].v[a].v.transpose();
+    if constexpr (NZ <= kMaxFlattenedSecondOrder) {
+      flattenedSecondOrder(model, x, u, dt, H);
+    } else {
+      secondOrderPass(model, x, u, dt, H);
+    }
   }
 
   static void contract(const Tensor& H, const Tangent& lambda, typename Traits::MatXX& Hxx,
@@ -122,6 +122,27 @@ struct DynamicsDerivatives {
     Tensor H;
     secondOrder(model, x, u, dt, H);
     contract(H, lambda, Hxx, Hux, Huu);
+  }
+
+ private:
+  JETDDP_FLATTEN static void flattenedSecondOrder(const Model& model, const State& x,
+                                                  const Control& u, double dt, Tensor& H) {
+    secondOrderPass(model, x, u, dt, H);
+  }
+
+  static void secondOrderPass(const Model& model, const State& x, const Control& u, double dt,
+                              Tensor& H) {
+    const State x_next = model.step(x, u, dt);
+    // Seed each z_i on both levels: inner derivative e_i, outer derivative e_i.
+    Eigen::Matrix<Jet2, NDX, 1> dx;
+    for (int i = 0; i < NDX; ++i) dx[i] = Jet2(Jet(0.0, i), i);
+    Eigen::Matrix<Jet2, NU, 1> uj;
+    for (int i = 0; i < NU; ++i) uj[i] = Jet2(Jet(u[i], NDX + i), NDX + i);
+    const Eigen::Matrix<Jet2, NX, 1> xj = Space::integrate(x, dx);
+    const Eigen::Matrix<Jet2, NX, 1> fj = model.step(xj, uj, dt);
+    const Eigen::Matrix<Jet2, NDX, 1> g = Space::difference(x_next, fj);
+    for (int k = 0; k < NDX; ++k)
+      for (int a = 0; a < NZ; ++a) H[k].row(a) = g[k].v[a].v.transpose();
   }
 };
 

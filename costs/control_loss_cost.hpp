@@ -1,7 +1,9 @@
 // The control cost of the spec, as one cost term:
 //
-//   c(u) = u^T R u + sum_i lambda_i l(u_i; beta_i)       R = diag(r) >= 0
-//   dc/du = 2 R u + lambda . l'(u),   d2c/du2 = 2 R + diag(max(lambda l'', floor))
+//   c(u) = e^T R e + sum_i lambda_i l(e_i; beta_i),   e = u - u_ref,   R = diag(r) >= 0
+//   dc/du = 2 R e + lambda . l'(e),   d2c/du2 = 2 R + diag(max(lambda l'', floor))
+// u_ref (default 0) is the control that costs nothing: zero for thrusters that only push,
+// the hover thrust for a quadrotor (sparse deviations from hover).
 //
 // The loss is one of losses/ (L2, L1, SmoothL1, Huber, PseudoHuber) with its Hessian floor;
 // R may be zero (the sparse runs of the paper use R = 0). Kind: control cost.
@@ -27,11 +29,15 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
   using typename Base::Derivatives;
   using typename Base::State;
 
-  ControlLossCost(const Control& r_diagonal, ElementwiseLoss<NU> loss)
-      : r_(r_diagonal), loss_(std::move(loss)) {
-    for (int i = 0; i < NU; ++i)
+  ControlLossCost(const Control& r_diagonal, ElementwiseLoss<NU> loss,
+                  const Control& reference = Control::Zero())
+      : r_(r_diagonal), loss_(std::move(loss)), reference_(reference) {
+    for (int i = 0; i < NU; ++i) {
       require(std::isfinite(r_[i]) && r_[i] >= 0.0, "ControlLossCost: R[", i,
               "] must be finite and >= 0, got ", r_[i]);
+      require(std::isfinite(reference_[i]), "ControlLossCost: reference[", i,
+              "] must be finite, got ", reference_[i]);
+    }
   }
 
   CostKind kind() const override { return CostKind::Control; }
@@ -39,21 +45,25 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
   std::string name() const override { return "control_" + to_string(loss_.kind()); }
   const ElementwiseLoss<NU>& loss() const { return loss_; }
   const Control& R() const { return r_; }
+  const Control& reference() const { return reference_; }
 
   double value(int, const State&, const Control& u) const override {
-    return u.dot(r_.cwiseProduct(u)) + loss_.value(u);
+    const Control e = u - reference_;
+    return e.dot(r_.cwiseProduct(e)) + loss_.value(e);
   }
 
   double addDerivatives(int, const State&, const Control& u, double weight,
                         Derivatives& out) const override {
-    out.Lu.noalias() += weight * (2.0 * r_.cwiseProduct(u) + loss_.gradient(u));
-    out.Luu.diagonal().noalias() += weight * (2.0 * r_ + loss_.hessianDiagonal(u));
-    return u.dot(r_.cwiseProduct(u)) + loss_.value(u);
+    const Control e = u - reference_;
+    out.Lu.noalias() += weight * (2.0 * r_.cwiseProduct(e) + loss_.gradient(e));
+    out.Luu.diagonal().noalias() += weight * (2.0 * r_ + loss_.hessianDiagonal(e));
+    return e.dot(r_.cwiseProduct(e)) + loss_.value(e);
   }
 
  private:
   Control r_;
   ElementwiseLoss<NU> loss_;
+  Control reference_;
 };
 
 }  // namespace jetddp

@@ -11,6 +11,7 @@
 //   jetddp::SolverKind k = jetddp::parseSolverKind("fddp");
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "core/error.hpp"
@@ -30,9 +31,13 @@ inline std::string to_string(SolverKind kind) {
   return "unknown";
 }
 
+inline constexpr std::array<SolverKind, 5> allSolverKinds() {
+  return {SolverKind::Ddp, SolverKind::Ilqr, SolverKind::Fddp, SolverKind::BoxDdp,
+          SolverKind::BoxFddp};
+}
+
 inline SolverKind parseSolverKind(const std::string& name) {
-  for (SolverKind k : {SolverKind::Ddp, SolverKind::Ilqr, SolverKind::Fddp, SolverKind::BoxDdp,
-                       SolverKind::BoxFddp})
+  for (SolverKind k : allSolverKinds())
     if (to_string(k) == name) return k;
   throw InvalidInput(concat("unknown solver '", name,
                             "': expected one of ddp, ilqr, fddp, boxddp, boxfddp"));

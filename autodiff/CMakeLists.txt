@@ -1,3 +1,0 @@
-add_library(jetddp_autodiff INTERFACE)
-target_include_directories(jetddp_autodiff INTERFACE ${JETDDP_CERES_INCLUDE_DIR})
-target_link_libraries(jetddp_autodiff INTERFACE jetddp_core)

@@ -1,2 +1,0 @@
-add_library(jetddp_costs INTERFACE)
-target_link_libraries(jetddp_costs INTERFACE jetddp_core jetddp_autodiff jetddp_losses jetddp_models)

@@ -1,2 +1,0 @@
-add_library(jetddp_losses INTERFACE)
-target_link_libraries(jetddp_losses INTERFACE jetddp_core)

@@ -1,2 +1,0 @@
-add_library(jetddp_solvers INTERFACE)
-target_link_libraries(jetddp_solvers INTERFACE jetddp_core jetddp_autodiff jetddp_costs NLopt::nlopt)
