@@ -1,4 +1,4 @@
-// The shipped test robot (models/robots/branch_robot.{urdf,srdf}) reaching with its hand while
+// The shipped test robot (data/robots/branch_robot.{urdf,srdf}) reaching with its hand while
 // its foot, fixed to the floating base, holds its pose: the tree-reach problem small enough for
 // unit tests and demos.
 //
@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "core/data_files.hpp"
 #include "models/kinematic_tree_urdf.hpp"
 #include "problems/tree_reach.hpp"
 
@@ -23,11 +24,12 @@ namespace jetddp {
 
 constexpr int kBranchRobotCoordinates = 10;
 
-// `dir` holds branch_robot.urdf and branch_robot.srdf (default: this source tree's).
-inline std::shared_ptr<const KinematicTree> loadBranchRobot(
-    const std::string& dir = std::string(JETDDP_SOURCE_DIR) + "/models/robots") {
-  return std::make_shared<const KinematicTree>(
-      loadKinematicTree(dir + "/branch_robot.urdf", dir + "/branch_robot.srdf", "whole_body"));
+// `dir` holds branch_robot.urdf and branch_robot.srdf (default: robots/ of JetDDP's data,
+// core/data_files.hpp).
+inline std::shared_ptr<const KinematicTree> loadBranchRobot(const std::string& dir = "") {
+  const std::string urdf = dir.empty() ? findDataFile("robots/branch_robot.urdf") : dir + "/branch_robot.urdf";
+  const std::string srdf = urdf.substr(0, urdf.size() - 5) + ".srdf";
+  return std::make_shared<const KinematicTree>(loadKinematicTree(urdf, srdf, "whole_body"));
 }
 
 inline TreeReachSettings branchRobotReachSettings(LossKind loss) {

@@ -8,7 +8,7 @@
 //   Control cost: L2 run R = 1e-3 I with weight 1000, i.e. lambda = 1 on u^2, |u| <= 50;
 //   sparse runs (PseudoHuber beta 1e-3, lambda 1000, R = 0), |u| <= 10.
 //
-//   auto tree = jetddp::loadValkyrie(jetddp::defaultValkyrieUrdf(), "", "whole_body");
+//   auto tree = jetddp::loadValkyrie(jetddp::defaultValkyrieUrdf(), "", "whole_body");  // shipped
 //   auto problem = jetddp::makeTreeReach<38>(tree, jetddp::valkyrieReachSettings(LossKind::L2));
 #pragma once
 
@@ -17,8 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "core/data_files.hpp"
 #include "models/kinematic_tree_urdf.hpp"
 #include "problems/tree_reach.hpp"
+#include "solvers/solver_options.hpp"
 
 namespace jetddp {
 
@@ -62,25 +64,29 @@ inline TreeReachSettings valkyrieReachSettings(LossKind loss = LossKind::L2) {
   return s;
 }
 
-// ../shared/reference/valkyrie/valkyrie_sim.urdf relative to the working directory, else to
-// the source tree this program was built from; "" when neither exists.
-inline std::string defaultValkyrieUrdf() {
-  const std::string relative = "../shared/reference/valkyrie/valkyrie_sim.urdf";
-  if (std::filesystem::exists(relative)) return relative;
-#ifdef JETDDP_SOURCE_DIR
-  const std::string built = std::string(JETDDP_SOURCE_DIR) + "/" + relative;
-  if (std::filesystem::exists(built)) return built;
-#endif
-  return "";
+// The spec's solver settings (section 6): BoxFDDP, up to 500 iterations, gradient tolerance
+// 1e-4, regularisation 1e-3.
+inline SolverOptions valkyrieReachSolverOptions() {
+  SolverOptions o;
+  o.kind = SolverKind::BoxFddp;
+  o.max_iterations = 500;
+  o.gradient_tolerance = 1e-4;
+  o.cost_tolerance = 1e-6;
+  o.reg_init = 1e-3;
+  return o;
 }
+
+// The shipped robot: valkyrie/valkyrie.urdf (with valkyrie.srdf beside it) of JetDDP's data
+// (core/data_files.hpp: $JETDDP_DATA_DIR, the install prefix or the source tree, whatever the
+// working directory). InvalidInput listing the places tried when it is nowhere.
+inline std::string defaultValkyrieUrdf() { return findDataFile("valkyrie/valkyrie.urdf"); }
 
 // The robot: with an SRDF (default: the URDF's path with .srdf, when it exists) its `group`
 // gives the floating base and the joint order; without one, a floating base at the URDF's
 // root and the URDF's joint order.
 inline std::shared_ptr<const KinematicTree> loadValkyrie(const std::string& urdf, std::string srdf,
                                                          const std::string& group = "whole_body") {
-  require(!urdf.empty(), "valkyrie: no URDF; pass --urdf PATH (the reference model is "
-          "../shared/reference/valkyrie/valkyrie_sim.urdf)");
+  require(!urdf.empty(), "valkyrie: no URDF given (the shipped one: defaultValkyrieUrdf())");
   if (srdf.empty()) {
     const std::filesystem::path guess = std::filesystem::path(urdf).replace_extension(".srdf");
     if (std::filesystem::exists(guess)) srdf = guess.string();

@@ -26,7 +26,7 @@ using Control = Eigen::Matrix<double, NQ, 1>;
 using Term = CostTerm<2 * NQ, 2 * NQ, NQ>;
 using Derivs = CostDerivatives<2 * NQ, 2 * NQ, NQ>;
 
-std::shared_ptr<const KinematicTree> robot() { return loadBranchRobot(JETDDP_ROBOTS_DIR); }
+std::shared_ptr<const KinematicTree> robot() { return loadBranchRobot(std::string(JETDDP_TEST_DATA_DIR) + "/robots"); }
 
 State randomState(std::mt19937& rng) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);

@@ -17,8 +17,8 @@
 namespace jetddp {
 namespace {
 
-const std::string kRobots = JETDDP_ROBOTS_DIR;
-const std::string kReference = JETDDP_REFERENCE_DIR;
+const std::string kRobots = std::string(JETDDP_TEST_DATA_DIR) + "/robots";
+const std::string kData = JETDDP_TEST_DATA_DIR;
 const std::string kUrdf = kRobots + "/branch_robot.urdf";
 const std::string kSrdf = kRobots + "/branch_robot.srdf";
 
@@ -119,11 +119,10 @@ TEST(KinematicTree, OrientationErrorIsSmoothAtTheIdentity) {
   EXPECT_LT((orientationError<double>(R0, R) - std::sin(0.2) * a).norm(), 1e-14);
 }
 
-std::string valkyrieUrdf() { return kReference + "/valkyrie/valkyrie_sim.urdf"; }
-std::string valkyrieSrdf() { return kReference + "/valkyrie/valkyrie_sim.srdf"; }
+std::string valkyrieUrdf() { return kData + "/valkyrie/valkyrie.urdf"; }
+std::string valkyrieSrdf() { return kData + "/valkyrie/valkyrie.srdf"; }
 
 TEST(KinematicTree, ValkyrieWholeBody) {
-  if (!std::filesystem::exists(valkyrieUrdf())) GTEST_SKIP() << "reference data absent: " << valkyrieUrdf();
   const auto tree = loadValkyrie(valkyrieUrdf(), valkyrieSrdf());
   ASSERT_EQ(tree->coordinates(), 38);
   EXPECT_EQ(tree->rootLink(), "pelvis");

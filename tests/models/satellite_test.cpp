@@ -13,13 +13,12 @@
 namespace jetddp {
 namespace {
 
-const std::string kReference = JETDDP_REFERENCE_DIR;
+const std::string kData = JETDDP_TEST_DATA_DIR;
 
-std::string referenceFile(const std::string& name) { return kReference + "/satellite/" + name; }
+std::string referenceFile(const std::string& name) { return kData + "/satellite/" + name; }
 
 TEST(Satellite, ShippedModelMatchesTheReferenceUrdf) {
   const std::string path = referenceFile("satellite.urdf");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
   const SatelliteModel shipped = defaultSatellite();
   const SatelliteModel loaded = loadSatelliteUrdf(path);
   EXPECT_EQ(loaded.mass, shipped.mass);
@@ -74,7 +73,6 @@ TEST(Satellite, UrdfErrorsNameTheCulprit) {
 
 TEST(Satellite, GeneratedStagesMatchTheReferenceCsv) {
   const std::string path = referenceFile("com_tracking_reference.csv");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
   const auto csv = loadRigidBodyReference(path);
   const auto generated = defaultSatelliteReference(1400);
   ASSERT_EQ(csv.size(), 1400u);

@@ -1,5 +1,5 @@
 // Experiment C (spec section 6): Valkyrie reaching with L2 and PseudoHuber control costs
-// (skipped without ../shared/reference), and the same problem on the shipped test robot.
+// (the shipped data/valkyrie model), and the same problem on the shipped test robot.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,11 +9,12 @@
 #include "problems/tree_reach_report.hpp"
 #include "problems/valkyrie_reach.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 namespace {
 
-const std::string kValkyrie = std::string(JETDDP_REFERENCE_DIR) + "/valkyrie/valkyrie_sim.urdf";
+const std::string kValkyrie = std::string(JETDDP_TEST_DATA_DIR) + "/valkyrie/valkyrie.urdf";
 
 struct ReachRun {
   SolverResult result;
@@ -23,7 +24,7 @@ struct ReachRun {
 template <int NQ>
 ReachRun solveReach(const std::shared_ptr<const KinematicTree>& tree, const TreeReachSettings& s) {
   const TreeReachProblem<NQ> problem = makeTreeReach<NQ>(tree, s);
-  SolverOptions o;  // the spec's: BoxFDDP, up to 500 iterations, gradient tol 1e-4, reg 1e-3
+  SolverOptions o = tightOptions();  // the spec's: BoxFDDP, up to 500 iterations, gradient tol 1e-4, reg 1e-3
   o.kind = SolverKind::BoxFddp;
   o.max_iterations = 500;
   o.gradient_tolerance = 1e-4;
@@ -42,7 +43,6 @@ std::string names(const std::vector<std::string>& v) {
 }
 
 TEST(ValkyrieReach, L2ReachesWithFeetHeldAndPseudoHuberMovesFarFewerJoints) {
-  if (!std::filesystem::exists(kValkyrie)) GTEST_SKIP() << "reference data absent: " << kValkyrie;
   const auto tree = loadValkyrie(kValkyrie, "");
   const ReachRun l2 = solveReach<38>(tree, valkyrieReachSettings(LossKind::L2));
   const ReachRun ph = solveReach<38>(tree, valkyrieReachSettings(LossKind::PseudoHuber));
@@ -74,7 +74,7 @@ TEST(ValkyrieReach, L2ReachesWithFeetHeldAndPseudoHuberMovesFarFewerJoints) {
 // The shipped robot reaching with its hand while its foot stays put: the sparse loss moves
 // fewer coordinates than L2.
 TEST(TreeReach, ShippedRobotReachesWithFewerJointsUnderPseudoHuber) {
-  const auto tree = loadBranchRobot(JETDDP_ROBOTS_DIR);
+  const auto tree = loadBranchRobot(std::string(JETDDP_TEST_DATA_DIR) + "/robots");
   const ReachRun l2 = solveReach<10>(tree, branchRobotReachSettings(LossKind::L2));
   const ReachRun ph = solveReach<10>(tree, branchRobotReachSettings(LossKind::PseudoHuber));
   for (const ReachRun* run : {&l2, &ph}) {
