@@ -1,4 +1,4 @@
-#include "app/json_writer.hpp"
+#include "io/json_writer.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,9 @@
-#include "app/summary.hpp"
+#include "io/run_summary.hpp"
 
 #include <algorithm>
 #include <sstream>
 
-#include "app/json_writer.hpp"
+#include "io/json_writer.hpp"
 
 namespace jetddp {
 
@@ -32,14 +32,18 @@ std::string summaryJson(const SolveSummary& s) {
       .field("goal", s.goal)
       .field("zero_controls", s.zero_controls)
       .field("zero_controls_tol", s.zero_controls_tol)
+      .field("exact_zero_controls", s.exact_zero_controls)
       .field("zero_tolerance", s.zero_tolerance)
       .field("num_controls", s.num_controls)
       .field("max_abs_control", s.max_abs_control)
       .field("bounds_violation", s.bounds_violation)
       .field("umin", s.umin)
       .field("umax", s.umax)
+      .field("control_reference", s.control_reference)
       .field("solve_time_s", s.solve_time_s)
-      .field("time_per_iteration_s", s.time_per_iteration_s);
+      .field("time_per_iteration_s", s.time_per_iteration_s)
+      .field("state_names", s.state_names)
+      .field("control_names", s.control_names);
   for (const auto& [name, values] : s.extras) {
     if (values.size() == 1) w.field(name, values[0]);
     else w.field(name, values);
@@ -87,7 +91,7 @@ std::string summaryText(const SolveSummary& s) {
       << " from goal [" << list(s.goal) << "]\n"
       << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " ("
       << pct << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= "
-      << s.zero_tolerance << "\n"
+      << s.zero_tolerance << "; " << s.exact_zero_controls << " exactly 0\n"
       << "  max |u|        " << s.max_abs_control;
   if (!s.umin.empty())
     out << " within [" << list(s.umin) << "] .. [" << list(s.umax) << "], bounds violation "
@@ -122,21 +126,6 @@ std::string iterationsCsv(const std::vector<IterationRecord>& history) {
         << r.step_length << ',' << r.expected_improvement << ',' << r.stop_measure << ','
         << r.time_s << '\n';
   return out.str();
-}
-
-void writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream file(path);
-  if (!file.good()) throw OutputError("cannot write " + path.string());
-  file << text;
-  if (!file.good()) throw OutputError("error while writing " + path.string());
-}
-
-std::filesystem::path makeOutputDirectory(const std::string& dir) {
-  const std::filesystem::path path(dir);
-  std::error_code ec;
-  std::filesystem::create_directories(path, ec);
-  if (ec) throw OutputError("cannot create output directory " + dir + ": " + ec.message());
-  return path;
 }
 
 }  // namespace jetddp

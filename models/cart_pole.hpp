@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace jetddp {
 
@@ -24,6 +26,9 @@ struct CartPole {
   double pole_mass = 1.0;
   double pole_length = 1.0;
   double gravity = 9.81;
+
+  static std::vector<std::string> stateNames() { return {"p", "theta", "pdot", "thetadot"}; }
+  static std::vector<std::string> controlNames() { return {"force"}; }
 
   template <class T>
   Eigen::Matrix<T, 4, 1> xdot(const Eigen::Matrix<T, 4, 1>& x,

@@ -9,6 +9,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 namespace jetddp {
 
@@ -17,6 +19,19 @@ struct DoubleIntegrator {
   static_assert(D > 0, "DoubleIntegrator needs at least one axis");
   static constexpr int NX = 2 * D;
   static constexpr int NU = D;
+
+  // q0.., v0.. and a0.. (acceleration per axis).
+  static std::vector<std::string> stateNames() {
+    std::vector<std::string> names;
+    for (const char* prefix : {"q", "v"})
+      for (int i = 0; i < D; ++i) names.push_back(prefix + std::to_string(i));
+    return names;
+  }
+  static std::vector<std::string> controlNames() {
+    std::vector<std::string> names;
+    for (int i = 0; i < D; ++i) names.push_back("a" + std::to_string(i));
+    return names;
+  }
 
   template <class T>
   Eigen::Matrix<T, 2 * D, 1> xdot(const Eigen::Matrix<T, 2 * D, 1>& x,

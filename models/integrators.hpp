@@ -15,6 +15,10 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
+
+#include "core/model_names.hpp"
+#include <string>
 
 #include "autodiff/nested_jet.hpp"
 #include "core/error.hpp"
@@ -48,6 +52,10 @@ struct Discretized {
 
   Continuous model;
   Integrator integrator = Integrator::ExplicitEuler;
+
+  // The continuous model's names, when it has them (core/model_names.hpp).
+  std::vector<std::string> stateNames() const { return stateNamesOf(model); }
+  std::vector<std::string> controlNames() const { return controlNamesOf(model); }
 
   template <class T>
   Eigen::Matrix<T, NX, 1> step(const Eigen::Matrix<T, NX, 1>& x, const Eigen::Matrix<T, NU, 1>& u,

@@ -15,6 +15,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 namespace jetddp {
 
@@ -25,6 +27,22 @@ struct JointSpaceDoubleIntegrator {
   static constexpr int NU = NQ;
   using State = Eigen::Matrix<double, NX, 1>;
   using Control = Eigen::Matrix<double, NU, 1>;
+
+  // Names of the NQ coordinates (e.g. the tree's joints); empty: q0.., for output files.
+  std::vector<std::string> coordinate_names;
+
+  // q_<name>.., qd_<name>.. and qdd_<name>.. (the accelerations).
+  std::vector<std::string> stateNames() const {
+    std::vector<std::string> names;
+    for (const char* prefix : {"q_", "qd_"})
+      for (int i = 0; i < NQ; ++i) names.push_back(prefix + coordinateName(i));
+    return names;
+  }
+  std::vector<std::string> controlNames() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < NQ; ++i) names.push_back("qdd_" + coordinateName(i));
+    return names;
+  }
 
   template <class T>
   Eigen::Matrix<T, NX, 1> step(const Eigen::Matrix<T, NX, 1>& x, const Eigen::Matrix<T, NU, 1>& u,
@@ -44,6 +62,11 @@ struct JointSpaceDoubleIntegrator {
     Fx.template topRightCorner<NQ, NQ>().diagonal().setConstant(dt);
     Fu.setZero();
     Fu.template bottomRows<NQ>().diagonal().setConstant(dt);
+  }
+
+ private:
+  std::string coordinateName(int i) const {
+    return static_cast<int>(coordinate_names.size()) == NQ ? coordinate_names[i] : std::to_string(i);
   }
 };
 

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace jetddp {
 
@@ -20,6 +22,9 @@ struct Pendulum {
   double length = 1.0;
   double gravity = 9.81;
   double damping = 0.1;
+
+  static std::vector<std::string> stateNames() { return {"theta", "thetadot"}; }
+  static std::vector<std::string> controlNames() { return {"torque"}; }
 
   template <class T>
   Eigen::Matrix<T, 2, 1> xdot(const Eigen::Matrix<T, 2, 1>& x,

@@ -56,9 +56,11 @@ inline SatelliteModel defaultSatellite() {
   SatelliteModel sat;
   sat.mass = 5000.0;
   sat.inertia = Eigen::Vector3d(12500.0, 12500.0, 32000.0).asDiagonal();
+  const std::vector<std::string> names = satelliteThrusterOrder();
   for (int i = 0; i < kSatelliteThrusters; ++i) {
     const Frame& f = frames[i];
     sat.thrusters[i] = thrusterFromFrame({f.x, f.y, f.z}, {f.roll, f.pitch, f.yaw});
+    sat.thrusters[i].name = names[i];
   }
   sat.validate();
   return sat;

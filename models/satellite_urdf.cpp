@@ -41,7 +41,8 @@ SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& sou
     // where several steering thrusters of the satellite sit.
     const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
     sat.thrusters[i] = Thruster{{pose.position.x, pose.position.y, pose.position.z},
-                                (q.normalized() * Eigen::Vector3d(0.0, 0.0, -1.0)).normalized()};
+                                (q.normalized() * Eigen::Vector3d(0.0, 0.0, -1.0)).normalized(),
+                                thrusters[i]};
   }
   try {
     sat.validate();

@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/rigid_body_state_space.hpp"
@@ -28,6 +29,7 @@ namespace jetddp {
 struct Thruster {
   Eigen::Vector3d position;   // in the body frame, m
   Eigen::Vector3d direction;  // unit push direction in the body frame
+  std::string name = {};      // for output files (e.g. "bot_0"); empty: "thruster<i>"
 };
 
 template <int NT>
@@ -39,6 +41,16 @@ struct ThrusterRigidBody {
   double mass = 1.0;
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();
   std::array<Thruster, NT> thrusters;
+
+  static std::vector<std::string> stateNames() {
+    return {"px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "wx", "wy", "wz"};
+  }
+  std::vector<std::string> controlNames() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < NT; ++i)
+      names.push_back(thrusters[i].name.empty() ? "thruster" + std::to_string(i) : thrusters[i].name);
+    return names;
+  }
 
   // Throws InvalidInput naming the culprit: mass > 0, inertia symmetric positive definite,
   // unit thrust directions.

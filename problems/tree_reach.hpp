@@ -67,7 +67,9 @@ TreeReachProblem<NQ> makeTreeReach(const std::shared_ptr<const KinematicTree>& t
           "tree reach: control limit must be finite and > 0, got ", s.control_limit);
   const Eigen::Matrix<double, 2 * NQ, 1> x0 = treeReachStart<NQ>(s);
   const Eigen::Matrix<double, NQ, 1> q0 = x0.template head<NQ>();
-  TreeReachProblem<NQ> problem(JointSpaceDoubleIntegrator<NQ>{}, s.knots, s.dt, x0);
+  JointSpaceDoubleIntegrator<NQ> model;
+  model.coordinate_names = tree->coordinateNames();
+  TreeReachProblem<NQ> problem(model, s.knots, s.dt, x0);
   auto limits = std::make_shared<JointLimitCost<NQ>>(*tree, s.limit_weight, s.limit_margin);
   for (const std::string& link : s.hold_links) {
     auto hold = std::make_shared<FramePoseHoldCost<NQ>>(tree, link, q0, s.hold_weight);

@@ -4,7 +4,7 @@
     /usr/bin/python3 scripts/plot.py DATA_DIR OUT_DIR
 
 DATA_DIR holds grid CSVs (jetddp grid), and solve directories (jetddp solve --out: summary.json,
-trajectory.csv with columns t,x0..,u0..). Every figure is a PNG in OUT_DIR; a figure whose data
+trajectory.csv: t, states, controls, named by the model). Every figure is a PNG in OUT_DIR; a figure whose data
 is missing is skipped with a note on stderr. Uses Debian's python3-matplotlib and python3-numpy,
 headless (Agg).
 """
@@ -51,11 +51,14 @@ def read_trajectory(directory):
     path = os.path.join(directory, "trajectory.csv")
     if not os.path.exists(path):
         return None
-    data = np.genfromtxt(path, delimiter=",", names=True)
-    names = data.dtype.names
-    t = data["t"]
-    x = np.column_stack([data[n] for n in names if n.startswith("x")])
-    u = np.column_stack([data[n] for n in names if n.startswith("u")])[:-1]  # last knot: no control
+    # Columns: t, the states, the controls (named by the model; summary.json says how many
+    # states). The last knot has no control (nan).
+    data = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)
+    with open(os.path.join(directory, "summary.json")) as f:
+        nx = len(json.load(f)["state_names"])
+    t = data[:, 0]
+    x = data[:, 1:1 + nx]
+    u = data[:-1, 1 + nx:]
     return t, x, u
 
 

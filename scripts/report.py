@@ -32,8 +32,9 @@ def read_solve(directory):
         return None, None
     with open(summary_path) as f:
         summary = json.load(f)
-    data = np.genfromtxt(traj_path, delimiter=",", names=True)
-    u = np.column_stack([data[n] for n in data.dtype.names if n.startswith("u")])[:-1]
+    # Columns: t, the states (summary's state_names), the controls; no control at the last knot.
+    data = np.genfromtxt(traj_path, delimiter=",", skip_header=1, ndmin=2)
+    u = data[:-1, 1 + len(summary["state_names"]):]
     return summary, u
 
 
