@@ -15,6 +15,45 @@ double parseNumber(const std::string& text, const std::string& what) {
   return v;
 }
 
+void ArgParser::declare(const FlagSpec& flag) {
+  if (values_.count(flag.name) || switches_.count(flag.name)) return;
+  flags_.push_back(flag);
+  (flag.meta.empty() ? switches_ : values_).insert(flag.name);
+}
+
+std::vector<std::string> ArgParser::givenFlags() const {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : given_) names.push_back(name);
+  return names;
+}
+
+std::string ArgParser::help() const {
+  constexpr std::size_t kColumn = 21, kWidth = 96;
+  std::string out;
+  for (const FlagSpec& f : flags_) {
+    std::string head = "  " + f.name + (f.meta.empty() ? "" : " " + f.meta);
+    std::string text = f.help + (f.fallback.empty() ? "" : " (default " + f.fallback + ")");
+    // Greedy word wrap of the text into the column right of the flag.
+    std::vector<std::string> lines(1);
+    std::stringstream words(text);
+    for (std::string word; words >> word;) {
+      if (!lines.back().empty() && kColumn + lines.back().size() + 1 + word.size() > kWidth)
+        lines.emplace_back();
+      lines.back() += (lines.back().empty() ? "" : " ") + word;
+    }
+    if (head.size() + 1 > kColumn) {
+      out += head + "\n";
+      head.clear();
+    }
+    for (const std::string& line : lines) {
+      head.resize(kColumn, ' ');
+      out += head + line + "\n";
+      head.clear();
+    }
+  }
+  return out;
+}
+
 void ArgParser::parse(int argc, const char* const* argv, int first) {
   for (int i = first; i < argc; ++i) {
     std::string arg = argv[i];

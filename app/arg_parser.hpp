@@ -1,13 +1,15 @@
-// Command-line flags of the form --name VALUE, --name=VALUE and --switch.
+// Command-line flags of the form --name VALUE, --name=VALUE and --switch, declared once with
+// their help text and default, so that parsing and the help come from one declaration.
 //
-// Flags are declared first (with or without a value); parse() rejects anything else with a
-// UsageError that names the flag, so the program can print one line and exit with code 2.
+// parse() rejects undeclared flags with a UsageError that names the flag, so the program can
+// print one line and exit with code 2. help() formats the declared flags in order.
 //
 //   jetddp::ArgParser args;
-//   args.declareValue("--loss");  args.declareSwitch("--json");
-//   args.parse(argc, argv, 2);                 // skip program name and sub-command
+//   args.declare({"--loss", "L", "control loss", "huber"});
+//   args.declare({"--json", "", "JSON on stdout", ""});       // no meta: a switch
+//   args.parse(argc, argv, 2);                                 // skip program and command
 //   std::string loss = args.value("--loss", "huber");
-//   double beta = args.number("--beta", 1e-3); // UsageError on "abc"
+//   double beta = args.number("--beta", 1e-3);                 // UsageError on "abc"
 #pragma once
 
 #include <map>
@@ -23,10 +25,17 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct FlagSpec {
+  std::string name;      // "--reg-init"
+  std::string meta;      // "R" for a value; "" for a switch
+  std::string help;      // what it does
+  std::string fallback;  // the default, as shown in the help ("" for none)
+};
+
 class ArgParser {
  public:
-  void declareValue(const std::string& name) { values_.insert(name); }
-  void declareSwitch(const std::string& name) { switches_.insert(name); }
+  // A flag declared twice keeps its first declaration.
+  void declare(const FlagSpec& flag);
   void parse(int argc, const char* const* argv, int first);
 
   bool has(const std::string& name) const { return given_.count(name) > 0; }
@@ -35,8 +44,14 @@ class ArgParser {
   int integer(const std::string& name, int fallback) const;
   // A comma-separated list of numbers ("1e-3" or "1e-3,2e-3").
   std::vector<double> numbers(const std::string& name, const std::vector<double>& fallback) const;
+  // The flags given on the command line, in name order.
+  std::vector<std::string> givenFlags() const;
+
+  // The declared flags, one block each: "  --name META   help (default ...)", wrapped.
+  std::string help() const;
 
  private:
+  std::vector<FlagSpec> flags_;
   std::set<std::string> values_, switches_;
   std::map<std::string, std::string> given_;
 };

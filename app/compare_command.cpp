@@ -7,19 +7,28 @@
 #include <vector>
 
 #include "app/run_settings.hpp"
-#include "app/run_solver.hpp"
-#include "app/summary.hpp"
+#include "io/output_files.hpp"
+#include "io/run_summary.hpp"
 
 namespace jetddp {
 
+namespace {
+void declareCompareFlags(ArgParser& args) {
+  args.declare({"--solvers", "LIST",
+                "comma-separated: ddp, ilqr, fddp, boxddp, boxfddp, lbfgs, nlopt:<ALGORITHM>",
+                "boxfddp,fddp,ddp,lbfgs"});
+  declareRunFlags(args, "compare");
+}
+}  // namespace
+
 std::string compareUsage() {
-  return std::string(R"(usage: jetddp compare --solvers S1,S2,... [flags]
+  ArgParser args;
+  declareCompareFlags(args);
+  return R"(usage: jetddp compare --solvers S1,S2,... [flags]
 
 Runs each solver on the identical problem and compares them.
 
-  --solvers LIST     comma-separated: ddp, ilqr, fddp, boxddp, boxfddp, lbfgs,
-                     nlopt:<ALGORITHM>                    (default boxfddp,fddp,ddp,lbfgs)
-)") + runFlagsHelp() +
+)" + args.help() +
          R"(
 Writes compare.csv and convergence_<solver>.csv under --out (default jetddp_compare).
 )";
@@ -76,15 +85,14 @@ std::string convergenceCsv(const std::vector<IterationRecord>& history) {
 int runCompareCommand(int argc, const char* const* argv, int first) {
   return reportingErrors("compare", [&] {
     ArgParser args;
-    declareRunFlags(args);
-    args.declareValue("--solvers");
+    declareCompareFlags(args);
     args.parse(argc, argv, first);
     if (args.has("--help")) {
       std::cout << compareUsage();
       return 0;
     }
-    if (args.has("--solver")) throw UsageError("compare takes --solvers (a list), not --solver");
-    const RunSettings settings = readRunSettings(args);
+    const ProblemEntry& entry = chosenProblem(args);
+    const RunSettings settings = readRunSettings(args, entry);
     const std::vector<std::string> solvers =
         splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs"));
     if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
@@ -92,16 +100,14 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
     const std::filesystem::path dir =
         makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
     std::vector<SolveSummary> rows;
-    withProblem(args, settings, [&](const auto& problem, const auto& goal,
-                                    const std::string& integrator) {
-      for (const auto& solver : solvers) {
-        const auto run = runSolver(problem, goal, settings, solver, integrator);
-        rows.push_back(run.summary);
-        writeFile(dir / ("convergence_" + fileSafe(solver) + ".csv"),
-                  convergenceCsv(run.result.history));
-      }
-    });
-    writeFile(dir / "compare.csv", compareCsv(rows));
+    const PreparedProblem problem = entry.prepare(args, settings);
+    for (const auto& solver : solvers) {
+      const ProblemRun run = problem.solve(solver, {}, nullptr);
+      rows.push_back(run.summary);
+      writeFileAtomically(dir / ("convergence_" + fileSafe(solver) + ".csv"),
+                          convergenceCsv(run.result.history));
+    }
+    writeFileAtomically(dir / "compare.csv", compareCsv(rows));
     if (settings.json) {
       std::cout << "[\n";
       for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -18,8 +18,8 @@
 
 #include "app/grid_axis.hpp"
 #include "app/run_settings.hpp"
-#include "app/run_solver.hpp"
-#include "app/summary.hpp"
+#include "io/output_files.hpp"
+#include "io/run_summary.hpp"
 
 namespace jetddp {
 
@@ -29,23 +29,29 @@ const char* kHeader =
     "loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
     "zero_controls_tol,final_state_error,solve_time_s,converged,max_abs_control";
 
+void declareGridFlags(ArgParser& args) {
+  args.declare({"--loss", "L[,L..]", "losses of the grid", "the problem's"});
+  args.declare({"--beta", "AXIS", "list B1,B2,.. or log range FIRST:LAST:COUNT", "the problem's"});
+  args.declare({"--lambda", "AXIS", "list or log range", "the problem's for each loss"});
+  args.declare({"--jobs", "N", "cells solved in parallel (results do not depend on N)", "1"});
+  args.declare({"--out", "FILE.csv", "the results", "grid.csv"});
+  args.declare({"--resume", "", "keep the rows already in FILE.csv and solve only the missing cells", ""});
+  args.declare({"--warm-start", "",
+                "start each cell from the previous lambda's solution (same loss and beta; cells "
+                "then run in order along lambda)", ""});
+  args.declare({"--quiet", "", "no progress on stderr", ""});
+  declareRunFlags(args, "grid");
+}
+
 std::string gridUsage() {
+  ArgParser args;
+  declareGridFlags(args);
   return std::string(R"(usage: jetddp grid [flags]
 
 Solves one problem for every (loss, beta, lambda) of a grid and writes one CSV row per cell:
   )") + kHeader + R"(
 
-  --loss L[,L..]     losses of the grid                           (default huber)
-  --beta AXIS        list B1,B2,.. or log range FIRST:LAST:COUNT  (default: the problem's)
-  --lambda AXIS      list or log range                            (default: the loss's)
-  --solver S         one solver for every cell                    (default boxfddp)
-  --jobs N           cells solved in parallel (results do not depend on N)  (default 1)
-  --out FILE.csv     the results                                  (default grid.csv)
-  --resume           keep the rows already in FILE.csv and solve only the missing cells
-  --warm-start       start each cell from the previous lambda's solution (same loss
-                     and beta; cells then run in order along lambda)
-  --quiet            no progress on stderr
-)" + runFlagsHelp() + R"(
+)" + args.help() + R"(
 Ctrl-C stops after the running cells; the rows written are kept (exit code 130).
 )";
 }
@@ -138,15 +144,14 @@ class Progress {
 int runGridCommand(int argc, const char* const* argv, int first) {
   return reportingErrors("grid", [&] {
     ArgParser args;
-    declareRunFlags(args);
-    args.declareValue("--jobs");
-    for (const char* flag : {"--resume", "--warm-start", "--quiet"}) args.declareSwitch(flag);
+    declareGridFlags(args);
     args.parse(argc, argv, first);
     if (args.has("--help")) {
       std::cout << gridUsage();
       return 0;
     }
-    RunSettings settings = readRunSettings(args, true);
+    const ProblemEntry& entry = chosenProblem(args);
+    RunSettings settings = readRunSettings(args, entry, true);
     settings.options.log = nullptr;  // one log per cell would interleave
     checkSolverName(settings.solver);
     const int jobs = args.integer("--jobs", 1);
@@ -155,7 +160,7 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     const bool warm = args.has("--warm-start");
 
     std::vector<LossKind> losses;
-    for (const std::string& name : splitList(args.value("--loss", "huber"))) {
+    for (const std::string& name : splitList(args.value("--loss", to_string(entry.default_loss)))) {
       try {
         losses.push_back(parseLossKind(name));
       } catch (const InvalidInput& e) {
@@ -168,12 +173,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     std::vector<Cell> cells;
     for (LossKind loss : losses) {
       std::vector<double> lambdas;
-      if (args.has("--lambda")) {
-        lambdas = parseGridAxis(args.value("--lambda", ""), "--lambda");
-      } else {
-        const std::vector<double> d = problemDefaultLambda(settings.problem, loss);
-        lambdas = d.empty() ? std::vector<double>{defaultLambda(loss)} : d;
-      }
+      lambdas = args.has("--lambda") ? parseGridAxis(args.value("--lambda", ""), "--lambda")
+                                     : entry.defaults(loss).control.lambdaOrDefault();
       for (double beta : betas)
         for (double lambda : lambdas) cells.push_back({loss, beta, lambda});
     }
@@ -211,23 +212,13 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       cell.control.loss = cells[i].loss;
       cell.control.beta = {cells[i].beta};
       cell.control.lambda = {cells[i].lambda};
-      std::string row;
-      withProblem(args, cell, [&](const auto& problem, const auto& goal, const std::string& integrator) {
-        using Problem = std::decay_t<decltype(problem)>;
-        using Control = typename Problem::Control;
-        std::vector<Control> start;
-        if (warm && previous.size() == static_cast<std::size_t>((problem.knots - 1) * Problem::NU)) {
-          start.resize(static_cast<std::size_t>(problem.knots - 1));
-          for (std::size_t t = 0; t < start.size(); ++t)
-            for (int k = 0; k < Problem::NU; ++k) start[t][k] = previous[t * Problem::NU + k];
-        }
-        const auto run = runSolver(problem, goal, cell, cell.solver, integrator, start, &g_interrupted);
-        if (run.result.status == SolverStatus::StoppedByCallback) return;  // interrupted: no row
-        previous.clear();
-        for (const auto& u : run.trajectory.U) previous.insert(previous.end(), u.data(), u.data() + Problem::NU);
-        row = rowOf(cells[i], run.summary);
-      });
-      return row;
+      // Each cell builds its own problem (its loss differs), so cells share nothing mutable.
+      const PreparedProblem problem = entry.prepare(args, cell);
+      const ProblemRun run = problem.solve(cell.solver, warm ? previous : std::vector<double>{},
+                                           &g_interrupted);
+      if (run.result.status == SolverStatus::StoppedByCallback) return std::string();  // no row
+      previous = run.controls;
+      return rowOf(cells[i], run.summary);
     };
 
     auto worker = [&] {

@@ -3,6 +3,7 @@
 //   jetddp solve [flags]     solve a reference problem (jetddp solve --help)
 //   jetddp compare [flags]   several solvers on one problem (jetddp compare --help)
 //   jetddp grid [flags]      a (loss, beta, lambda) grid of solves (jetddp grid --help)
+//   jetddp data [FILE]       where the shipped data is looked for / found
 //   jetddp --help | --version
 #include <exception>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include "app/compare_command.hpp"
 #include "app/grid_command.hpp"
 #include "app/solve_command.hpp"
+#include "core/data_files.hpp"
+#include "core/error.hpp"
 
 namespace {
 
@@ -20,9 +23,11 @@ Sparsity-inducing optimal control via differential dynamic programming.
 
 commands:
   solve      solve a reference problem (cart-pole, pendulum, double integrator,
-             satellite, valkyrie)
+             satellite, valkyrie, quadrotor)
   compare    run several solvers (DDP family, NLopt L-BFGS) on the identical problem
   grid       solve a (loss, beta, lambda) grid in parallel, one CSV row per cell
+  data       the folders searched for the shipped data ($JETDDP_DATA_DIR, the install
+             prefix, the source tree), or with FILE (e.g. valkyrie/valkyrie.urdf) its path
 
   jetddp <command> --help   flags of a command
   jetddp --version          print the version
@@ -48,6 +53,23 @@ int main(int argc, char** argv) {
     if (command == "solve") return jetddp::runSolveCommand(argc, argv, 2);
     if (command == "compare") return jetddp::runCompareCommand(argc, argv, 2);
     if (command == "grid") return jetddp::runGridCommand(argc, argv, 2);
+    if (command == "data") {
+      if (argc > 3) {
+        std::cerr << "jetddp data: takes at most one FILE, got " << argc - 2 << "\n";
+        return 2;
+      }
+      if (argc == 3) {
+        try {
+          std::cout << jetddp::findDataFile(argv[2]) << "\n";
+        } catch (const jetddp::InvalidInput& e) {
+          std::cerr << "jetddp data: " << e.what() << "\n";
+          return 2;
+        }
+        return 0;
+      }
+      for (const std::string& dir : jetddp::dataDirectories()) std::cout << dir << "\n";
+      return 0;
+    }
     std::cerr << "jetddp: unknown command '" << command << "' (try jetddp --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -1,110 +1,116 @@
-// Runs one named solver on a problem and summarises the outcome (used by solve and compare).
+// Turns a typed problem into the program's type-erased PreparedProblem: bounds from the
+// flags applied, any solver by name (DDP family or NLopt), the summary of every solve.
+// Included only by the problem files in app/problems/, so each model's solvers are compiled
+// once, in its own translation unit.
 //
-//   SolveRun run = runSolver(problem, goal, settings, "lbfgs", "euler");
-//   std::cout << summaryText(run.summary);
+//   return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), settings);
 #pragma once
 
-#include <algorithm>
-#include <atomic>
-#include <vector>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "app/problem_extras.hpp"
+#include "app/problem_registry.hpp"
 #include "app/run_settings.hpp"
-#include "app/summary.hpp"
-#include "losses/sparsity.hpp"
+#include "io/summarize.hpp"
+#include "io/trajectory_csv.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/nlopt_shooting.hpp"
 
 namespace jetddp {
 
-template <int NX, int NU>
-struct SolveRun {
-  SolveSummary summary;
-  SolverResult result;
-  Trajectory<NX, NU> trajectory;
+// Problem-specific summary fields (the satellite's impulses, Valkyrie's moving joints).
+struct SummaryExtras {
+  std::vector<std::pair<std::string, std::vector<double>>> numbers;
+  std::vector<std::pair<std::string, std::vector<std::string>>> names;
 };
 
-// Optional: `start` is an initial control sequence (knots - 1 controls, e.g. a neighbouring
-// grid cell's solution; empty: zeros); `stop`, when it becomes true, ends a DDP-family solve
-// after its current iteration (status stopped_by_callback).
-template <class Problem>
-SolveRun<Problem::NX, Problem::NU> runSolver(const Problem& problem,
-                                             const typename Problem::State& goal,
-                                             const RunSettings& c, const std::string& solver,
-                                             const std::string& integrator,
-                                             const std::vector<typename Problem::Control>& start = {},
-                                             const std::atomic<bool>* stop = nullptr) {
-  using Model = typename Problem::Model;
-  SolveRun<Problem::NX, Problem::NU> run;
-  Trajectory<Problem::NX, Problem::NU> guess(problem.knots);
-  require(start.empty() || start.size() == guess.U.size(), "initial controls: got ", start.size(),
-          ", expected ", guess.U.size());
-  if (!start.empty()) guess.U = start;
-  const std::string algorithm = nloptAlgorithmOf(solver);
-  if (algorithm.empty()) {
-    SolverOptions options = c.options;
-    options.kind = parseSolverKind(solver);
-    DdpSolver<Model> ddp(problem, options);
-    if (stop != nullptr) ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
-    run.result = ddp.solve(guess, false);
-    run.trajectory = ddp.solution();
-  } else {
-    NloptOptions options = c.nlopt;
-    options.algorithm = algorithm;
-    NloptShootingSolver<Model> nlopt(problem, options);
-    run.result = nlopt.solve(guess);
-    run.trajectory = nlopt.solution();
-  }
-  const auto& traj = run.trajectory;
-  const SolverResult& result = run.result;
-  const auto breakdown = problem.breakdown(traj);
-  const auto loss = c.control.makeLoss<Problem::NU>();
-
-  SolveSummary& s = run.summary;
-  s.problem = c.problem;
-  s.solver = solver;
-  s.loss = to_string(c.control.loss);
-  s.curvature = to_string(c.control.curvature);
-  s.beta = c.control.beta;
-  s.lambda = c.control.lambdaOrDefault();
-  s.integrator = integrator;
-  s.knots = problem.knots;
-  s.dt = problem.dt;
-  s.clamp = c.options.clamp_controls;
-  s.status = to_string(result.status);
-  s.message = result.message;
-  s.converged = result.converged();
-  s.iterations = result.iterations;
-  s.evaluations = result.evaluations;
-  s.cost = result.cost;
-  s.task_cost = breakdown.task;
-  s.control_cost = breakdown.control;
-  s.final_state_error = Problem::StateSpace::difference(goal, traj.X.back()).norm();
-  for (int i = 0; i < Problem::NX; ++i) {
-    s.final_state.push_back(traj.X.back()[i]);
-    s.goal.push_back(goal[i]);
-  }
-  s.zero_controls = countZeroControls(traj.U, loss.beta());
-  s.zero_controls_tol = countSmallControls(traj.U, c.zero_tol);
-  s.zero_tolerance = c.zero_tol;
-  s.num_controls = traj.U.size() * Problem::NU;
-  for (const auto& u : traj.U) {
-    s.max_abs_control = std::max(s.max_abs_control, u.cwiseAbs().maxCoeff());
-    if (problem.has_bounds)
-      s.bounds_violation = std::max({s.bounds_violation, (problem.lower - u).maxCoeff(),
-                                     (u - problem.upper).maxCoeff()});
-  }
-  for (int i = 0; i < Problem::NU && problem.has_bounds; ++i) {
-    s.umin.push_back(problem.lower[i]);
-    s.umax.push_back(problem.upper[i]);
-  }
-  s.solve_time_s = result.wall_time_s;
-  s.time_per_iteration_s = result.iterations ? result.wall_time_s / result.iterations : 0.0;
-  SummaryExtras extras = problemExtras(problem, traj, goal);
-  s.extras = std::move(extras.numbers);
-  s.name_extras = std::move(extras.names);
-  return run;
+// --umin/--umax: one value for every control or one per control.
+template <class Control>
+Control boundsFrom(const std::vector<double>& v, const char* flag) {
+  constexpr int NU = Control::RowsAtCompileTime;
+  if (v.size() != 1 && v.size() != static_cast<std::size_t>(NU))
+    throw UsageError(concat(flag, " needs ", perControlCount(NU), ", got ", v.size()));
+  Control out;
+  for (int i = 0; i < NU; ++i) out[i] = v.size() == 1 ? v[0] : v[i];
+  return out;
 }
+
+// `extras(problem, trajectory)` adds problem-specific fields; `guess` is the initial control
+// sequence when the caller gives none (empty: zeros).
+template <class Problem, class Extras>
+PreparedProblem preparedProblem(Problem problem, const typename Problem::State& goal,
+                                const RunSettings& s, Extras extras,
+                                std::vector<typename Problem::Control> guess = {}) {
+  using Model = typename Problem::Model;
+  using Control = typename Problem::Control;
+  constexpr int NU = Problem::NU;
+  if (!s.umin.empty() || !s.umax.empty()) {
+    const Control lo = s.umin.empty() ? problem.lower : boundsFrom<Control>(s.umin, "--umin");
+    const Control hi = s.umax.empty() ? problem.upper : boundsFrom<Control>(s.umax, "--umax");
+    problem.setControlBounds(lo, hi);
+  }
+  problem.validate();
+  auto shared = std::make_shared<const Problem>(std::move(problem));
+  PreparedProblem prepared;
+  prepared.solve = [shared, goal, s, extras, guess](const std::string& solver,
+                                                    const std::vector<double>& start,
+                                                    const std::atomic<bool>* stop) {
+    const Problem& p = *shared;
+    Trajectory<Problem::NX, NU> initial(p.knots);
+    const std::size_t controls = initial.U.size();
+    require(start.empty() || start.size() == controls * NU, "initial controls: got ",
+            start.size(), " values, expected ", controls * NU);
+    if (!start.empty()) {
+      for (std::size_t t = 0; t < controls; ++t)
+        for (int i = 0; i < NU; ++i) initial.U[t][i] = start[t * NU + i];
+    } else if (guess.size() == controls) {
+      initial.U = guess;
+    }
+    ProblemRun run;
+    auto trajectory = std::make_shared<Trajectory<Problem::NX, NU>>();
+    const std::string algorithm = nloptAlgorithmOf(solver);
+    if (algorithm.empty()) {
+      SolverOptions options = s.options;
+      options.kind = parseSolverKind(solver);
+      DdpSolver<Model> ddp(p, options);
+      if (stop != nullptr) ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
+      run.result = ddp.solve(initial, false);
+      *trajectory = ddp.solution();
+    } else {
+      NloptOptions options = s.nlopt;
+      options.algorithm = algorithm;
+      NloptShootingSolver<Model> nlopt(p, options);
+      run.result = nlopt.solve(initial);
+      *trajectory = nlopt.solution();
+    }
+    RunLabels labels;
+    labels.problem = s.problem;
+    labels.solver = solver;
+    labels.integrator = s.integrator;
+    labels.zero_tolerance = s.zero_tol;
+    labels.clamp = s.options.clamp_controls;
+    run.summary = summarize(p, run.result, *trajectory, goal, labels);
+    SummaryExtras more = extras(p, *trajectory);
+    run.summary.extras = std::move(more.numbers);
+    run.summary.name_extras = std::move(more.names);
+    for (const auto& u : trajectory->U) run.controls.insert(run.controls.end(), u.data(), u.data() + NU);
+    run.trajectory_csv = [shared, trajectory] {
+      return trajectoryCsv(*trajectory, shared->dt, stateNamesOf(shared->model),
+                           controlNamesOf(shared->model));
+    };
+    return run;
+  };
+  return prepared;
+}
+
+// No problem-specific fields.
+struct NoExtras {
+  template <class Problem, class Traj>
+  SummaryExtras operator()(const Problem&, const Traj&) const {
+    return {};
+  }
+};
 
 }  // namespace jetddp

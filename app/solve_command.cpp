@@ -5,23 +5,28 @@
 #include <string>
 
 #include "app/run_settings.hpp"
-#include "app/run_solver.hpp"
-#include "app/summary.hpp"
+#include "io/output_files.hpp"
+#include "io/run_summary.hpp"
 
 namespace jetddp {
 
+namespace {
+void declareSolveFlags(ArgParser& args) { declareRunFlags(args, "solve"); }
+}  // namespace
+
 std::string solveUsage() {
-  return std::string(R"(usage: jetddp solve [flags]
+  ArgParser args;
+  declareSolveFlags(args);
+  return R"(usage: jetddp solve [flags]
 
 Solves a reference optimal control problem with a sparsity-inducing control loss.
 With no flags: the cart-pole swing-up of the spec (200 knots, dt 0.01 s, |u| <= 30 N) with
 BoxFDDP, Huber loss beta 1e-3, lambda 25.
 
-  --solver S         ddp | ilqr | fddp | boxddp | boxfddp | lbfgs | nlopt:<ALGORITHM>
-                     (any gradient-based NLopt algorithm, e.g. nlopt:LD_MMA)  (default boxfddp)
-)") + runFlagsHelp() +
+)" + args.help() +
          R"(
-With --out DIR: summary.json, trajectory.csv (t,x0..,u0..), iterations.csv.
+With --out DIR: summary.json, trajectory.csv (t, states, controls, named by the model; the
+last knot's controls are nan), iterations.csv; scripts/plot_run.py DIR draws them.
 Exit code: 0 converged, 3 stopped without converging, 2 bad usage, 1 other errors.
 )";
 }
@@ -29,28 +34,29 @@ Exit code: 0 converged, 3 stopped without converging, 2 bad usage, 1 other error
 int runSolveCommand(int argc, const char* const* argv, int first) {
   return reportingErrors("solve", [&] {
     ArgParser args;
-    declareRunFlags(args);
+    declareSolveFlags(args);
     args.parse(argc, argv, first);
     if (args.has("--help")) {
       std::cout << solveUsage();
       return 0;
     }
-    const RunSettings settings = readRunSettings(args);
+    const ProblemEntry& entry = chosenProblem(args);
+    const RunSettings settings = readRunSettings(args, entry);
     checkSolverName(settings.solver);
-    SolveSummary summary;
-    withProblem(args, settings, [&](const auto& problem, const auto& goal,
-                                    const std::string& integrator) {
-      const auto run = runSolver(problem, goal, settings, settings.solver, integrator);
-      summary = run.summary;
-      if (!settings.out.empty()) {
-        const std::filesystem::path dir = makeOutputDirectory(settings.out);
-        writeFile(dir / "summary.json", summaryJson(summary));
-        writeFile(dir / "trajectory.csv", trajectoryCsv(run.trajectory, problem.dt));
-        writeFile(dir / "iterations.csv", iterationsCsv(run.result.history));
-      }
-    });
-    std::cout << (settings.json ? summaryJson(summary) : summaryText(summary));
-    return summary.converged ? 0 : 3;
+    const PreparedProblem problem = entry.prepare(args, settings);
+    const ProblemRun run = problem.solve(settings.solver, {}, nullptr);
+    if (!settings.out.empty()) {
+      // Everything is formatted before the first file is replaced.
+      const std::string json = summaryJson(run.summary);
+      const std::string trajectory = run.trajectory_csv();
+      const std::string iterations = iterationsCsv(run.result.history);
+      const std::filesystem::path dir = makeOutputDirectory(settings.out);
+      writeFileAtomically(dir / "trajectory.csv", trajectory);
+      writeFileAtomically(dir / "iterations.csv", iterations);
+      writeFileAtomically(dir / "summary.json", json);
+    }
+    std::cout << (settings.json ? summaryJson(run.summary) : summaryText(run.summary));
+    return run.summary.converged ? 0 : 3;
   });
 }
 

@@ -65,6 +65,7 @@ int main() {
   options.kind = jetddp::SolverKind::Ddp;  // full DDP: the unicycle's step is scalar code
   options.reg_init = 1e-3;
   options.gradient_tolerance = 1e-8;
+  options.cost_tolerance = 1e-12;  // stop on the gradient rule only
   jetddp::DdpSolver<Unicycle> solver(problem, options);
   const jetddp::SolverResult result = solver.solve();
   const auto& traj = solver.solution();

@@ -23,6 +23,7 @@ int main() {
   ddp_options.kind = jetddp::SolverKind::BoxFddp;
   ddp_options.reg_init = 0.1;
   ddp_options.gradient_tolerance = 1e-7;
+  ddp_options.cost_tolerance = 1e-12;  // stop on the gradient rule only
   jetddp::DdpSolver<jetddp::PendulumModel> ddp(problem, ddp_options);
   const jetddp::SolverResult ddp_result = ddp.solve();
 

@@ -1,4 +1,4 @@
-// Sparse joint selection on a kinematic tree: the shipped test robot (models/robots/) reaches
+// Sparse joint selection on a kinematic tree: the shipped test robot (data/robots/) reaches
 // with its hand while its foot stays put, once with an L2 control cost and once with
 // PseudoHuber. L2 spreads the motion over every coordinate that helps; PseudoHuber picks the
 // one joint the task needs (the shoulder). The same code runs Valkyrie with
@@ -26,6 +26,7 @@ TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree, const Tr
   options.max_iterations = 500;
   options.gradient_tolerance = 1e-4;
   options.reg_init = 1e-3;
+  options.cost_tolerance = 1e-12;  // stop on the gradient rule only
   DdpSolver<JointSpaceDoubleIntegrator<NQ>> solver(problem, options);
   const SolverResult result = solver.solve();
   const TreeReachReport report = treeReachReport(problem, solver.solution());
@@ -41,11 +42,11 @@ TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree, const Tr
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string dir = JETDDP_ROBOTS_DIR;
-  const std::string urdf = argc > 2 ? argv[1] : dir + "/branch_robot.urdf";
-  const std::string srdf = argc > 2 ? argv[2] : dir + "/branch_robot.srdf";
   try {
-    const auto tree = std::make_shared<const KinematicTree>(loadKinematicTree(urdf, srdf, "whole_body"));
+    // The shipped robot (data/robots, found wherever JetDDP is installed), or the given files.
+    const auto tree = argc > 2 ? std::make_shared<const KinematicTree>(
+                                     loadKinematicTree(argv[1], argv[2], "whole_body"))
+                               : loadBranchRobot();
     // Start, target (where the shoulder alone at 0.8 rad puts the hand), foot hold and the
     // per-loss weights and limits: problems/branch_robot_reach.hpp.
     const TreeReachReport l2 = solve(tree, branchRobotReachSettings(LossKind::L2));

@@ -19,6 +19,7 @@
 #include "models/cart_pole.hpp"
 #include "models/integrators.hpp"
 #include "problems/control_loss_settings.hpp"
+#include "solvers/solver_options.hpp"
 
 namespace jetddp {
 
@@ -36,6 +37,19 @@ using CartPoleModel = Discretized<CartPole>;
 using CartPoleProblem = ShootingProblem<CartPoleModel>;
 
 inline Eigen::Vector4d cartPoleGoal() { return Eigen::Vector4d(0.0, M_PI, 0.0, 0.0); }
+
+// The solver settings of the spec's public cart-pole configuration (section 4): BoxFDDP, up
+// to 1000 iterations, gradient tolerance 1e-5, cost tolerance 1e-6, regularisation 0.1.
+// Also the pendulum's and the double integrator's, and SolverOptions' own defaults.
+inline SolverOptions cartPoleSwingUpSolverOptions() {
+  SolverOptions o;
+  o.kind = SolverKind::BoxFddp;
+  o.max_iterations = 1000;
+  o.gradient_tolerance = 1e-5;
+  o.cost_tolerance = 1e-6;
+  o.reg_init = 0.1;
+  return o;
+}
 
 inline CartPoleProblem makeCartPoleSwingUp(const CartPoleSwingUpSettings& s = {}) {
   require(s.force_limit > 0.0, "cart-pole: force limit must be > 0, got ", s.force_limit);

@@ -15,6 +15,7 @@
 #include "models/double_integrator.hpp"
 #include "models/integrators.hpp"
 #include "problems/control_loss_settings.hpp"
+#include "solvers/solver_options.hpp"
 
 namespace jetddp {
 
@@ -31,6 +32,10 @@ using DoubleIntegratorModel = Discretized<DoubleIntegrator<2>>;
 using DoubleIntegratorProblem = ShootingProblem<DoubleIntegratorModel>;
 
 inline Eigen::Vector4d doubleIntegratorGoal() { return Eigen::Vector4d::Zero(); }
+
+// Solved with the library's defaults, the cart-pole's settings (BoxFDDP, up to 1000
+// iterations, gradient tolerance 1e-5, cost tolerance 1e-6, regularisation 0.1).
+inline SolverOptions doubleIntegratorReachSolverOptions() { return SolverOptions{}; }
 
 inline DoubleIntegratorProblem makeDoubleIntegratorReach(
     const DoubleIntegratorReachSettings& s = {}) {

@@ -16,6 +16,7 @@
 #include "models/integrators.hpp"
 #include "models/pendulum.hpp"
 #include "problems/control_loss_settings.hpp"
+#include "solvers/solver_options.hpp"
 
 namespace jetddp {
 
@@ -33,6 +34,10 @@ using PendulumModel = Discretized<Pendulum>;
 using PendulumProblem = ShootingProblem<PendulumModel>;
 
 inline Eigen::Vector2d pendulumGoal() { return Eigen::Vector2d(M_PI, 0.0); }
+
+// Solved with the library's defaults, the cart-pole's settings (BoxFDDP, up to 1000
+// iterations, gradient tolerance 1e-5, cost tolerance 1e-6, regularisation 0.1).
+inline SolverOptions pendulumSwingUpSolverOptions() { return SolverOptions{}; }
 
 inline PendulumProblem makePendulumSwingUp(const PendulumSwingUpSettings& s = {}) {
   require(s.torque_limit > 0.0, "pendulum: torque limit must be > 0, got ", s.torque_limit);

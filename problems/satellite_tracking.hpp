@@ -23,6 +23,7 @@
 #include "models/satellite_urdf.hpp"
 #include "problems/control_loss_settings.hpp"
 #include "problems/tracking_reference.hpp"
+#include "solvers/solver_options.hpp"
 
 namespace jetddp {
 
@@ -54,6 +55,18 @@ inline std::vector<RigidBodyState> defaultSatelliteReference(int knots) {
                                            {{5, 0, 0}, {0, 0, 0}},
                                            {{0, 0, -5}, {0, 0, 0}}};
   return stagedReference(start, stages, 50, 300, knots);
+}
+
+// The spec's solver settings (section 5): BoxFDDP, 200 iterations, initial regularisation 10,
+// function and gradient tolerance 1e-5.
+inline SolverOptions satelliteTrackingSolverOptions() {
+  SolverOptions o;
+  o.kind = SolverKind::BoxFddp;
+  o.max_iterations = 200;
+  o.gradient_tolerance = 1e-5;
+  o.cost_tolerance = 1e-5;
+  o.reg_init = 10.0;
+  return o;
 }
 
 // `references` (optional) receives the per-knot reference.

@@ -24,12 +24,14 @@
 
 namespace jetddp {
 
+// The defaults are the program's (`jetddp solve`, the cart-pole of the spec's section 4);
+// each built-in problem recommends its own (problems/*: satelliteTrackingSolverOptions(), ...).
 struct SolverOptions {
-  SolverKind kind = SolverKind::Fddp;
+  SolverKind kind = SolverKind::BoxFddp;
   int max_iterations = 1000;
-  double gradient_tolerance = 1e-9;
-  double cost_tolerance = 1e-12;
-  double reg_init = 1e-9;
+  double gradient_tolerance = 1e-5;
+  double cost_tolerance = 1e-6;
+  double reg_init = 0.1;
   double reg_min = 1e-9;
   double reg_max = 1e9;
   double reg_factor = 10.0;

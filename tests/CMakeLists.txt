@@ -2,32 +2,35 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per library folder: fewer heavy template link steps on 2 cores.
+# Tests read the repository's data/ directly (JETDDP_TEST_DATA_DIR); the data-file lookup
+# itself is tested in core/data_files_test.cpp.
 function(jetddp_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE jetddp::jetddp GTest::gtest_main jetddp_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE JETDDP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 jetddp_add_test(test_core
   core/shooting_problem_test.cpp
   core/state_space_test.cpp
-  core/rigid_body_state_space_test.cpp)
+  core/rigid_body_state_space_test.cpp
+  core/data_files_test.cpp)
 jetddp_add_test(test_losses
   losses/loss_derivatives_test.cpp
   losses/elementwise_loss_test.cpp)
 jetddp_add_test(test_autodiff
   autodiff/dynamics_derivatives_test.cpp
-  autodiff/cost_derivatives_test.cpp)
+  autodiff/cost_derivatives_test.cpp
+  autodiff/jet_size_test.cpp)
 jetddp_add_test(test_models
   models/models_test.cpp
   models/thruster_rigid_body_test.cpp
   models/satellite_test.cpp
   models/kinematic_tree_test.cpp
+  models/quadrotor_test.cpp
   costs/tree_costs_test.cpp)
-target_compile_definitions(test_models PRIVATE
-  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
-  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
 jetddp_add_test(test_solvers
   solvers/lqr_test.cpp
   solvers/cartpole_swingup_test.cpp
@@ -37,18 +40,20 @@ jetddp_add_test(test_solvers
   solvers/box_ddp_test.cpp
   solvers/nlopt_shooting_test.cpp
   solvers/satellite_tracking_test.cpp
-  solvers/valkyrie_reach_test.cpp)
-target_compile_definitions(test_solvers PRIVATE
-  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
-  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
+  solvers/valkyrie_reach_test.cpp
+  solvers/quadrotor_flight_test.cpp)
+jetddp_add_test(test_io
+  io/output_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)
-target_compile_definitions(test_no_allocation PRIVATE
-  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
 jetddp_add_test(test_app
   app/cli_test.cpp)
-target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>"
-  JETDDP_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
-  JETDDP_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/models/robots")
+target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>")
 add_dependencies(test_app jetddp_cli)
+
+# The installed package: install into a prefix, build examples/consumer against it with
+# find_package(jetddp) (jetddp::core only), run it (scripts/test_install).
+add_test(NAME package.install_and_consume
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install ${PROJECT_BINARY_DIR})
+set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -20,9 +20,11 @@ struct ProgramRun {
   std::string out;
 };
 
-// Runs the program with `args`; stdout captured, stderr appended after a marker.
-ProgramRun run(const std::string& args) {
-  const std::string cmd = std::string(JETDDP_CLI) + " " + args + " 2>&1";
+// Runs the program with `args` in the working directory `dir` (default: the test's); stdout
+// and stderr captured together.
+ProgramRun run(const std::string& args, const std::string& dir = "") {
+  const std::string cmd = (dir.empty() ? std::string() : "cd " + dir + " && ") +
+                          std::string(JETDDP_CLI) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -105,10 +107,15 @@ TEST(Cli, WritesOutputFiles) {
   std::ifstream traj(dir / "trajectory.csv");
   std::string header;
   std::getline(traj, header);
-  EXPECT_EQ(header, "t,x0,x1,x2,x3,u0");
+  EXPECT_EQ(header, "t,p,theta,pdot,thetadot,force");
   int rows = 0;
-  for (std::string line; std::getline(traj, line);) ++rows;
+  std::string last;
+  for (std::string line; std::getline(traj, line);) {
+    ++rows;
+    last = line;
+  }
   EXPECT_EQ(rows, 50);
+  EXPECT_EQ(last.substr(last.size() - 4), ",nan") << last;
   std::ifstream iters(dir / "iterations.csv");
   std::getline(iters, header);
   EXPECT_EQ(header.rfind("iteration,cost,gap,regularization,step_length", 0), 0u);
@@ -124,7 +131,15 @@ TEST(Cli, UnwritableOutputIsAnErrorNamingThePath) {
 
 TEST(Cli, HelpAndVersion) {
   EXPECT_EQ(run("--help").code, 0);
-  EXPECT_EQ(run("solve --help").code, 0);
+  const ProgramRun help = run("solve --help");
+  EXPECT_EQ(help.code, 0);
+  // Defaults come from each problem's declaration: the satellite's regularisation is 10.
+  for (const char* text : {"--reg-init R", "satellite=10", "valkyrie=0.001", "--urdf PATH",
+                           "satellite: the model", "valkyrie: the robot", "quadrotor: hover",
+                           "(default cartpole)", "--max-iter N"})
+    EXPECT_NE(help.out.find(text), std::string::npos) << text << "\n" << help.out;
+  EXPECT_EQ(run("grid --help").code, 0);
+  EXPECT_EQ(run("compare --help").code, 0);
   const ProgramRun v = run("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_EQ(v.out.rfind("jetddp ", 0), 0u);
@@ -189,10 +204,9 @@ TEST(Cli, SatelliteSolveMeetsTheSpec) {
 
 }  // namespace
 
-const std::string kValkyrieUrdf = std::string(JETDDP_REFERENCE_DIR) + "/valkyrie/valkyrie_sim.urdf";
+const std::string kValkyrieUrdf = std::string(JETDDP_TEST_DATA_DIR) + "/valkyrie/valkyrie.urdf";
 
 TEST(Cli, ValkyrieL2AndPseudoHuber) {
-  if (!std::filesystem::exists(kValkyrieUrdf)) GTEST_SKIP() << "reference data absent: " << kValkyrieUrdf;
   const ProgramRun l2 = run("solve --problem valkyrie --urdf " + kValkyrieUrdf + " --json");
   ASSERT_EQ(l2.code, 0) << l2.out;
   const ProgramRun ph =
@@ -213,12 +227,46 @@ TEST(Cli, ValkyrieL2AndPseudoHuber) {
   EXPECT_LE(2 * jsonNumber(ph.out, "active_joints"), jsonNumber(l2.out, "active_joints"));
 }
 
+TEST(Cli, ShippedDataFromAnyWorkingDirectory) {
+  const ProgramRun valkyrie = run("solve --problem valkyrie --max-iter 2 --json", "/");
+  EXPECT_EQ(valkyrie.code, 3) << valkyrie.out;
+  EXPECT_NE(valkyrie.out.find("\"coordinate_names\": [\"world_joint_x\""), std::string::npos)
+      << valkyrie.out;
+  const ProgramRun data = run("data valkyrie/valkyrie.urdf", "/tmp");
+  EXPECT_EQ(data.code, 0) << data.out;
+  EXPECT_TRUE(std::filesystem::exists(data.out.substr(0, data.out.size() - 1))) << data.out;
+  EXPECT_EQ(run("data no/such/file").code, 2);
+}
+
+TEST(Cli, FlagsOfAnotherProblemAreRejected) {
+  for (const char* args : {"solve --urdf x.urdf", "solve --problem pendulum --target 1,2,3",
+                           "solve --problem satellite --srdf a.srdf", "grid --reference r.csv"}) {
+    const ProgramRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.out.find("does not apply to --problem"), std::string::npos) << args << ": " << r.out;
+  }
+}
+
+TEST(Cli, QuadrotorFliesWithSparseRotorCommands) {
+  const ProgramRun r = run("solve --problem quadrotor --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_LT(jsonNumber(r.out, "final_state_error"), 1e-2);
+  EXPECT_EQ(jsonNumber(r.out, "num_controls"), 400);
+  // Zeros are deviations from hover thrust (the loss's reference).
+  EXPECT_GT(jsonNumber(r.out, "zero_controls"), 340);
+  EXPECT_NE(r.out.find("\"control_names\": [\"f1\", \"f2\", \"f3\", \"f4\"]"), std::string::npos);
+  EXPECT_EQ(jsonNumber(r.out, "bounds_violation"), 0.0);
+  const ProgramRun ddp = run("solve --problem quadrotor --solver ddp --clamp --json");
+  EXPECT_EQ(ddp.code, 0) << ddp.out;
+  EXPECT_LT(jsonNumber(ddp.out, "final_state_error"), 1e-2);
+}
+
 TEST(Cli, ValkyrieBadInput) {
   const ProgramRun missing = run("solve --problem valkyrie --urdf /no/such.urdf");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.out.find("URDF /no/such.urdf: cannot open the file"), std::string::npos)
       << missing.out;
-  const std::string robot = std::string(JETDDP_ROBOTS_DIR) + "/branch_robot.urdf";
+  const std::string robot = std::string(JETDDP_TEST_DATA_DIR) + "/robots/branch_robot.urdf";
   const ProgramRun small = run("solve --problem valkyrie --urdf " + robot);
   EXPECT_EQ(small.code, 2);
   EXPECT_NE(small.out.find("has 10 generalised coordinates, expected 38"), std::string::npos)

@@ -4,11 +4,12 @@
 #pragma once
 
 #include "solvers/solver_options.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 
 inline SolverOptions cartPoleOptions(SolverKind kind) {
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = kind;
   o.reg_init = 0.1;
   o.max_iterations = 1000;

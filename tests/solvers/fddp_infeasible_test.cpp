@@ -5,6 +5,7 @@
 
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 namespace {
@@ -17,7 +18,7 @@ TEST(FddpInfeasibleStart, ClosesGapsAndReachesTheGoal) {
   Trajectory<4, 1> guess(problem.knots);
   for (int t = 0; t < problem.knots; ++t)
     guess.X[t] = (static_cast<double>(t) / (problem.knots - 1)) * cartPoleGoal();
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::Fddp;
   o.reg_init = 0.1;
   o.gradient_tolerance = 1e-5;
@@ -44,7 +45,7 @@ TEST(FddpInfeasibleStart, DdpIgnoresTheStatesOfAGuess) {
   const auto problem = makeCartPoleSwingUp();
   Trajectory<4, 1> guess(problem.knots);
   for (auto& x : guess.X) x = cartPoleGoal();
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::Ilqr;
   o.max_iterations = 0;
   DdpSolver<CartPoleModel> solver(problem, o);

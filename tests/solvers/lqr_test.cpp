@@ -9,6 +9,7 @@
 #include "models/double_integrator.hpp"
 #include "models/integrators.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 namespace {
@@ -60,7 +61,7 @@ std::vector<Eigen::Vector2d> riccatiControls(const Vec4& x0) {
 
 void expectOneIterationIsExact(SolverKind kind) {
   const Problem p = makeLqr();
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = kind;
   o.reg_init = 0.0;
   o.reg_min = 1e-14;
@@ -90,7 +91,7 @@ TEST(Lqr, FddpIsExactInOneIteration) { expectOneIterationIsExact(SolverKind::Fdd
 
 TEST(Lqr, FeedbackGainsMatchRiccati) {
   const Problem p = makeLqr();
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::Ilqr;
   o.reg_init = 0.0;
   o.reg_min = 1e-14;

@@ -11,6 +11,7 @@
 #include "problems/double_integrator_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/nlopt_shooting.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 namespace {
@@ -75,7 +76,7 @@ TEST(NloptShooting, LbfgsReachesTheLqrOptimum) {
   s.control.hessian_floor = 0.0;
   auto problem = makeDoubleIntegratorReach(s);
   problem.has_bounds = false;
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::Ilqr;
   o.reg_init = 0.0;
   o.reg_min = 1e-14;
@@ -94,7 +95,7 @@ TEST(NloptShooting, CartPoleL2WithinOnePercentOfBoxFddpAndInsideBounds) {
   CartPoleSwingUpSettings s;
   s.control.loss = LossKind::L2;
   const auto problem = makeCartPoleSwingUp(s);
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::BoxFddp;
   o.reg_init = 0.1;
   o.gradient_tolerance = 1e-7;

@@ -9,6 +9,7 @@
 #include "problems/branch_robot_reach.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -31,7 +32,7 @@ namespace {
 
 long allocationsDuringIterations(SolverKind kind, bool infeasible_start) {
   const auto problem = makeCartPoleSwingUp();
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = kind;
   o.max_iterations = 40;
   o.reg_init = 0.1;
@@ -73,12 +74,12 @@ TEST(NoAllocation, IlqrIterationsDoNotAllocate) {
 
 // Kinematic-tree costs (chunked Jets over chains) and the box QP with 10 controls.
 TEST(NoAllocation, TreeReachBoxFddpIterationsDoNotAllocate) {
-  const auto tree = loadBranchRobot(JETDDP_ROBOTS_DIR);
+  const auto tree = loadBranchRobot(std::string(JETDDP_TEST_DATA_DIR) + "/robots");
   TreeReachSettings s = branchRobotReachSettings(LossKind::PseudoHuber);
   s.target = {0.3, -0.2, 1.0};
   s.hold_weight = 1e3;
   const TreeReachProblem<10> problem = makeTreeReach<10>(tree, s);
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::BoxFddp;
   o.max_iterations = 20;
   o.gradient_tolerance = 0.0;

@@ -6,6 +6,7 @@
 #include "losses/sparsity.hpp"
 #include "problems/satellite_tracking.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 namespace {
@@ -21,7 +22,7 @@ SatelliteRun solveSatellite(LossKind loss) {
   s.control.loss = loss;
   SatelliteRun run;
   const SatelliteProblem problem = makeSatelliteTracking(s, &run.refs);
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::BoxFddp;
   o.max_iterations = 200;
   o.reg_init = 10.0;
@@ -64,7 +65,7 @@ TEST(SatelliteTracking, HuberTracksEveryStageWithSparseBangBangThrust) {
 }
 
 TEST(SatelliteTracking, FullDdpIsRefusedWithAReason) {
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.kind = SolverKind::Ddp;
   try {
     DdpSolver<SatelliteModel> solver(makeSatelliteTracking(), o);

@@ -7,6 +7,7 @@
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/double_integrator_reach.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/support/tight_options.hpp"
 
 namespace jetddp {
 namespace {
@@ -56,7 +57,7 @@ TEST(SolverStatus, NonFiniteInitialRolloutIsReported) {
 
 TEST(SolverStatus, MaxIterationsAndCallbackStop) {
   const auto problem = makeCartPoleSwingUp();
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.max_iterations = 3;
   o.reg_init = 0.1;
   DdpSolver<CartPoleModel> limited(problem, o);
@@ -91,7 +92,7 @@ TEST(SolverStatus, HistoryRecordsEveryIteration) {
 }
 
 TEST(SolverOptions, RejectBadValuesNamingThem) {
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.reg_factor = 1.0;
   try {
     DdpSolver<CartPoleModel> solver(makeCartPoleSwingUp(), o);
@@ -108,7 +109,7 @@ TEST(SolverOptions, RejectBadValuesNamingThem) {
 TEST(SolverStatus, ClampKeepsControlsInsideBounds) {
   DoubleIntegratorReachSettings s;
   s.acceleration_limit = 0.5;
-  SolverOptions o;
+  SolverOptions o = tightOptions();
   o.clamp_controls = true;
   DdpSolver<DoubleIntegratorModel> solver(makeDoubleIntegratorReach(s), o);
   solver.solve();

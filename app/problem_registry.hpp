@@ -1,0 +1,79 @@
+// The built-in problems of the program, each registered once by its own file in
+// app/problems/: name, description, its own flags, its recommended settings, and a factory.
+//
+// The commands (solve, compare, grid) know no problem by name: they look the entry up, read
+// the settings with its defaults (app/run_settings.hpp), and call prepare() to build the
+// problem; the returned PreparedProblem solves it with any solver, as often as asked. Each
+// problem's file instantiates the solvers for its model once (app/run_solver.hpp), so adding
+// a problem is one file (plus its line in app/CMakeLists.txt).
+//
+//   JETDDP_REGISTER_PROBLEM(cartPoleEntry);            // in app/problems/cartpole.cpp
+//   const ProblemEntry& e = jetddp::findProblem("cartpole");
+//   PreparedProblem p = e.prepare(args, settings);
+//   ProblemRun run = p.solve("boxfddp", {}, nullptr);
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/arg_parser.hpp"
+#include "core/solver_status.hpp"
+#include "io/run_summary.hpp"
+#include "losses/loss_kind.hpp"
+#include "problems/control_loss_settings.hpp"
+#include "solvers/solver_options.hpp"
+
+namespace jetddp {
+
+struct RunSettings;
+
+// What a problem uses when a flag is not given.
+struct ProblemDefaults {
+  SolverOptions options;        // kind, iteration limit, tolerances, regularisation
+  ControlLossSettings control;  // loss, beta, lambda (for that loss)
+  int knots = 0;
+  double dt = 0.0;
+  std::string integrator;       // "euler" | "semi-implicit-euler" | "rk4"
+  std::vector<double> umin, umax;
+};
+
+// The outcome of one solve, with the model's types erased.
+struct ProblemRun {
+  SolveSummary summary;
+  SolverResult result;
+  std::vector<double> controls;                // U, knot-major (for warm starts)
+  std::function<std::string()> trajectory_csv; // the trajectory.csv text
+};
+
+struct PreparedProblem {
+  // `start`: initial controls, knot-major ((knots - 1) x nu values) or empty (the problem's
+  // own initial guess); `stop`: when it becomes true, a DDP solve ends after its iteration.
+  std::function<ProblemRun(const std::string& solver, const std::vector<double>& start,
+                           const std::atomic<bool>* stop)>
+      solve;
+};
+
+struct ProblemEntry {
+  std::string name;
+  std::string description;          // one line, for the help
+  LossKind default_loss = LossKind::Huber;
+  bool integrator_choice = true;    // false: --integrator does not apply (fixed scheme)
+  std::vector<FlagSpec> flags;      // flags of this problem only (e.g. --urdf)
+  std::function<ProblemDefaults(LossKind)> defaults;
+  std::function<PreparedProblem(const ArgParser&, const RunSettings&)> prepare;
+};
+
+// Registration at static initialisation; the entries in name order.
+void registerProblem(ProblemEntry entry);
+const std::vector<ProblemEntry>& problemRegistry();
+// UsageError listing the known names when `name` is not one.
+const ProblemEntry& findProblem(const std::string& name);
+
+#define JETDDP_REGISTER_PROBLEM(factory)                                      \
+  namespace {                                                                 \
+  const bool registered_##factory = (::jetddp::registerProblem(factory()), true); \
+  }
+
+}  // namespace jetddp

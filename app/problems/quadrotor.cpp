@@ -1,0 +1,48 @@
+// --problem quadrotor: a flight to a hover pose with sparse rotor commands
+// (problems/quadrotor_flight.hpp), started from hover thrust.
+#include "app/run_solver.hpp"
+#include "problems/quadrotor_flight.hpp"
+
+namespace jetddp {
+namespace {
+
+ProblemEntry quadrotorEntry() {
+  ProblemEntry e;
+  e.name = "quadrotor";
+  e.description = "flight to a hover pose, 101 knots, rotor thrusts in [0, 2.5 x hover]";
+  e.integrator_choice = false;
+  e.flags = {{"--target", "X,Y,Z", "hover position to reach in m", "1,0.5,0.3"},
+             {"--yaw", "RAD", "heading to reach about z", "0.5"}};
+  e.defaults = [](LossKind loss) {
+    const QuadrotorFlightSettings s;
+    ProblemDefaults d;
+    d.options = quadrotorFlightSolverOptions();
+    d.control = s.control;
+    d.control.loss = loss;
+    d.knots = s.knots;
+    d.dt = s.dt;
+    d.integrator = "semi-implicit-euler";
+    d.umin = {0.0};
+    d.umax = {s.max_thrust_factor * s.model.hoverThrust()};
+    return d;
+  };
+  e.prepare = [](const ArgParser& args, const RunSettings& run) {
+    QuadrotorFlightSettings s;
+    s.control = run.control;
+    s.knots = run.knots;
+    s.dt = run.dt;
+    const std::vector<double> target = args.numbers("--target", {s.target[0], s.target[1], s.target[2]});
+    if (target.size() != 3)
+      throw UsageError(concat("--target needs 3 values (x,y,z in m), got ", target.size()));
+    s.target = {target[0], target[1], target[2]};
+    s.target_yaw = args.number("--yaw", s.target_yaw);
+    const std::vector<Eigen::Vector4d> hover(static_cast<std::size_t>(std::max(s.knots - 1, 0)),
+                                             Eigen::Vector4d::Constant(s.model.hoverThrust()));
+    return preparedProblem(makeQuadrotorFlight(s), quadrotorFlightGoal(s), run, NoExtras{}, hover);
+  };
+  return e;
+}
+
+}  // namespace
+JETDDP_REGISTER_PROBLEM(quadrotorEntry)
+}  // namespace jetddp

@@ -1,0 +1,69 @@
+// --problem valkyrie: the spec's experiment C (problems/valkyrie_reach.hpp) on the shipped
+// robot (data/valkyrie) or any 38-coordinate URDF, with the reach report in the summary.
+#include "app/run_solver.hpp"
+#include "problems/tree_reach_report.hpp"
+#include "problems/valkyrie_reach.hpp"
+
+namespace jetddp {
+namespace {
+
+SummaryExtras treeReachExtras(const ValkyrieProblem& problem,
+                              const Trajectory<2 * kValkyrieCoordinates, kValkyrieCoordinates>& traj) {
+  const TreeReachReport r = treeReachReport(problem, traj);
+  SummaryExtras extras;
+  extras.numbers = {{"active_joints", {static_cast<double>(r.active_joints.size())}},
+                    {"palm_error", {r.reach_error}},
+                    {"feet_drift_m", r.hold_drift},
+                    {"feet_rotation_drift", r.hold_rotation_drift},
+                    {"joint_limit_violation", {r.joint_limit_violation}},
+                    {"max_joint_speed", {r.max_speed}}};
+  extras.names = {{"active_joint_names", r.active_joints},
+                  {"hold_links", r.hold_links},
+                  {"coordinate_names", r.coordinate_names}};
+  return extras;
+}
+
+ProblemEntry valkyrieEntry() {
+  ProblemEntry e;
+  e.name = "valkyrie";
+  e.description = "38-DoF humanoid reach, 21 knots (spec section 6)";
+  e.default_loss = LossKind::L2;
+  e.integrator_choice = false;
+  e.flags = {{"--urdf", "PATH", "the robot (default: the shipped data/valkyrie/valkyrie.urdf)", ""},
+             {"--srdf", "PATH", "SRDF with the joint group (default: the URDF's path with .srdf)", ""},
+             {"--group", "G", "SRDF group giving floating base and joint order", "whole_body"},
+             {"--target", "X,Y,Z", "right palm target in m", "0.5,0.2,0.9"}};
+  e.defaults = [](LossKind loss) {
+    const TreeReachSettings s = valkyrieReachSettings(loss);
+    ProblemDefaults d;
+    d.options = valkyrieReachSolverOptions();
+    d.control = s.control;
+    d.knots = s.knots;
+    d.dt = s.dt;
+    d.integrator = "euler";
+    d.umin = {-s.control_limit};
+    d.umax = {s.control_limit};
+    return d;
+  };
+  e.prepare = [](const ArgParser& args, const RunSettings& run) {
+    TreeReachSettings s = valkyrieReachSettings(run.control.loss);
+    s.control = run.control;
+    s.knots = run.knots;
+    s.dt = run.dt;
+    const std::vector<double> target = args.numbers("--target", {});
+    if (!target.empty()) {
+      if (target.size() != 3)
+        throw UsageError(concat("--target needs 3 values (x,y,z in m), got ", target.size()));
+      s.target = {target[0], target[1], target[2]};
+    }
+    const std::string urdf = args.has("--urdf") ? args.value("--urdf", "") : defaultValkyrieUrdf();
+    const auto tree = loadValkyrie(urdf, args.value("--srdf", ""), args.value("--group", "whole_body"));
+    return preparedProblem(makeTreeReach<kValkyrieCoordinates>(tree, s), treeReachStart<kValkyrieCoordinates>(s),
+                           run, treeReachExtras);
+  };
+  return e;
+}
+
+}  // namespace
+JETDDP_REGISTER_PROBLEM(valkyrieEntry)
+}  // namespace jetddp

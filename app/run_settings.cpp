@@ -1,0 +1,224 @@
+#include "app/run_settings.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <map>
+#include <sstream>
+
+#include "losses/elementwise_loss.hpp"
+#include "models/integrators.hpp"
+
+namespace jetddp {
+
+namespace {
+
+std::string format(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string joined(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ",") + format(x);
+  return out;
+}
+
+// "1000; satellite=200, valkyrie=500": the most common value of the problems' defaults, then
+// the problems that differ.
+std::string perProblem(const std::function<std::string(const ProblemEntry&)>& value) {
+  std::map<std::string, std::vector<std::string>> by_value;
+  for (const ProblemEntry& e : problemRegistry()) by_value[value(e)].push_back(e.name);
+  if (by_value.empty()) return "";
+  auto common = by_value.begin();
+  for (auto it = by_value.begin(); it != by_value.end(); ++it)
+    if (it->second.size() > common->second.size()) common = it;
+  std::string out = common->first;
+  std::string others;
+  for (const ProblemEntry& e : problemRegistry()) {
+    const std::string v = value(e);
+    if (v != common->first) others += (others.empty() ? "" : ", ") + e.name + "=" + v;
+  }
+  return others.empty() ? out : out + "; " + others;
+}
+
+std::string defaultOf(const std::function<std::string(const ProblemDefaults&)>& field) {
+  return perProblem([&](const ProblemEntry& e) { return field(e.defaults(e.default_loss)); });
+}
+
+std::string lambdaHelp() {
+  return perProblem([](const ProblemEntry& e) {
+    std::string out;
+    for (LossKind loss : {LossKind::Huber, LossKind::PseudoHuber, LossKind::SmoothL1, LossKind::L1,
+                          LossKind::L2})
+      out += (out.empty() ? "" : " ") + to_string(loss) + "=" +
+             joined(e.defaults(loss).control.lambdaOrDefault());
+    return "(" + out + ")";
+  });
+}
+
+std::string problemHelp() {
+  std::string out;
+  for (const ProblemEntry& e : problemRegistry())
+    out += (out.empty() ? "" : "; ") + e.name + ": " + e.description;
+  return out;
+}
+
+bool isProblemFlag(const std::string& flag, const ProblemEntry& entry) {
+  return std::any_of(entry.flags.begin(), entry.flags.end(),
+                     [&](const FlagSpec& f) { return f.name == flag; });
+}
+
+}  // namespace
+
+void declareRunFlags(ArgParser& args, const std::string& command) {
+  args.declare({"--problem", "P", problemHelp(), "cartpole"});
+  if (command != "compare")
+    args.declare({"--solver", "S",
+                  "ddp | ilqr | fddp | boxddp | boxfddp | lbfgs | nlopt:<ALGORITHM> (any "
+                  "gradient-based NLopt algorithm, e.g. nlopt:LD_MMA)",
+                  defaultOf([](const ProblemDefaults& d) { return to_string(d.options.kind); })});
+  args.declare({"--loss", "L", "control loss: l2 | l1 | smoothl1 | huber | pseudohuber",
+                perProblem([](const ProblemEntry& e) { return to_string(e.default_loss); })});
+  args.declare({"--beta", "B[,B..]", "loss shape, one value or one per control",
+                defaultOf([](const ProblemDefaults& d) { return joined(d.control.beta); })});
+  args.declare({"--lambda", "L[,L..]", "loss weight, one value or one per control; default per "
+                "problem and loss: " + lambdaHelp(), ""});
+  args.declare({"--hessian-floor", "H", "smallest loss curvature in Q_uu", format(kDefaultHessianFloor)});
+  args.declare({"--curvature", "C",
+                "loss curvature in Q_uu: exact (the paper) or secant (l'(u)/u outside beta: "
+                "fewer backtracking steps)", "exact"});
+  args.declare({"--T", "N", "number of knots", defaultOf([](const ProblemDefaults& d) { return std::to_string(d.knots); })});
+  args.declare({"--dt", "DT", "time step in s", defaultOf([](const ProblemDefaults& d) { return format(d.dt); })});
+  args.declare({"--integrator", "I", "euler | semi-implicit-euler | rk4 (fixed for the rigid bodies)",
+                defaultOf([](const ProblemDefaults& d) { return d.integrator; })});
+  args.declare({"--umin", "U[,U..]", "lower control bounds, one value or one per control",
+                defaultOf([](const ProblemDefaults& d) { return joined(d.umin); })});
+  args.declare({"--umax", "U[,U..]",
+                "upper control bounds; the box solvers and lbfgs enforce them, the others with --clamp",
+                defaultOf([](const ProblemDefaults& d) { return joined(d.umax); })});
+  args.declare({"--max-iter", "N", "iteration limit (NLopt: 5 evaluations per iteration)",
+                defaultOf([](const ProblemDefaults& d) { return std::to_string(d.options.max_iterations); })});
+  args.declare({"--gradient-tol", "G",
+                "stop when the expected improvement < G; NLopt: projected gradient needed to "
+                "call a stop converged",
+                defaultOf([](const ProblemDefaults& d) { return format(d.options.gradient_tolerance); })});
+  args.declare({"--cost-tol", "C", "stop when an accepted step changes J by < C max(1, |J|)",
+                defaultOf([](const ProblemDefaults& d) { return format(d.options.cost_tolerance); })});
+  args.declare({"--reg-init", "R", "initial regularisation",
+                defaultOf([](const ProblemDefaults& d) { return format(d.options.reg_init); })});
+  args.declare({"--nlopt-ftol", "F", "NLopt's relative function tolerance", format(NloptOptions{}.ftol_rel)});
+  args.declare({"--lbfgs-memory", "M", "L-BFGS correction pairs (NLopt)",
+                std::to_string(NloptOptions{}.lbfgs_memory)});
+  args.declare({"--clamp", "", "clamp controls to their limits in the forward pass", ""});
+  args.declare({"--zero-tol", "TOL", "tolerance of zero_controls_tol", "0.01"});
+  args.declare({"--out", "DIR", "output directory", ""});
+  args.declare({"--json", "", "the summary as JSON on stdout", ""});
+  args.declare({"--verbose", "", "one line per iteration on stderr (DDP family)", ""});
+  args.declare({"--help", "", "this text", ""});
+  // Problem flags: the same name may serve several problems (--target, --urdf).
+  std::map<std::string, std::pair<FlagSpec, std::string>> problem_flags;
+  std::vector<std::string> order;
+  for (const ProblemEntry& e : problemRegistry())
+    for (const FlagSpec& f : e.flags) {
+      auto [it, fresh] = problem_flags.try_emplace(f.name, f, std::string());
+      if (fresh) order.push_back(f.name);
+      it->second.second += (it->second.second.empty() ? "" : "; ") + e.name + ": " + f.help +
+                           (f.fallback.empty() ? "" : " (default " + f.fallback + ")");
+    }
+  for (const std::string& name : order) {
+    FlagSpec f = problem_flags.at(name).first;
+    f.help = problem_flags.at(name).second;
+    f.fallback.clear();
+    args.declare(f);
+  }
+}
+
+const ProblemEntry& chosenProblem(const ArgParser& args) {
+  return findProblem(args.value("--problem", "cartpole"));
+}
+
+RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
+                            bool loss_from_caller) {
+  // Flags of other problems are mistakes, not options to ignore.
+  for (const std::string& flag : args.givenFlags()) {
+    bool someones = false;
+    for (const ProblemEntry& e : problemRegistry()) someones = someones || isProblemFlag(flag, e);
+    if (someones && !isProblemFlag(flag, problem))
+      throw UsageError(flag + " does not apply to --problem " + problem.name);
+  }
+  const auto parsed = [](const auto& parse, const std::string& text) {
+    try {
+      return parse(text);
+    } catch (const InvalidInput& e) {
+      throw UsageError(e.what());
+    }
+  };
+  RunSettings s;
+  s.problem = problem.name;
+  const LossKind loss = loss_from_caller || !args.has("--loss")
+                            ? problem.default_loss
+                            : parsed(parseLossKind, args.value("--loss", ""));
+  const ProblemDefaults d = problem.defaults(loss);
+  s.solver = args.value("--solver", to_string(d.options.kind));
+  s.options = d.options;
+  const int max_iter = args.integer("--max-iter", d.options.max_iterations);
+  s.options.max_iterations = max_iter;
+  s.options.gradient_tolerance = args.number("--gradient-tol", d.options.gradient_tolerance);
+  s.options.cost_tolerance = args.number("--cost-tol", d.options.cost_tolerance);
+  s.options.reg_init = args.number("--reg-init", d.options.reg_init);
+  s.options.clamp_controls = args.has("--clamp");
+  if (args.has("--verbose")) s.options.log = &std::cerr;
+  // NLopt counts objective evaluations, several per quasi-Newton iteration (64-bit: no
+  // overflow for large limits).
+  s.nlopt.max_evaluations = static_cast<int>(std::min<long long>(5LL * std::max(max_iter, 1), INT_MAX));
+  s.nlopt.gradient_tolerance = s.options.gradient_tolerance;
+  s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel);
+  s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory);
+  s.control = d.control;
+  s.control.loss = loss;
+  if (!loss_from_caller) {
+    s.control.beta = args.numbers("--beta", s.control.beta);
+    s.control.lambda = args.numbers("--lambda", s.control.lambdaOrDefault());
+  }
+  s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor);
+  s.control.curvature = parsed(parseCurvatureModel, args.value("--curvature", "exact"));
+  s.knots = args.integer("--T", d.knots);
+  s.dt = args.number("--dt", d.dt);
+  if (args.has("--integrator") && !problem.integrator_choice)
+    throw UsageError("--integrator does not apply to --problem " + problem.name +
+                     " (it integrates with " + d.integrator + ")");
+  s.integrator = to_string(parsed(parseIntegrator, args.value("--integrator", d.integrator)));
+  s.zero_tol = args.number("--zero-tol", 1e-2);
+  s.json = args.has("--json");
+  s.out = args.value("--out", "");
+  s.umin = args.numbers("--umin", d.umin);
+  s.umax = args.numbers("--umax", d.umax);
+  require(s.zero_tol >= 0.0, "--zero-tol must be >= 0, got ", s.zero_tol);
+  s.options.validate();
+  s.nlopt.validate();
+  return s;
+}
+
+std::string nloptAlgorithmOf(const std::string& solver) {
+  if (solver == "lbfgs") return "LD_LBFGS";
+  if (solver.rfind("nlopt:", 0) == 0) return solver.substr(6);
+  return "";
+}
+
+void checkSolverName(const std::string& solver) {
+  const std::string algorithm = nloptAlgorithmOf(solver);
+  try {
+    if (algorithm.empty()) {
+      parseSolverKind(solver);
+    } else {
+      parseGradientAlgorithm(algorithm);
+    }
+  } catch (const InvalidInput& e) {
+    if (algorithm.empty())
+      throw UsageError(std::string(e.what()) + ", lbfgs or nlopt:<ALGORITHM>");
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace jetddp

@@ -1,0 +1,82 @@
+// The flags shared by `jetddp solve`, `compare` and `grid`, declared once with their help and
+// defaults, and the settings read from them for the chosen problem.
+//
+// Defaults that differ per problem (iteration limit, tolerances, regularisation, loss, beta,
+// lambda, horizon, bounds) come from the problem's registry entry (app/problem_registry.hpp),
+// and the help lists them from there. Flags of a problem (e.g. --urdf) are rejected with
+// another problem.
+//
+//   ArgParser args;  declareRunFlags(args);  args.parse(argc, argv, 2);
+//   const ProblemEntry& problem = findProblem(args.value("--problem", "cartpole"));
+//   RunSettings s = readRunSettings(args, problem);
+#pragma once
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/arg_parser.hpp"
+#include "app/problem_registry.hpp"
+#include "core/error.hpp"
+#include "io/output_files.hpp"
+#include "problems/control_loss_settings.hpp"
+#include "solvers/nlopt_options.hpp"
+#include "solvers/solver_options.hpp"
+
+namespace jetddp {
+
+struct RunSettings {
+  std::string problem = "cartpole";
+  std::string solver = "boxfddp";  // a SolverKind name, "lbfgs" or "nlopt:<ALGORITHM>"
+  SolverOptions options;
+  NloptOptions nlopt;
+  ControlLossSettings control;
+  int knots = 0;
+  double dt = 0.0;
+  std::string integrator;
+  std::vector<double> umin, umax;  // the problem's bounds unless given
+  double zero_tol = 1e-2;
+  bool json = false;
+  std::string out;
+};
+
+// `command` is "solve", "compare" or "grid": compare takes --solvers instead of --solver,
+// grid takes axes for --loss, --beta and --lambda (declared by the command itself).
+void declareRunFlags(ArgParser& args, const std::string& command);
+
+// With `loss_from_caller`, --loss, --beta and --lambda are left to the caller (jetddp grid,
+// whose values are lists and ranges).
+RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
+                            bool loss_from_caller = false);
+
+// The problem named by --problem (default cartpole).
+const ProblemEntry& chosenProblem(const ArgParser& args);
+
+// The NLopt algorithm of a solver name ("lbfgs" -> "LD_LBFGS", "nlopt:LD_MMA" -> "LD_MMA"),
+// or "" for the DDP family.
+std::string nloptAlgorithmOf(const std::string& solver);
+// Throws UsageError unless `solver` names a DDP-family solver or a gradient NLopt algorithm.
+void checkSolverName(const std::string& solver);
+
+// Runs a command's body and turns its errors into the program's exit codes: usage errors
+// and invalid values (the library's validation of the user's input) give 2 and one line on
+// stderr, unwritable output gives 1; otherwise the body's own code.
+template <class Body>
+int reportingErrors(const char* command, Body&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << "jetddp " << command << ": " << e.what() << " (see jetddp " << command
+              << " --help)\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "jetddp " << command << ": " << e.what() << "\n";
+    return 1;
+  } catch (const InvalidInput& e) {
+    std::cerr << "jetddp " << command << ": " << e.what() << " (see jetddp " << command
+              << " --help)\n";
+    return 2;
+  }
+}
+
+}  // namespace jetddp

@@ -1,0 +1,21 @@
+// Test helper: solver settings for checks against exact answers. FDDP (no bounds in the
+// backward pass), no initial regularisation and stopping tolerances near round-off, unlike
+// SolverOptions' defaults (the program's: BoxFDDP, 1e-5 / 1e-6, regularisation 0.1).
+//
+//   jetddp::SolverOptions o = jetddp::tightOptions();   o.kind = jetddp::SolverKind::Ilqr;
+#pragma once
+
+#include "solvers/solver_options.hpp"
+
+namespace jetddp {
+
+inline SolverOptions tightOptions() {
+  SolverOptions o;
+  o.kind = SolverKind::Fddp;
+  o.gradient_tolerance = 1e-9;
+  o.cost_tolerance = 1e-12;
+  o.reg_init = 1e-9;
+  return o;
+}
+
+}  // namespace jetddp
