@@ -1,6 +1,15 @@
 # JetDDP: sparsity-inducing optimal control via DDP with Ceres Jets.
+#
+# Targets (exported as jetddp::<name> by `cmake --install`, found with find_package(jetddp)):
+#   core      the header library (state spaces, Jet derivatives, losses, models, costs, the
+#             DDP family of solvers) + the compiled status, data-file and output (io/) code;
+#             needs Eigen 3.4 and ceres/jet.h only
+#   urdf      URDF/SRDF loading (satellite, kinematic trees): + urdfdom, TinyXML
+#   nlopt     the NLopt single-shooting solver: + NLopt
+#   problems  the built-in reference problems (cart-pole, satellite, Valkyrie, ...): urdf
+#   jetddp    all of the above
 cmake_minimum_required(VERSION 3.16...3.25)
-project(jetddp VERSION 0.1.0 LANGUAGES CXX)
+project(jetddp VERSION 0.2.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -10,44 +19,91 @@ option(JETDDP_BUILD_TESTS "Build the gtest suite" ON)
 option(JETDDP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(JETDDP_BUILD_EXAMPLES "Build the example programs" ON)
 option(JETDDP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-# Jets are fixed-size Eigen vectors: SIMD width changes their speed a lot (see TOOLCHAIN.md).
-# Every object of a build uses the same flag, so Jet layouts never mix.
-option(JETDDP_MARCH_NATIVE "Compile for the host CPU (-march=native)" ON)
+# Jets are fixed-size Eigen vectors: SIMD width changes their speed a lot. The flag applies
+# to JetDDP's own objects only (it is not part of the exported usage requirements): a
+# consumer chooses its own architecture flags. The compiled library parts pass no
+# SIMD-aligned Eigen types across their interface, so mixing flags is safe.
+option(JETDDP_MARCH_NATIVE "Compile JetDDP's own targets for the host CPU (-march=native)" ON)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Ceres is used for ceres/jet.h only: take its include directory, never link the library
 # (which drags glog, gflags, SuiteSparse and BLAS onto the link line).
 find_path(JETDDP_CERES_INCLUDE_DIR ceres/jet.h REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
+find_package(urdfdom REQUIRED)
+# urdfdom parses with TinyXML (its own dependency): the SRDF reader uses it too.
+find_path(JETDDP_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(JETDDP_TINYXML_LIBRARY tinyxml REQUIRED)
 
 add_library(jetddp_warnings INTERFACE)
 target_compile_options(jetddp_warnings INTERFACE -Wall -Wextra
   $<$<BOOL:${JETDDP_WARNINGS_AS_ERRORS}>:-Werror>)
+set(JETDDP_ARCH_FLAGS "")
 if(JETDDP_MARCH_NATIVE)
-  add_compile_options(-march=native)
+  set(JETDDP_ARCH_FLAGS -march=native)
   # GCC 12's own AVX-512 intrinsic headers raise false -Wmaybe-uninitialized warnings inside
   # Eigen (GCC bug 105593, fixed in GCC 13); 8-wide vectors do not help 4-8 wide Jets anyway.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    add_compile_options(-mno-avx512f)
+    list(APPEND JETDDP_ARCH_FLAGS -mno-avx512f)
   endif()
 endif()
+# Every object JetDDP builds (libraries, program, tests, examples, benchmarks) uses the same
+# flags, so Jet layouts never mix inside this build.
+target_compile_options(jetddp_warnings INTERFACE ${JETDDP_ARCH_FLAGS})
 
-add_subdirectory(core)
-add_subdirectory(autodiff)
-add_subdirectory(losses)
-add_subdirectory(models)
-add_subdirectory(costs)
-add_subdirectory(solvers)
-add_subdirectory(problems)
+set(JETDDP_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/jetddp)
+set(JETDDP_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/jetddp)
+set(JETDDP_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/jetddp)
+
+# --- core: headers of every folder but the URDF loaders, + status, data files, io ---
+add_library(jetddp_core STATIC
+  core/solver_status.cpp
+  core/data_files.cpp
+  io/json_writer.cpp
+  io/output_files.cpp
+  io/run_summary.cpp)
+add_library(jetddp::core ALIAS jetddp_core)
+set_target_properties(jetddp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME jetddp_core)
+target_compile_features(jetddp_core PUBLIC cxx_std_17)
+target_include_directories(jetddp_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${JETDDP_INSTALL_INCLUDE_DIR}>)
+target_include_directories(jetddp_core SYSTEM PUBLIC $<BUILD_INTERFACE:${JETDDP_CERES_INCLUDE_DIR}>)
+target_link_libraries(jetddp_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
+# Where findDataFile looks after $JETDDP_DATA_DIR and <program>/../share/jetddp.
+set_property(SOURCE core/data_files.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  JETDDP_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${JETDDP_INSTALL_DATA_DIR}"
+  JETDDP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# --- urdf: URDF and SRDF loading ---
+add_library(jetddp_urdf STATIC
+  models/satellite_urdf.cpp
+  models/kinematic_tree_urdf.cpp
+  models/srdf_group.cpp
+  models/urdf_reading.cpp)
+add_library(jetddp::urdf ALIAS jetddp_urdf)
+set_target_properties(jetddp_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME jetddp_urdf)
+target_include_directories(jetddp_urdf PRIVATE ${JETDDP_TINYXML_INCLUDE_DIR})
+target_link_libraries(jetddp_urdf PUBLIC jetddp_core urdfdom::urdfdom_model
+  PRIVATE ${JETDDP_TINYXML_LIBRARY} $<BUILD_INTERFACE:jetddp_warnings>)
+
+# --- nlopt: single shooting with NLopt ---
+add_library(jetddp_nlopt INTERFACE)
+add_library(jetddp::nlopt ALIAS jetddp_nlopt)
+set_target_properties(jetddp_nlopt PROPERTIES EXPORT_NAME nlopt)
+target_link_libraries(jetddp_nlopt INTERFACE jetddp_core NLopt::nlopt)
+
+# --- problems: the built-in reference problems ---
+add_library(jetddp_problems INTERFACE)
+add_library(jetddp::problems ALIAS jetddp_problems)
+set_target_properties(jetddp_problems PROPERTIES EXPORT_NAME problems)
+target_link_libraries(jetddp_problems INTERFACE jetddp_urdf)
 
 add_library(jetddp INTERFACE)
 add_library(jetddp::jetddp ALIAS jetddp)
-target_link_libraries(jetddp INTERFACE jetddp_core jetddp_autodiff jetddp_losses jetddp_models
-  jetddp_costs jetddp_solvers jetddp_problems)
+target_link_libraries(jetddp INTERFACE jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems)
 
 add_subdirectory(app)
 
@@ -63,3 +119,22 @@ endif()
 if(JETDDP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# --- install: headers, data, libraries, the program, the package files ---
+install(DIRECTORY core autodiff losses models costs solvers problems io
+  DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY data/ DESTINATION ${JETDDP_INSTALL_DATA_DIR})
+install(TARGETS jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems jetddp
+  EXPORT jetddpTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS jetddp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT jetddpTargets NAMESPACE jetddp:: DESTINATION ${JETDDP_INSTALL_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/jetddpConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/jetddpConfig.cmake INSTALL_DESTINATION ${JETDDP_INSTALL_CMAKE_DIR}
+  PATH_VARS JETDDP_INSTALL_DATA_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/jetddpConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/jetddpConfig.cmake ${PROJECT_BINARY_DIR}/jetddpConfigVersion.cmake
+  DESTINATION ${JETDDP_INSTALL_CMAKE_DIR})
