@@ -64,10 +64,10 @@ std::string compareCsv(const std::vector<SolveSummary>& rows) {
          "final_state_error,zero_controls,zero_controls_tol,num_controls,max_abs_control,"
          "bounds_violation,solve_time_s\n";
   for (const auto& s : rows)
-    out << s.solver << ',' << s.status << ',' << (s.converged ? 1 : 0) << ',' << s.iterations
-        << ',' << s.evaluations << ',' << s.cost << ',' << s.task_cost << ',' << s.control_cost
-        << ',' << s.final_state_error << ',' << s.zero_controls << ',' << s.zero_controls_tol
-        << ',' << s.num_controls << ',' << s.max_abs_control << ',' << s.bounds_violation << ','
+    out << s.solver << ',' << s.status << ',' << (s.converged ? 1 : 0) << ',' << s.iterations << ','
+        << s.evaluations << ',' << s.cost << ',' << s.task_cost << ',' << s.control_cost << ','
+        << s.final_state_error << ',' << s.zero_controls << ',' << s.zero_controls_tol << ','
+        << s.num_controls << ',' << s.max_abs_control << ',' << s.bounds_violation << ','
         << s.solve_time_s << '\n';
   return out.str();
 }

@@ -19,15 +19,18 @@ std::vector<double> parseGridAxis(const std::string& text, const std::string& fl
     const double first = parseNumber(parts[0], flag), last = parseNumber(parts[1], flag);
     const double count = parseNumber(parts[2], flag);
     if (!(count >= 1.0) || count != std::floor(count) || count > 10000)
-      throw UsageError(concat(flag, ": range count must be an integer in 1..10000, got '", parts[2], "'"));
+      throw UsageError(
+          concat(flag, ": range count must be an integer in 1..10000, got '", parts[2], "'"));
     if (!(first > 0.0) || !(last > 0.0))
       throw UsageError(concat(flag, ": a log range needs FIRST and LAST > 0, got '", text, "'"));
     const int n = static_cast<int>(count);
     for (int i = 0; i < n; ++i) {
       const double f = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);
       // Exact end points; log-spaced in between.
-      out.push_back(i == 0 ? first : i == n - 1 ? last
-                                                : std::pow(10.0, std::log10(first) + f * (std::log10(last) - std::log10(first))));
+      out.push_back(i == 0       ? first
+                    : i == n - 1 ? last
+                                 : std::pow(10.0, std::log10(first) +
+                                                      f * (std::log10(last) - std::log10(first))));
     }
   } else {
     std::stringstream ss(text);

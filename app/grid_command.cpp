@@ -35,10 +35,12 @@ void declareGridFlags(ArgParser& args) {
   args.declare({"--lambda", "AXIS", "list or log range", "the problem's for each loss"});
   args.declare({"--jobs", "N", "cells solved in parallel (results do not depend on N)", "1"});
   args.declare({"--out", "FILE.csv", "the results", "grid.csv"});
-  args.declare({"--resume", "", "keep the rows already in FILE.csv and solve only the missing cells", ""});
+  args.declare(
+      {"--resume", "", "keep the rows already in FILE.csv and solve only the missing cells", ""});
   args.declare({"--warm-start", "",
                 "start each cell from the previous lambda's solution (same loss and beta; cells "
-                "then run in order along lambda)", ""});
+                "then run in order along lambda)",
+                ""});
   args.declare({"--quiet", "", "no progress on stderr", ""});
   declareRunFlags(args, "grid");
 }
@@ -49,9 +51,11 @@ std::string gridUsage() {
   return std::string(R"(usage: jetddp grid [flags]
 
 Solves one problem for every (loss, beta, lambda) of a grid and writes one CSV row per cell:
-  )") + kHeader + R"(
+  )") + kHeader +
+         R"(
 
-)" + args.help() + R"(
+)" + args.help() +
+         R"(
 Ctrl-C stops after the running cells; the rows written are kept (exit code 130).
 )";
 }
@@ -75,9 +79,8 @@ std::string rowOf(const Cell& c, const SolveSummary& s) {
   std::ostringstream out;
   out << c.key() << ',' << s.status << ',' << s.iterations << ',' << number(s.cost) << ','
       << number(s.task_cost) << ',' << number(s.control_cost) << ',' << s.zero_controls << ','
-      << s.zero_controls_tol << ',' << number(s.final_state_error) << ','
-      << number(s.solve_time_s) << ',' << (s.converged ? 1 : 0) << ','
-      << number(s.max_abs_control) << '\n';
+      << s.zero_controls_tol << ',' << number(s.final_state_error) << ',' << number(s.solve_time_s)
+      << ',' << (s.converged ? 1 : 0) << ',' << number(s.max_abs_control) << '\n';
   return out.str();
 }
 
@@ -99,14 +102,17 @@ std::set<std::string> existingKeys(const std::string& path) {
 
 std::string duration(double s) {
   char buf[32];
-  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
   return buf;
 }
 
 class Progress {
  public:
-  Progress(int total, bool quiet) : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
+  Progress(int total, bool quiet)
+      : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
 
   void update(int done, bool final = false) {
     if (quiet_ || total_ == 0) return;
@@ -122,12 +128,12 @@ class Progress {
       constexpr int kWidth = 30;
       const int filled = kWidth * done / total_;
       std::snprintf(line, sizeof line, "\r  grid [%s%s] %d/%d cells, %.2f cells/s, %s   ",
-                    std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(), done,
-                    total_, rate, final ? "done" : left.c_str());
+                    std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
+                    done, total_, rate, final ? "done" : left.c_str());
       std::cerr << line << (final ? "\n" : "") << std::flush;
     } else {
-      std::snprintf(line, sizeof line, "jetddp grid: %d/%d cells (%.0f%%), %.2f cells/s, %s\n", done,
-                    total_, 100.0 * done / total_, rate, final ? "done" : left.c_str());
+      std::snprintf(line, sizeof line, "jetddp grid: %d/%d cells (%.0f%%), %.2f cells/s, %s\n",
+                    done, total_, 100.0 * done / total_, rate, final ? "done" : left.c_str());
       std::cerr << line << std::flush;
     }
   }
@@ -168,8 +174,9 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       }
     }
     if (losses.empty()) throw UsageError("--loss needs at least one loss");
-    const std::vector<double> betas =
-        args.has("--beta") ? parseGridAxis(args.value("--beta", ""), "--beta") : settings.control.beta;
+    const std::vector<double> betas = args.has("--beta")
+                                          ? parseGridAxis(args.value("--beta", ""), "--beta")
+                                          : settings.control.beta;
     std::vector<Cell> cells;
     for (LossKind loss : losses) {
       std::vector<double> lambdas;
@@ -179,7 +186,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
         for (double lambda : lambdas) cells.push_back({loss, beta, lambda});
     }
 
-    const std::set<std::string> have = args.has("--resume") ? existingKeys(out) : std::set<std::string>{};
+    const std::set<std::string> have =
+        args.has("--resume") ? existingKeys(out) : std::set<std::string>{};
     std::vector<bool> skip(cells.size(), false);
     int to_solve = 0;
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -195,7 +203,9 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     std::vector<std::pair<std::size_t, std::size_t>> tasks;  // [begin, end) of cells
     for (std::size_t i = 0; i < cells.size();) {
       std::size_t j = i + 1;
-      while (warm && j < cells.size() && cells[j].loss == cells[i].loss && cells[j].beta == cells[i].beta) ++j;
+      while (warm && j < cells.size() && cells[j].loss == cells[i].loss &&
+             cells[j].beta == cells[i].beta)
+        ++j;
       tasks.push_back({i, j});
       i = j;
     }
@@ -214,8 +224,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       cell.control.lambda = {cells[i].lambda};
       // Each cell builds its own problem (its loss differs), so cells share nothing mutable.
       const PreparedProblem problem = entry.prepare(args, cell);
-      const ProblemRun run = problem.solve(cell.solver, warm ? previous : std::vector<double>{},
-                                           &g_interrupted);
+      const ProblemRun run =
+          problem.solve(cell.solver, warm ? previous : std::vector<double>{}, &g_interrupted);
       if (run.result.status == SolverStatus::StoppedByCallback) return std::string();  // no row
       previous = run.controls;
       return rowOf(cells[i], run.summary);
@@ -245,7 +255,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     g_interrupted.store(false);
     auto* previous_handler = std::signal(SIGINT, onInterrupt);
     std::vector<std::thread> pool;
-    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(tasks.size())); ++k) pool.emplace_back(worker);
+    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(tasks.size())); ++k)
+      pool.emplace_back(worker);
 
     // Write rows in cell order as the prefix completes.
     Progress progress(to_solve, args.has("--quiet"));
@@ -288,7 +299,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     if (!args.has("--quiet"))
       std::cerr << "jetddp grid: " << solved << " cells solved"
                 << (to_solve < static_cast<int>(cells.size())
-                        ? concat(", ", cells.size() - static_cast<std::size_t>(to_solve), " already in the file")
+                        ? concat(", ", cells.size() - static_cast<std::size_t>(to_solve),
+                                 " already in the file")
                         : std::string())
                 << "; " << out << "\n";
     return 0;

@@ -13,8 +13,9 @@ std::vector<ProblemEntry>& entries() {
 
 void registerProblem(ProblemEntry entry) {
   auto& all = entries();
-  const auto at = std::lower_bound(all.begin(), all.end(), entry.name,
-                                   [](const ProblemEntry& e, const std::string& n) { return e.name < n; });
+  const auto at =
+      std::lower_bound(all.begin(), all.end(), entry.name,
+                       [](const ProblemEntry& e, const std::string& n) { return e.name < n; });
   all.insert(at, std::move(entry));
 }
 

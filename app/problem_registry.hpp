@@ -35,7 +35,7 @@ struct ProblemDefaults {
   ControlLossSettings control;  // loss, beta, lambda (for that loss)
   int knots = 0;
   double dt = 0.0;
-  std::string integrator;       // "euler" | "semi-implicit-euler" | "rk4"
+  std::string integrator;  // "euler" | "semi-implicit-euler" | "rk4"
   std::vector<double> umin, umax;
 };
 
@@ -43,8 +43,8 @@ struct ProblemDefaults {
 struct ProblemRun {
   SolveSummary summary;
   SolverResult result;
-  std::vector<double> controls;                // U, knot-major (for warm starts)
-  std::function<std::string()> trajectory_csv; // the trajectory.csv text
+  std::vector<double> controls;                 // U, knot-major (for warm starts)
+  std::function<std::string()> trajectory_csv;  // the trajectory.csv text
 };
 
 struct PreparedProblem {
@@ -57,10 +57,10 @@ struct PreparedProblem {
 
 struct ProblemEntry {
   std::string name;
-  std::string description;          // one line, for the help
+  std::string description;  // one line, for the help
   LossKind default_loss = LossKind::Huber;
-  bool integrator_choice = true;    // false: --integrator does not apply (fixed scheme)
-  std::vector<FlagSpec> flags;      // flags of this problem only (e.g. --urdf)
+  bool integrator_choice = true;  // false: --integrator does not apply (fixed scheme)
+  std::vector<FlagSpec> flags;    // flags of this problem only (e.g. --urdf)
   std::function<ProblemDefaults(LossKind)> defaults;
   std::function<PreparedProblem(const ArgParser&, const RunSettings&)> prepare;
 };
@@ -71,8 +71,8 @@ const std::vector<ProblemEntry>& problemRegistry();
 // UsageError listing the known names when `name` is not one.
 const ProblemEntry& findProblem(const std::string& name);
 
-#define JETDDP_REGISTER_PROBLEM(factory)                                      \
-  namespace {                                                                 \
+#define JETDDP_REGISTER_PROBLEM(factory)                                          \
+  namespace {                                                                     \
   const bool registered_##factory = (::jetddp::registerProblem(factory()), true); \
   }
 

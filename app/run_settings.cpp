@@ -49,8 +49,8 @@ std::string defaultOf(const std::function<std::string(const ProblemDefaults&)>& 
 std::string lambdaHelp() {
   return perProblem([](const ProblemEntry& e) {
     std::string out;
-    for (LossKind loss : {LossKind::Huber, LossKind::PseudoHuber, LossKind::SmoothL1, LossKind::L1,
-                          LossKind::L2})
+    for (LossKind loss :
+         {LossKind::Huber, LossKind::PseudoHuber, LossKind::SmoothL1, LossKind::L1, LossKind::L2})
       out += (out.empty() ? "" : " ") + to_string(loss) + "=" +
              joined(e.defaults(loss).control.lambdaOrDefault());
     return "(" + out + ")";
@@ -82,32 +82,46 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 perProblem([](const ProblemEntry& e) { return to_string(e.default_loss); })});
   args.declare({"--beta", "B[,B..]", "loss shape, one value or one per control",
                 defaultOf([](const ProblemDefaults& d) { return joined(d.control.beta); })});
-  args.declare({"--lambda", "L[,L..]", "loss weight, one value or one per control; default per "
-                "problem and loss: " + lambdaHelp(), ""});
-  args.declare({"--hessian-floor", "H", "smallest loss curvature in Q_uu", format(kDefaultHessianFloor)});
+  args.declare({"--lambda", "L[,L..]",
+                "loss weight, one value or one per control; default per "
+                "problem and loss: " +
+                    lambdaHelp(),
+                ""});
+  args.declare(
+      {"--hessian-floor", "H", "smallest loss curvature in Q_uu", format(kDefaultHessianFloor)});
   args.declare({"--curvature", "C",
                 "loss curvature in Q_uu: exact (the paper) or secant (l'(u)/u outside beta: "
-                "fewer backtracking steps)", "exact"});
-  args.declare({"--T", "N", "number of knots", defaultOf([](const ProblemDefaults& d) { return std::to_string(d.knots); })});
-  args.declare({"--dt", "DT", "time step in s", defaultOf([](const ProblemDefaults& d) { return format(d.dt); })});
-  args.declare({"--integrator", "I", "euler | semi-implicit-euler | rk4 (fixed for the rigid bodies)",
+                "fewer backtracking steps)",
+                "exact"});
+  args.declare({"--T", "N", "number of knots",
+                defaultOf([](const ProblemDefaults& d) { return std::to_string(d.knots); })});
+  args.declare({"--dt", "DT", "time step in s",
+                defaultOf([](const ProblemDefaults& d) { return format(d.dt); })});
+  args.declare({"--integrator", "I",
+                "euler | semi-implicit-euler | rk4 (fixed for the rigid bodies)",
                 defaultOf([](const ProblemDefaults& d) { return d.integrator; })});
   args.declare({"--umin", "U[,U..]", "lower control bounds, one value or one per control",
                 defaultOf([](const ProblemDefaults& d) { return joined(d.umin); })});
-  args.declare({"--umax", "U[,U..]",
-                "upper control bounds; the box solvers and lbfgs enforce them, the others with --clamp",
-                defaultOf([](const ProblemDefaults& d) { return joined(d.umax); })});
+  args.declare(
+      {"--umax", "U[,U..]",
+       "upper control bounds; the box solvers and lbfgs enforce them, the others with --clamp",
+       defaultOf([](const ProblemDefaults& d) { return joined(d.umax); })});
   args.declare({"--max-iter", "N", "iteration limit (NLopt: 5 evaluations per iteration)",
-                defaultOf([](const ProblemDefaults& d) { return std::to_string(d.options.max_iterations); })});
-  args.declare({"--gradient-tol", "G",
-                "stop when the expected improvement < G; NLopt: projected gradient needed to "
-                "call a stop converged",
-                defaultOf([](const ProblemDefaults& d) { return format(d.options.gradient_tolerance); })});
-  args.declare({"--cost-tol", "C", "stop when an accepted step changes J by < C max(1, |J|)",
-                defaultOf([](const ProblemDefaults& d) { return format(d.options.cost_tolerance); })});
+                defaultOf([](const ProblemDefaults& d) {
+                  return std::to_string(d.options.max_iterations);
+                })});
+  args.declare(
+      {"--gradient-tol", "G",
+       "stop when the expected improvement < G; NLopt: projected gradient needed to "
+       "call a stop converged",
+       defaultOf([](const ProblemDefaults& d) { return format(d.options.gradient_tolerance); })});
+  args.declare(
+      {"--cost-tol", "C", "stop when an accepted step changes J by < C max(1, |J|)",
+       defaultOf([](const ProblemDefaults& d) { return format(d.options.cost_tolerance); })});
   args.declare({"--reg-init", "R", "initial regularisation",
                 defaultOf([](const ProblemDefaults& d) { return format(d.options.reg_init); })});
-  args.declare({"--nlopt-ftol", "F", "NLopt's relative function tolerance", format(NloptOptions{}.ftol_rel)});
+  args.declare({"--nlopt-ftol", "F", "NLopt's relative function tolerance",
+                format(NloptOptions{}.ftol_rel)});
   args.declare({"--lbfgs-memory", "M", "L-BFGS correction pairs (NLopt)",
                 std::to_string(NloptOptions{}.lbfgs_memory)});
   args.declare({"--clamp", "", "clamp controls to their limits in the forward pass", ""});
@@ -171,7 +185,8 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   if (args.has("--verbose")) s.options.log = &std::cerr;
   // NLopt counts objective evaluations, several per quasi-Newton iteration (64-bit: no
   // overflow for large limits).
-  s.nlopt.max_evaluations = static_cast<int>(std::min<long long>(5LL * std::max(max_iter, 1), INT_MAX));
+  s.nlopt.max_evaluations =
+      static_cast<int>(std::min<long long>(5LL * std::max(max_iter, 1), INT_MAX));
   s.nlopt.gradient_tolerance = s.options.gradient_tolerance;
   s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel);
   s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory);
@@ -215,8 +230,7 @@ void checkSolverName(const std::string& solver) {
       parseGradientAlgorithm(algorithm);
     }
   } catch (const InvalidInput& e) {
-    if (algorithm.empty())
-      throw UsageError(std::string(e.what()) + ", lbfgs or nlopt:<ALGORITHM>");
+    if (algorithm.empty()) throw UsageError(std::string(e.what()) + ", lbfgs or nlopt:<ALGORITHM>");
     throw UsageError(e.what());
   }
 }

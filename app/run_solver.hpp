@@ -60,8 +60,8 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     const Problem& p = *shared;
     Trajectory<Problem::NX, NU> initial(p.knots);
     const std::size_t controls = initial.U.size();
-    require(start.empty() || start.size() == controls * NU, "initial controls: got ",
-            start.size(), " values, expected ", controls * NU);
+    require(start.empty() || start.size() == controls * NU, "initial controls: got ", start.size(),
+            " values, expected ", controls * NU);
     if (!start.empty()) {
       for (std::size_t t = 0; t < controls; ++t)
         for (int i = 0; i < NU; ++i) initial.U[t][i] = start[t * NU + i];
@@ -75,7 +75,8 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
       SolverOptions options = s.options;
       options.kind = parseSolverKind(solver);
       DdpSolver<Model> ddp(p, options);
-      if (stop != nullptr) ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
+      if (stop != nullptr)
+        ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
       run.result = ddp.solve(initial, false);
       *trajectory = ddp.solution();
     } else {
@@ -95,7 +96,8 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     SummaryExtras more = extras(p, *trajectory);
     run.summary.extras = std::move(more.numbers);
     run.summary.name_extras = std::move(more.names);
-    for (const auto& u : trajectory->U) run.controls.insert(run.controls.end(), u.data(), u.data() + NU);
+    for (const auto& u : trajectory->U)
+      run.controls.insert(run.controls.end(), u.data(), u.data() + NU);
     run.trajectory_csv = [shared, trajectory] {
       return trajectoryCsv(*trajectory, shared->dt, stateNamesOf(shared->model),
                            controlNamesOf(shared->model));

@@ -7,7 +7,8 @@
 //                      Hessian ((NDX+NU)^2) with nested Jets (scalar code only; see
 //                      autodiff/nested_jet.hpp)
 // The functor has one templated call operator:
-//   template <class T> Eigen::Matrix<T, NR, 1> operator()(int knot, const Eigen::Matrix<T, NX, 1>& x,
+//   template <class T> Eigen::Matrix<T, NR, 1> operator()(int knot, const Eigen::Matrix<T, NX, 1>&
+//   x,
 //                                                       const Eigen::Matrix<T, NU, 1>& u) const;
 //   (or returning T for scalarHessian)
 #pragma once
@@ -31,8 +32,7 @@ struct CostDifferentiator {
   template <class Functor, int NR>
   static void residualJacobian(const Functor& f, int knot, const Eigen::Matrix<double, NX, 1>& x,
                                const Eigen::Matrix<double, NU, 1>& u,
-                               Eigen::Matrix<double, NR, 1>& r,
-                               Eigen::Matrix<double, NR, NZ>& J) {
+                               Eigen::Matrix<double, NR, 1>& r, Eigen::Matrix<double, NR, NZ>& J) {
     Eigen::Matrix<Jet, NDX, 1> dx;
     for (int i = 0; i < NDX; ++i) dx[i] = Jet(0.0, i);
     Eigen::Matrix<Jet, NU, 1> uj;

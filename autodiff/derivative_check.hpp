@@ -10,7 +10,8 @@
 // differences taken through the state space, so manifold models are checked in the tangent
 // space the solvers use. Second order: for a co-state lambda, the Hessian of lambda . g from
 // addSecondOrder against central differences of lambda^T dg/dz (exact Jet first derivatives
-// at perturbed points, in fixed tangent charts: valid on manifolds too). Relative error is |a - b| / max(1, |a|, |b|): absolute for small entries.
+// at perturbed points, in fixed tangent charts: valid on manifolds too). Relative error is |a - b|
+// / max(1, |a|, |b|): absolute for small entries.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,13 +32,12 @@ struct DerivativeCheck {
 
   bool passed(double tolerance) const { return max_rel_error <= tolerance; }
   std::string report() const {
-    return concat("max abs error ", max_abs_error, ", max rel error ", max_rel_error,
-                  " at (", worst_row, ", ", worst_col, ")");
+    return concat("max abs error ", max_abs_error, ", max rel error ", max_rel_error, " at (",
+                  worst_row, ", ", worst_col, ")");
   }
   void add(int row, int col, double analytic, double numeric) {
     const double abs_error = std::abs(analytic - numeric);
-    const double rel_error =
-        abs_error / std::max({1.0, std::abs(analytic), std::abs(numeric)});
+    const double rel_error = abs_error / std::max({1.0, std::abs(analytic), std::abs(numeric)});
     // A NaN in either side must fail the check, not vanish in a max().
     if (!(abs_error <= max_abs_error)) max_abs_error = std::isnan(abs_error) ? NAN : abs_error;
     if (!(rel_error <= max_rel_error)) {
@@ -51,8 +51,8 @@ struct DerivativeCheck {
 template <class Model>
 DerivativeCheck checkDynamicsDerivatives(const Model& model,
                                          const typename ModelTraits<Model>::State& x,
-                                         const typename ModelTraits<Model>::Control& u,
-                                         double dt, double h = 1e-6) {
+                                         const typename ModelTraits<Model>::Control& u, double dt,
+                                         double h = 1e-6) {
   using D = DynamicsDerivatives<Model>;
   using Space = typename D::Space;
   typename D::State x_next;
@@ -64,8 +64,12 @@ DerivativeCheck checkDynamicsDerivatives(const Model& model,
   for (int j = 0; j < D::NZ; ++j) {
     typename D::Tangent dx = D::Tangent::Zero();
     typename D::Control du = D::Control::Zero();
-    if (j < D::NDX) dx[j] = h; else du[j - D::NDX] = h;
-    const typename D::State plus = model.step(Space::integrate(x, dx), typename D::Control(u + du), dt);
+    if (j < D::NDX)
+      dx[j] = h;
+    else
+      du[j - D::NDX] = h;
+    const typename D::State plus =
+        model.step(Space::integrate(x, dx), typename D::Control(u + du), dt);
     const typename D::State minus =
         model.step(Space::integrate(x, typename D::Tangent(-dx)), typename D::Control(u - du), dt);
     const typename D::Tangent numeric =

@@ -59,9 +59,9 @@ struct DynamicsDerivatives {
   using Jet = ceres::Jet<double, NZ>;
   using Jet2 = ceres::Jet<Jet, NZ>;
 
-  JETDDP_FLATTEN static void firstOrder(const Model& model, const State& x, const Control& u, double dt,
-                         State& x_next, typename Traits::MatXX& Fx,
-                         typename Traits::MatXU& Fu) {
+  JETDDP_FLATTEN static void firstOrder(const Model& model, const State& x, const Control& u,
+                                        double dt, State& x_next, typename Traits::MatXX& Fx,
+                                        typename Traits::MatXU& Fu) {
     if constexpr (HasLinearize<Model>::value) {
       static_assert(NX == NDX, "a model with linearize() must have a Euclidean state");
       model.linearize(x, u, dt, x_next, Fx, Fu);

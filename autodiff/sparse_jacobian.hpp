@@ -21,8 +21,9 @@
 namespace jetddp {
 
 template <int M, int NQ, int W = 8, class F>
-void sparseJacobian(const F& f, const Eigen::Matrix<double, NQ, 1>& q, const std::vector<int>& active,
-                    Eigen::Matrix<double, M, 1>& value, Eigen::Matrix<double, M, NQ>& J) {
+void sparseJacobian(const F& f, const Eigen::Matrix<double, NQ, 1>& q,
+                    const std::vector<int>& active, Eigen::Matrix<double, M, 1>& value,
+                    Eigen::Matrix<double, M, NQ>& J) {
   using Jet = ceres::Jet<double, W>;
   if (active.empty()) {
     value = f(q.data());

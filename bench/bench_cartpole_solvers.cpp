@@ -6,8 +6,8 @@
 //   build/bench/bench_cartpole_solvers --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
-#include "problems/cart_pole_swingup.hpp"
 #include "bench/time_per_iteration.hpp"
+#include "problems/cart_pole_swingup.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 //   build/bench/bench_satellite --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
-#include "problems/satellite_tracking.hpp"
 #include "bench/time_per_iteration.hpp"
+#include "problems/satellite_tracking.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // iteration with L2 and PseudoHuber, and the structured derivatives behind it: the palm's
 // 3 x 38 Jacobian with Jets over its 16 chain coordinates in Jet<double, 8> chunks against
 // one dense Jet<double, 38> pass, and one foot pose-hold term's derivatives.
-// Needs ../shared/reference/valkyrie (each benchmark reports an error without it).
+// The shipped robot (data/valkyrie).
 //
 //   build/bench/bench_valkyrie --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
@@ -15,8 +15,7 @@
 namespace {
 
 std::shared_ptr<const jetddp::KinematicTree> valkyrie() {
-  const std::string urdf = jetddp::defaultValkyrieUrdf();
-  return urdf.empty() ? nullptr : jetddp::loadValkyrie(urdf, "");
+  return jetddp::loadValkyrie(jetddp::defaultValkyrieUrdf(), "");
 }
 
 Eigen::Matrix<double, 38, 1> startPosture() {
@@ -26,7 +25,6 @@ Eigen::Matrix<double, 38, 1> startPosture() {
 
 void valkyrieBoxFddp(benchmark::State& state, jetddp::LossKind loss) {
   const auto tree = valkyrie();
-  if (!tree) return state.SkipWithError("../shared/reference/valkyrie absent");
   timePerIteration(state, jetddp::makeTreeReach<38>(tree, jetddp::valkyrieReachSettings(loss)),
                    jetddp::SolverKind::BoxFddp, 1e-3, 10);
 }
@@ -34,7 +32,6 @@ void valkyrieBoxFddp(benchmark::State& state, jetddp::LossKind loss) {
 template <int W>
 void palmJacobian(benchmark::State& state, bool chain_only) {
   const auto tree = valkyrie();
-  if (!tree) return state.SkipWithError("../shared/reference/valkyrie absent");
   const int palm = tree->linkIndex("rightPalm");
   std::vector<int> active(38);
   std::iota(active.begin(), active.end(), 0);
@@ -54,7 +51,6 @@ void palmJacobianDense(benchmark::State& state) { palmJacobian<38>(state, false)
 
 void footHold(benchmark::State& state) {
   const auto tree = valkyrie();
-  if (!tree) return state.SkipWithError("../shared/reference/valkyrie absent");
   const Eigen::Matrix<double, 38, 1> q0 = startPosture();
   const jetddp::FramePoseHoldCost<38> hold(tree, "leftFoot", q0, 1e3);
   Eigen::Matrix<double, 76, 1> x = Eigen::Matrix<double, 76, 1>::Zero();
@@ -63,14 +59,16 @@ void footHold(benchmark::State& state) {
   auto d = std::make_unique<jetddp::CostDerivatives<76, 76, 38>>();
   for (auto _ : state) {
     d->setZero();
-    benchmark::DoNotOptimize(hold.addDerivatives(0, x, Eigen::Matrix<double, 38, 1>::Zero(), 0.1, *d));
+    benchmark::DoNotOptimize(
+        hold.addDerivatives(0, x, Eigen::Matrix<double, 38, 1>::Zero(), 0.1, *d));
   }
 }
 
 }  // namespace
 
 BENCHMARK_CAPTURE(valkyrieBoxFddp, l2, jetddp::LossKind::L2)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(valkyrieBoxFddp, pseudohuber, jetddp::LossKind::PseudoHuber)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(valkyrieBoxFddp, pseudohuber, jetddp::LossKind::PseudoHuber)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(palmJacobianChain);
 BENCHMARK(palmJacobianDense);
 BENCHMARK(footHold);

@@ -63,8 +63,7 @@ struct ShootingProblem {
   // Checks everything a solver relies on, once, before solving.
   void validate() const {
     require(knots >= 2, "ShootingProblem: needs at least 2 knots (N >= 2), got ", knots);
-    require(std::isfinite(dt) && dt > 0.0, "ShootingProblem: dt must be finite and > 0, got ",
-            dt);
+    require(std::isfinite(dt) && dt > 0.0, "ShootingProblem: dt must be finite and > 0, got ", dt);
     for (int i = 0; i < NX; ++i)
       require(std::isfinite(x0[i]), "ShootingProblem: x0[", i, "] is not finite (", x0[i], ")");
     require(!running.empty() || !terminal.empty(), "ShootingProblem: the cost has no terms");
@@ -78,8 +77,8 @@ struct ShootingProblem {
     }
     if (has_bounds) {
       for (int i = 0; i < NU; ++i) {
-        require(!std::isnan(lower[i]) && !std::isnan(upper[i]),
-                "ShootingProblem: control bound ", i, " is NaN");
+        require(!std::isnan(lower[i]) && !std::isnan(upper[i]), "ShootingProblem: control bound ",
+                i, " is NaN");
         require(lower[i] <= upper[i], "ShootingProblem: lower bound of control ", i,
                 " is greater than its upper bound: ", lower[i], " > ", upper[i]);
       }
@@ -95,8 +94,7 @@ struct ShootingProblem {
     for (std::size_t t = 0; t < traj.X.size(); ++t)
       require(traj.X[t].allFinite(), who, ": initial state guess at knot ", t, " is not finite");
     for (std::size_t t = 0; t < traj.U.size(); ++t)
-      require(traj.U[t].allFinite(), who, ": initial control guess at knot ", t,
-              " is not finite");
+      require(traj.U[t].allFinite(), who, ": initial control guess at knot ", t, " is not finite");
   }
 
   bool costIsNonNegative() const {

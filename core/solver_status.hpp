@@ -15,15 +15,15 @@
 namespace jetddp {
 
 enum class SolverStatus {
-  Converged,           // a stopping rule (expected improvement or cost change) was met
-  MaxIterations,       // the iteration budget ran out first
-  LineSearchFailed,    // no step length decreased the merit with regularisation at its cap
-  RegularizationLimit, // Q_uu stayed non positive definite up to the largest regularisation
-  NonFinite,           // NaN or infinity in the cost, the rollout or the derivatives
-  StoppedByCallback,   // the user's callback asked to stop
-  RoundoffLimited,     // (NLopt) no further progress possible in floating point
-  Stalled,             // (NLopt) its tolerance fired but the projected gradient is not small
-  Failed,              // (NLopt) any other failure, with NLopt's code in the message
+  Converged,            // a stopping rule (expected improvement or cost change) was met
+  MaxIterations,        // the iteration budget ran out first
+  LineSearchFailed,     // no step length decreased the merit with regularisation at its cap
+  RegularizationLimit,  // Q_uu stayed non positive definite up to the largest regularisation
+  NonFinite,            // NaN or infinity in the cost, the rollout or the derivatives
+  StoppedByCallback,    // the user's callback asked to stop
+  RoundoffLimited,      // (NLopt) no further progress possible in floating point
+  Stalled,              // (NLopt) its tolerance fired but the projected gradient is not small
+  Failed,               // (NLopt) any other failure, with NLopt's code in the message
 };
 
 // "converged", "max_iterations", "line_search_failed", "regularization_limit",

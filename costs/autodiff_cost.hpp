@@ -39,8 +39,8 @@ class AutoDiffResidualCost : public CostTerm<Space::NX, Space::NDX, NU> {
                        std::string name)
       : f_(std::move(f)), w_(weights), kind_(kind), name_(std::move(name)) {
     for (int i = 0; i < NR; ++i)
-      require(std::isfinite(w_[i]) && w_[i] >= 0.0, "AutoDiffResidualCost '", name_,
-              "': weight ", i, " must be finite and >= 0, got ", w_[i]);
+      require(std::isfinite(w_[i]) && w_[i] >= 0.0, "AutoDiffResidualCost '", name_, "': weight ",
+              i, " must be finite and >= 0, got ", w_[i]);
   }
 
   CostKind kind() const override { return kind_; }
@@ -91,9 +91,7 @@ class AutoDiffScalarCost : public CostTerm<Space::NX, Space::NDX, NU> {
   CostKind kind() const override { return kind_; }
   std::string name() const override { return name_; }
 
-  double value(int knot, const State& x, const Control& u) const override {
-    return f_(knot, x, u);
-  }
+  double value(int knot, const State& x, const Control& u) const override { return f_(knot, x, u); }
 
   double addDerivatives(int knot, const State& x, const Control& u, double weight,
                         Derivatives& out) const override {

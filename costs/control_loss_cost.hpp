@@ -9,7 +9,8 @@
 // R may be zero (the sparse runs of the paper use R = 0). Kind: control cost.
 //
 //   jetddp::ElementwiseLoss<1> huber(jetddp::LossKind::Huber, {1e-3}, {25.0});
-//   auto c = std::make_shared<jetddp::ControlLossCost<4, 4, 1>>(Eigen::Matrix<double,1,1>::Zero(), huber);
+//   auto c = std::make_shared<jetddp::ControlLossCost<4, 4, 1>>(Eigen::Matrix<double,1,1>::Zero(),
+//   huber);
 #pragma once
 
 #include <Eigen/Core>

@@ -6,7 +6,8 @@
 // Typically a terminal term ("the palm at the target at the last knot"). Kind: task cost.
 //
 //   auto palm = std::make_shared<jetddp::FramePositionCost<38>>(tree, "rightPalm",
-//                                                               Eigen::Vector3d(0.5, 0.2, 0.9), 1e3);
+//                                                               Eigen::Vector3d(0.5, 0.2, 0.9),
+//                                                               1e3);
 //   problem.terminal.push_back(palm);
 #pragma once
 
@@ -41,8 +42,8 @@ class FramePositionCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
     link_ = tree_->linkIndex(link);
     active_ = tree_->chainCoordinates(link_);
     require(target_.allFinite(), "FramePositionCost: target of '", link, "' is not finite");
-    require(std::isfinite(weight_) && weight_ >= 0.0, "FramePositionCost: weight must be finite and >= 0, got ",
-            weight_);
+    require(std::isfinite(weight_) && weight_ >= 0.0,
+            "FramePositionCost: weight must be finite and >= 0, got ", weight_);
   }
 
   CostKind kind() const override { return CostKind::Task; }

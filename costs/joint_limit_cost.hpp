@@ -33,8 +33,8 @@ class JointLimitCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
       : weight_(weight) {
     require(tree.coordinates() == NQ, "JointLimitCost: the tree has ", tree.coordinates(),
             " coordinates, expected ", NQ);
-    require(std::isfinite(weight) && weight >= 0.0, "JointLimitCost: weight must be finite and >= 0, got ",
-            weight);
+    require(std::isfinite(weight) && weight >= 0.0,
+            "JointLimitCost: weight must be finite and >= 0, got ", weight);
     require(safety_fraction >= 0.0 && safety_fraction < 0.5,
             "JointLimitCost: safety fraction must be in [0, 0.5), got ", safety_fraction);
     for (int i = 0; i < NQ; ++i) {

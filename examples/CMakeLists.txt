@@ -4,3 +4,6 @@ foreach(example cartpole_swingup custom_model ddp_vs_lbfgs kinematic_tree_reach 
   # Smoke tests: each example exits non-zero when it misses its physical goal.
   add_test(NAME example.${example} COMMAND ${example})
 endforeach()
+# The run folder written through the library (io/), as `jetddp solve --out` does.
+add_test(NAME example.cartpole_swingup.run_folder
+  COMMAND cartpole_swingup ${CMAKE_CURRENT_BINARY_DIR}/cartpole_run)

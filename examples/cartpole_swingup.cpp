@@ -2,15 +2,20 @@
 //
 // This is what `jetddp solve` runs with no flags, written out with the library's API:
 // build the problem of the paper's experiment A, solve it with FDDP, inspect the result.
-// Exits 1 if the pole does not end upright.
+// With an argument, writes the run folder of `jetddp solve --out` there (scripts/plot_run.py
+// draws it). Exits 1 if the pole does not end upright.
+//
+//   build/examples/cartpole_swingup [OUTDIR]
 #include <cmath>
 #include <iostream>
 
+#include "io/run_folder.hpp"
+#include "io/summarize.hpp"
 #include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   // 1. The problem: 200 knots of 0.01 s, explicit Euler, terminal cost 100 |x_N - goal|^2,
   //    control cost lambda * Huber(u; beta) with beta = 1e-3, lambda = 25 (spec section 4).
   jetddp::CartPoleSwingUpSettings settings;
@@ -40,6 +45,18 @@ int main() {
             << result.wall_time_s << " s\n"
             << "final state: " << x_final.transpose() << "\n"
             << "zero controls: " << zeros << " of " << traj.U.size() << "\n";
+
+  // 5. The same files as the program writes, for this or any model.
+  if (argc > 1) {
+    jetddp::RunLabels labels;
+    labels.problem = "cartpole";
+    labels.solver = "fddp";
+    labels.integrator = "euler";
+    const jetddp::SolveSummary summary =
+        jetddp::summarize(problem, result, traj, jetddp::cartPoleGoal(), labels);
+    jetddp::writeRunFolder(argv[1], summary, problem, traj, result.history);
+    std::cout << "wrote " << argv[1] << "/summary.json, trajectory.csv, iterations.csv\n";
+  }
 
   const bool upright = std::abs(x_final[1] - M_PI) < 1e-2 && std::abs(x_final[2]) < 1e-2 &&
                        std::abs(x_final[3]) < 1e-2;

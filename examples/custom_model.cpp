@@ -74,7 +74,7 @@ int main() {
   std::cout << "status: " << to_string(result.status) << " after " << result.iterations
             << " iterations, cost " << result.cost << "\n"
             << "final pose: " << traj.X.back().transpose() << " (error " << error << ")\n"
-            << "controls below 1e-2: "
-            << jetddp::countSmallControls(traj.U, 1e-2) << " of " << 2 * traj.U.size() << "\n";
+            << "controls below 1e-2: " << jetddp::countSmallControls(traj.U, 1e-2) << " of "
+            << 2 * traj.U.size() << "\n";
   return result.converged() && error < 5e-2 ? 0 : 1;
 }

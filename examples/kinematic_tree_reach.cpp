@@ -19,7 +19,8 @@ namespace {
 
 constexpr int NQ = kBranchRobotCoordinates;  // floating base + shoulder, wrist, waist, lift
 
-TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree, const TreeReachSettings& s) {
+TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree,
+                      const TreeReachSettings& s) {
   const TreeReachProblem<NQ> problem = makeTreeReach<NQ>(tree, s);
   SolverOptions options;
   options.kind = SolverKind::BoxFddp;

@@ -6,11 +6,12 @@
 // for comparison, with full DDP (exact second-order dynamics terms, 16 nested-Jet variables;
 // forward-pass clamping keeps it within the bounds).
 // Exits 1 if either solve misses the pose by more than 2 cm / 0.02 rad or leaves the bounds.
+#include "problems/quadrotor_flight.hpp"
+
 #include <cmath>
 #include <iostream>
 
 #include "losses/sparsity.hpp"
-#include "problems/quadrotor_flight.hpp"
 #include "solvers/ddp_solver.hpp"
 
 int main() {

@@ -18,7 +18,9 @@ class JsonWriter {
   JsonWriter& field(const std::string& key, const char* value);
   JsonWriter& field(const std::string& key, double value);
   JsonWriter& field(const std::string& key, long long value);
-  JsonWriter& field(const std::string& key, int value) { return field(key, static_cast<long long>(value)); }
+  JsonWriter& field(const std::string& key, int value) {
+    return field(key, static_cast<long long>(value));
+  }
   JsonWriter& field(const std::string& key, std::size_t value) {
     return field(key, static_cast<long long>(value));
   }

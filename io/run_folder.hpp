@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/solver_status.hpp"
 #include "core/model_names.hpp"
+#include "core/solver_status.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
 #include "io/trajectory_csv.hpp"

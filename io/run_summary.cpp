@@ -45,8 +45,10 @@ std::string summaryJson(const SolveSummary& s) {
       .field("state_names", s.state_names)
       .field("control_names", s.control_names);
   for (const auto& [name, values] : s.extras) {
-    if (values.size() == 1) w.field(name, values[0]);
-    else w.field(name, values);
+    if (values.size() == 1)
+      w.field(name, values[0]);
+    else
+      w.field(name, values);
   }
   for (const auto& [name, values] : s.name_extras) w.field(name, values);
   return w.str() + "\n";
@@ -58,7 +60,8 @@ static std::string list(const std::vector<double>& v) {
   std::ostringstream out;
   out.precision(6);
   constexpr std::size_t kShown = 4;
-  const bool constant = v.size() > 2 && std::all_of(v.begin(), v.end(), [&](double x) { return x == v[0]; });
+  const bool constant =
+      v.size() > 2 && std::all_of(v.begin(), v.end(), [&](double x) { return x == v[0]; });
   if (constant) {
     out << v[0] << " x " << v.size();
     return out.str();
@@ -78,20 +81,21 @@ std::string summaryText(const SolveSummary& s) {
   std::ostringstream out;
   out.precision(6);
   const double pct = s.num_controls ? 100.0 * s.zero_controls / s.num_controls : 0.0;
-  out << "JetDDP " << s.solver << " on " << s.problem << " (" << s.knots << " knots, dt "
-      << s.dt << " s, " << s.integrator << ")\n"
+  out << "JetDDP " << s.solver << " on " << s.problem << " (" << s.knots << " knots, dt " << s.dt
+      << " s, " << s.integrator << ")\n"
       << "  loss           " << s.loss << ", beta [" << list(s.beta) << "], lambda ["
-      << list(s.lambda) << "], " << s.curvature << " curvature" << (s.clamp ? ", controls clamped" : "") << "\n"
+      << list(s.lambda) << "], " << s.curvature << " curvature"
+      << (s.clamp ? ", controls clamped" : "") << "\n"
       << "  status         " << s.status << ": " << s.message << "\n"
       << "  iterations     " << s.iterations << " (" << s.evaluations << " cost evaluations) in "
       << s.solve_time_s << " s (" << s.time_per_iteration_s * 1e6 << " us per iteration)\n"
-      << "  cost           " << s.cost << " (task " << s.task_cost << ", control "
-      << s.control_cost << ")\n"
+      << "  cost           " << s.cost << " (task " << s.task_cost << ", control " << s.control_cost
+      << ")\n"
       << "  final state    [" << list(s.final_state) << "], error " << s.final_state_error
       << " from goal [" << list(s.goal) << "]\n"
-      << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " ("
-      << pct << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= "
-      << s.zero_tolerance << "; " << s.exact_zero_controls << " exactly 0\n"
+      << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " (" << pct
+      << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= " << s.zero_tolerance
+      << "; " << s.exact_zero_controls << " exactly 0\n"
       << "  max |u|        " << s.max_abs_control;
   if (!s.umin.empty())
     out << " within [" << list(s.umin) << "] .. [" << list(s.umax) << "], bounds violation "

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
+#include "core/model_names.hpp"
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
 #include "costs/control_loss_cost.hpp"
-#include "core/model_names.hpp"
 #include "io/run_summary.hpp"
 
 namespace jetddp {
@@ -33,7 +33,7 @@ struct RunLabels {
   std::string solver;      // e.g. "boxfddp", "lbfgs"
   std::string integrator;  // e.g. "euler"; "" when the model integrates itself
   double zero_tolerance = 1e-2;
-  bool clamp = false;      // the forward pass clamped the controls
+  bool clamp = false;  // the forward pass clamped the controls
 };
 
 namespace detail {
@@ -104,8 +104,8 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
     }
     s.max_abs_control = std::max(s.max_abs_control, u.cwiseAbs().maxCoeff());
     if (problem.has_bounds)
-      s.bounds_violation = std::max({s.bounds_violation, (problem.lower - u).maxCoeff(),
-                                     (u - problem.upper).maxCoeff()});
+      s.bounds_violation = std::max(
+          {s.bounds_violation, (problem.lower - u).maxCoeff(), (u - problem.upper).maxCoeff()});
   }
   for (int i = 0; i < NU && problem.has_bounds; ++i) {
     s.umin.push_back(problem.lower[i]);

@@ -62,8 +62,11 @@ class ElementwiseLoss {
   ElementwiseLoss(LossKind kind, const std::vector<double>& beta, const std::vector<double>& lambda,
                   double hessian_floor = kDefaultHessianFloor,
                   CurvatureModel curvature = CurvatureModel::Exact)
-      : kind_(kind), beta_(expand(beta, "beta")), lambda_(expand(lambda, "lambda")),
-        floor_(hessian_floor), curvature_(curvature) {
+      : kind_(kind),
+        beta_(expand(beta, "beta")),
+        lambda_(expand(lambda, "lambda")),
+        floor_(hessian_floor),
+        curvature_(curvature) {
     for (int i = 0; i < NU; ++i) {
       require(std::isfinite(beta_[i]) && beta_[i] > 0.0, "loss ", to_string(kind),
               ": beta must be finite and > 0, got ", beta_[i], " for control ", i);

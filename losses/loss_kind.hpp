@@ -24,8 +24,8 @@ inline std::string to_string(LossKind kind) {
 }
 
 inline LossKind parseLossKind(const std::string& name) {
-  for (LossKind k : {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber,
-                     LossKind::PseudoHuber})
+  for (LossKind k :
+       {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber, LossKind::PseudoHuber})
     if (to_string(k) == name) return k;
   throw InvalidInput(
       concat("unknown loss '", name, "': expected one of l2, l1, smoothl1, huber, pseudohuber"));

@@ -2,7 +2,8 @@
 //
 //   countZeroControls(U, beta):  number of (t, i) with |u_t,i| <= beta_i  (paper's criterion)
 //   countSmallControls(U, tol):  number of (t, i) with |u_t,i| <= tol      (comparable across beta;
-//                                                                          1e-2 in the public scripts)
+//                                                                          1e-2 in the public
+//                                                                          scripts)
 //   std::size_t z = jetddp::countZeroControls(traj.U, loss.beta());
 #pragma once
 

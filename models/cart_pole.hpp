@@ -8,7 +8,8 @@
 // Written once as a template: double for values, Jets for derivatives (also nested Jets,
 // so full DDP can use it).
 //
-//   jetddp::Discretized<jetddp::CartPole> model{jetddp::CartPole{}, jetddp::Integrator::ExplicitEuler};
+//   jetddp::Discretized<jetddp::CartPole> model{jetddp::CartPole{},
+//   jetddp::Integrator::ExplicitEuler};
 #pragma once
 
 #include <Eigen/Core>

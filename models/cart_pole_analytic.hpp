@@ -14,8 +14,8 @@
 
 namespace jetddp {
 
-inline void cartPoleEulerJacobian(const CartPole& m, const Eigen::Vector4d& x, double u,
-                                  double dt, Eigen::Matrix4d& Fx, Eigen::Vector4d& Fu) {
+inline void cartPoleEulerJacobian(const CartPole& m, const Eigen::Vector4d& x, double u, double dt,
+                                  Eigen::Matrix4d& Fx, Eigen::Vector4d& Fu) {
   const double s = std::sin(x[1]), c = std::cos(x[1]), w = x[3];
   const double mc = m.cart_mass, mp = m.pole_mass, l = m.pole_length, g = m.gravity;
   const double d1 = mc + mp * s * s;

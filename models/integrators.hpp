@@ -17,11 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/model_names.hpp"
-#include <string>
-
 #include "autodiff/nested_jet.hpp"
 #include "core/error.hpp"
+#include "core/model_names.hpp"
 #include "core/state_space.hpp"
 
 namespace jetddp {

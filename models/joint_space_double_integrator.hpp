@@ -66,7 +66,8 @@ struct JointSpaceDoubleIntegrator {
 
  private:
   std::string coordinateName(int i) const {
-    return static_cast<int>(coordinate_names.size()) == NQ ? coordinate_names[i] : std::to_string(i);
+    return static_cast<int>(coordinate_names.size()) == NQ ? coordinate_names[i]
+                                                           : std::to_string(i);
   }
 };
 

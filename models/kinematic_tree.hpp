@@ -82,7 +82,9 @@ class KinematicTree {
   int baseCoordinates() const { return floating() ? 6 : 0; }
   const std::string& rootLink() const { return links_.front().name; }
   int links() const { return static_cast<int>(links_.size()); }
-  const std::string& linkName(int link) const { return links_[static_cast<std::size_t>(link)].name; }
+  const std::string& linkName(int link) const {
+    return links_[static_cast<std::size_t>(link)].name;
+  }
   const std::vector<std::string>& coordinateNames() const { return coordinate_names_; }
   // Joint limits per coordinate (+-inf for the floating base and continuous joints).
   double lower(int coordinate) const { return lower_[static_cast<std::size_t>(coordinate)]; }
@@ -106,8 +108,7 @@ class KinematicTree {
   // Adds a joint and its child link; the parent link must already be in the tree.
   void addJoint(TreeJointSpec spec) {
     const std::string where = concat("kinematic tree: joint '", spec.name, "'");
-    for (const Joint& j : joints_)
-      require(j.spec.name != spec.name, where, " is defined twice");
+    for (const Joint& j : joints_) require(j.spec.name != spec.name, where, " is defined twice");
     require(spec.name != floating_name_, where, " has the floating base's name");
     int parent = -1;
     for (std::size_t i = 0; i < links_.size(); ++i) {
@@ -123,8 +124,8 @@ class KinematicTree {
     if (spec.type != TreeJointType::Fixed) {
       const double n = spec.axis.norm();
       // urdfdom accepts a zero axis; the joint would then move nothing.
-      require(std::isfinite(n) && n > 1e-12, where, ": axis (", spec.axis.x(), ", ",
-              spec.axis.y(), ", ", spec.axis.z(), ") is zero or not finite");
+      require(std::isfinite(n) && n > 1e-12, where, ": axis (", spec.axis.x(), ", ", spec.axis.y(),
+              ", ", spec.axis.z(), ") is zero or not finite");
       spec.axis /= n;
     }
     if (spec.type == TreeJointType::Continuous) {
@@ -165,8 +166,8 @@ class KinematicTree {
     }
     for (std::size_t j = 0; j < joints_.size(); ++j)
       require(joints_[j].coordinate < 0 || assigned[j] >= 0, "kinematic tree: the joint order (",
-              names.size(), " joints) misses movable joint '", joints_[j].spec.name, "' (",
-              movable, " movable joints)");
+              names.size(), " joints) misses movable joint '", joints_[j].spec.name, "' (", movable,
+              " movable joints)");
     for (std::size_t j = 0; j < joints_.size(); ++j) {
       Joint& joint = joints_[j];
       if (joint.coordinate < 0) continue;
@@ -238,8 +239,8 @@ class KinematicTree {
   int jointIndex(const std::string& name) const {
     for (std::size_t i = 0; i < joints_.size(); ++i)
       if (joints_[i].spec.name == name) return static_cast<int>(i);
-    throw InvalidInput(concat("kinematic tree: unknown joint '", name, "' (", joints_.size(),
-                              " joints)"));
+    throw InvalidInput(
+        concat("kinematic tree: unknown joint '", name, "' (", joints_.size(), " joints)"));
   }
 
   template <class T, class U>
@@ -247,11 +248,13 @@ class KinematicTree {
                                          const Eigen::Matrix<U, 3, 3>& B) {
     Eigen::Matrix<T, 3, 3> C;
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) C(i, k) = A(i, 0) * B(0, k) + A(i, 1) * B(1, k) + A(i, 2) * B(2, k);
+      for (int k = 0; k < 3; ++k)
+        C(i, k) = A(i, 0) * B(0, k) + A(i, 1) * B(1, k) + A(i, 2) * B(2, k);
     return C;
   }
   template <class T>
-  static Eigen::Matrix<T, 3, 1> multiply(const Eigen::Matrix<T, 3, 3>& A, const Eigen::Vector3d& b) {
+  static Eigen::Matrix<T, 3, 1> multiply(const Eigen::Matrix<T, 3, 3>& A,
+                                         const Eigen::Vector3d& b) {
     Eigen::Matrix<T, 3, 1> c;
     for (int i = 0; i < 3; ++i) c[i] = A(i, 0) * b[0] + A(i, 1) * b[1] + A(i, 2) * b[2];
     return c;
@@ -303,9 +306,12 @@ class KinematicTree {
 // theta < pi), and smooth everywhere (no sqrt or arccos at the identity, where a held
 // frame sits): the residual of the pose-hold cost.
 template <class T>
-Eigen::Matrix<T, 3, 1> orientationError(const Eigen::Matrix3d& R0, const Eigen::Matrix<T, 3, 3>& R) {
+Eigen::Matrix<T, 3, 1> orientationError(const Eigen::Matrix3d& R0,
+                                        const Eigen::Matrix<T, 3, 3>& R) {
   // M = R0^T R, only its off-diagonal entries are needed.
-  auto m = [&](int i, int k) { return R0(0, i) * R(0, k) + R0(1, i) * R(1, k) + R0(2, i) * R(2, k); };
+  auto m = [&](int i, int k) {
+    return R0(0, i) * R(0, k) + R0(1, i) * R(1, k) + R0(2, i) * R(2, k);
+  };
   Eigen::Matrix<T, 3, 1> e;
   e[0] = 0.5 * (m(2, 1) - m(1, 2));
   e[1] = 0.5 * (m(0, 2) - m(2, 0));

@@ -19,10 +19,11 @@ TreeJointType jointType(const urdf::Joint& joint, const std::string& source) {
     case urdf::Joint::FIXED: return TreeJointType::Fixed;
     default: break;
   }
-  throw InvalidInput(concat("URDF ", source, ": joint '", joint.name,
-                            "' is floating, planar or of unknown type; only revolute, continuous, "
-                            "prismatic and fixed joints are supported (a floating base is an option "
-                            "of the loader)"));
+  throw InvalidInput(
+      concat("URDF ", source, ": joint '", joint.name,
+             "' is floating, planar or of unknown type; only revolute, continuous, "
+             "prismatic and fixed joints are supported (a floating base is an option "
+             "of the loader)"));
 }
 
 }  // namespace
@@ -45,13 +46,14 @@ KinematicTree parseKinematicTree(const std::string& xml, const std::string& sour
     require(options.floating_base_link == root->name, "URDF ", source, ": the floating base link '",
             options.floating_base_link, "' must be the root link '", root->name, "'");
   }
-  KinematicTree tree(root->name,
-                     options.floating_base_link.empty() ? std::string() : options.floating_base_name);
+  KinematicTree tree(
+      root->name, options.floating_base_link.empty() ? std::string() : options.floating_base_name);
   // Depth first from the root: every parent is in the tree before its children.
   std::function<void(const urdf::Link&)> visit = [&](const urdf::Link& link) {
     for (const urdf::JointSharedPtr& j : link.child_joints) {
       const urdf::Pose& pose = j->parent_to_joint_origin_transform;
-      const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+      const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                 pose.rotation.z);
       require(q.norm() > 1e-12, "URDF ", source, ": joint '", j->name, "' has a zero rotation");
       TreeJointSpec spec;
       spec.name = j->name;

@@ -29,7 +29,8 @@ struct KinematicTreeOptions {
   std::vector<std::string> joint_order;
 };
 
-KinematicTree loadKinematicTree(const std::string& urdf_path, const KinematicTreeOptions& options = {});
+KinematicTree loadKinematicTree(const std::string& urdf_path,
+                                const KinematicTreeOptions& options = {});
 
 // The same from URDF text (`source` names it in messages).
 KinematicTree parseKinematicTree(const std::string& xml, const std::string& source,

@@ -16,7 +16,8 @@
 // Scalar code for any T (double, Jet, nested Jet), so every solver, full DDP included, works.
 //
 //   jetddp::Quadrotor quad;
-//   Eigen::Matrix<double, 13, 1> x1 = quad.step(x0, Eigen::Vector4d::Constant(quad.hoverThrust()), 0.02);
+//   Eigen::Matrix<double, 13, 1> x1 = quad.step(x0, Eigen::Vector4d::Constant(quad.hoverThrust()),
+//   0.02);
 #pragma once
 
 #include <Eigen/Core>
@@ -33,18 +34,19 @@ struct Quadrotor {
   static constexpr int NU = 4;
   using StateSpace = RigidBodyStateSpace;
 
-  double mass = 0.5;                     // kg
-  double arm_length = 0.17;              // m, rotor to centre
-  double drag_torque_coefficient = 0.016;  // m: yaw torque per N of thrust
-  double gravity = 9.81;                 // m/s^2
+  double mass = 0.5;                                // kg
+  double arm_length = 0.17;                         // m, rotor to centre
+  double drag_torque_coefficient = 0.016;           // m: yaw torque per N of thrust
+  double gravity = 9.81;                            // m/s^2
   Eigen::Vector3d inertia{2.3e-3, 2.3e-3, 4.0e-3};  // principal moments, kg m^2
 
   // Throws InvalidInput naming the culprit.
   void validate() const {
     require(std::isfinite(mass) && mass > 0.0, "quadrotor: mass must be > 0, got ", mass);
-    require(std::isfinite(arm_length) && arm_length > 0.0, "quadrotor: arm_length must be > 0, got ",
-            arm_length);
-    require(std::isfinite(drag_torque_coefficient), "quadrotor: drag_torque_coefficient must be finite");
+    require(std::isfinite(arm_length) && arm_length > 0.0,
+            "quadrotor: arm_length must be > 0, got ", arm_length);
+    require(std::isfinite(drag_torque_coefficient),
+            "quadrotor: drag_torque_coefficient must be finite");
     require(std::isfinite(gravity), "quadrotor: gravity must be finite");
     require(inertia.allFinite() && inertia.minCoeff() > 0.0,
             "quadrotor: inertia moments must be > 0");

@@ -7,7 +7,8 @@
 
 namespace jetddp {
 
-SatelliteModel loadSatelliteUrdf(const std::string& path, const std::vector<std::string>& thrusters) {
+SatelliteModel loadSatelliteUrdf(const std::string& path,
+                                 const std::vector<std::string>& thrusters) {
   return parseSatelliteUrdf(readModelFile("satellite URDF", path), path, thrusters);
 }
 
@@ -17,15 +18,16 @@ SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& sou
           ": needs ", kSatelliteThrusters, " thrusters, got ", thrusters.size());
   std::string why;  // urdfdom's reason; this loader's message stays its own
   const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, why);
-  require(model != nullptr, "satellite URDF ", source, ": not a valid URDF (malformed XML or model)");
+  require(model != nullptr, "satellite URDF ", source,
+          ": not a valid URDF (malformed XML or model)");
   const urdf::LinkConstSharedPtr base = model->getRoot();
   require(base != nullptr && base->inertial != nullptr, "satellite URDF ", source,
           ": the root link has no <inertial>");
   const urdf::Inertial& in = *base->inertial;
   SatelliteModel sat;
   sat.mass = in.mass;
-  require(sat.mass > 0.0, "satellite URDF ", source, ": link '", base->name,
-          "' has mass ", sat.mass, ", expected > 0");
+  require(sat.mass > 0.0, "satellite URDF ", source, ": link '", base->name, "' has mass ",
+          sat.mass, ", expected > 0");
   sat.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   for (int i = 0; i < kSatelliteThrusters; ++i) {
     const std::string joint_name = "base_to_thruster_" + thrusters[i];

@@ -7,7 +7,8 @@
 // and the culprit: a missing file, malformed XML, a missing thruster joint, a joint that is not
 // fixed, a zero or negative mass, a non-positive-definite inertia.
 //
-//   jetddp::SatelliteModel sat = jetddp::loadSatelliteUrdf("../shared/reference/satellite/satellite.urdf");
+//   jetddp::SatelliteModel sat =
+//   jetddp::loadSatelliteUrdf(jetddp::findDataFile("satellite/satellite.urdf"));
 #pragma once
 
 #include <string>
@@ -17,11 +18,12 @@
 
 namespace jetddp {
 
-SatelliteModel loadSatelliteUrdf(const std::string& path,
-                                 const std::vector<std::string>& thrusters = satelliteThrusterOrder());
+SatelliteModel loadSatelliteUrdf(
+    const std::string& path, const std::vector<std::string>& thrusters = satelliteThrusterOrder());
 
 // The same from a URDF text (`source` names it in messages).
-SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& source,
-                                  const std::vector<std::string>& thrusters = satelliteThrusterOrder());
+SatelliteModel parseSatelliteUrdf(
+    const std::string& xml, const std::string& source,
+    const std::vector<std::string>& thrusters = satelliteThrusterOrder());
 
 }  // namespace jetddp

@@ -23,7 +23,8 @@ const char* attribute(const TiXmlElement* e, const char* name) {
 class GroupReader {
  public:
   GroupReader(const TiXmlElement* robot, std::string source) : source_(std::move(source)) {
-    for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr;
+         e = e->NextSiblingElement()) {
       const std::string tag = e->Value();
       if (tag == "group") groups_[attribute(e, "name")] = e;
       if (tag == "virtual_joint")
@@ -52,7 +53,8 @@ class GroupReader {
       if (tag == "group") {
         expand(member, out, open);
       } else if (tag == "joint") {
-        require(!member.empty(), "SRDF ", source_, ": group '", name, "' has a <joint> without a name");
+        require(!member.empty(), "SRDF ", source_, ": group '", name,
+                "' has a <joint> without a name");
         addJoint(name, member, out);
       } else {
         throw InvalidInput(concat("SRDF ", source_, ": group '", name, "' has a <", tag,
@@ -63,7 +65,8 @@ class GroupReader {
 
   void addJoint(const std::string& group, const std::string& joint, SrdfGroup& out) {
     for (const std::string& j : out.joints)
-      require(j != joint, "SRDF ", source_, ": group '", group, "' lists joint '", joint, "' twice");
+      require(j != joint, "SRDF ", source_, ": group '", group, "' lists joint '", joint,
+              "' twice");
     const auto v = virtual_joints_.find(joint);
     if (v == virtual_joints_.end()) {
       out.joints.push_back(joint);
@@ -72,7 +75,8 @@ class GroupReader {
     require(v->second.type == "floating", "SRDF ", source_, ": virtual joint '", joint,
             "' has type '", v->second.type, "'; only floating virtual joints are supported");
     require(out.floating_joint.empty() || out.floating_joint == joint, "SRDF ", source_,
-            ": group '", group, "' has two floating bases ('", out.floating_joint, "', '", joint, "')");
+            ": group '", group, "' has two floating bases ('", out.floating_joint, "', '", joint,
+            "')");
     require(!v->second.child_link.empty(), "SRDF ", source_, ": virtual joint '", joint,
             "' has no child_link");
     out.floating_joint = joint;
@@ -90,7 +94,8 @@ SrdfGroup readSrdfGroup(const std::string& path, const std::string& group) {
   return parseSrdfGroup(readModelFile("SRDF", path), path, group);
 }
 
-SrdfGroup parseSrdfGroup(const std::string& xml, const std::string& source, const std::string& group) {
+SrdfGroup parseSrdfGroup(const std::string& xml, const std::string& source,
+                         const std::string& group) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   // TinyXML knows no line for errors at the end of the text (row 0).

@@ -17,8 +17,8 @@ namespace jetddp {
 
 struct SrdfGroup {
   std::string name;
-  std::string floating_joint;  // "" when the group has no floating virtual joint
-  std::string floating_link;   // the virtual joint's child_link
+  std::string floating_joint;       // "" when the group has no floating virtual joint
+  std::string floating_link;        // the virtual joint's child_link
   std::vector<std::string> joints;  // the other members, in order
 };
 
@@ -27,6 +27,7 @@ struct SrdfGroup {
 SrdfGroup readSrdfGroup(const std::string& path, const std::string& group);
 
 // The same from SRDF text (`source` names it in messages).
-SrdfGroup parseSrdfGroup(const std::string& xml, const std::string& source, const std::string& group);
+SrdfGroup parseSrdfGroup(const std::string& xml, const std::string& source,
+                         const std::string& group);
 
 }  // namespace jetddp

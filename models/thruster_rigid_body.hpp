@@ -48,7 +48,8 @@ struct ThrusterRigidBody {
   std::vector<std::string> controlNames() const {
     std::vector<std::string> names;
     for (int i = 0; i < NT; ++i)
-      names.push_back(thrusters[i].name.empty() ? "thruster" + std::to_string(i) : thrusters[i].name);
+      names.push_back(thrusters[i].name.empty() ? "thruster" + std::to_string(i)
+                                                : thrusters[i].name);
     return names;
   }
 
@@ -62,9 +63,9 @@ struct ThrusterRigidBody {
     require(llt.info() == Eigen::Success && inertia.allFinite(),
             "rigid body: inertia is not positive definite");
     for (int i = 0; i < NT; ++i)
-      require(std::abs(thrusters[i].direction.norm() - 1.0) < 1e-9 &&
-                  thrusters[i].position.allFinite(),
-              "rigid body: thruster ", i, " needs a finite position and a unit direction");
+      require(
+          std::abs(thrusters[i].direction.norm() - 1.0) < 1e-9 && thrusters[i].position.allFinite(),
+          "rigid body: thruster ", i, " needs a finite position and a unit direction");
   }
 
   template <class T>
@@ -92,7 +93,8 @@ struct ThrusterRigidBody {
     // Euler's equations in the body frame: I wdot = tau - w x I w.
     const T w[3] = {x[10], x[11], x[12]};
     T Iw[3], rhs[3];
-    for (int r = 0; r < 3; ++r) Iw[r] = inertia(r, 0) * w[0] + inertia(r, 1) * w[1] + inertia(r, 2) * w[2];
+    for (int r = 0; r < 3; ++r)
+      Iw[r] = inertia(r, 0) * w[0] + inertia(r, 1) * w[1] + inertia(r, 2) * w[2];
     rhs[0] = tau[0] - (w[1] * Iw[2] - w[2] * Iw[1]);
     rhs[1] = tau[1] - (w[2] * Iw[0] - w[0] * Iw[2]);
     rhs[2] = tau[2] - (w[0] * Iw[1] - w[1] * Iw[0]);

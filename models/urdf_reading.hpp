@@ -5,9 +5,9 @@
 // process-wide; parseUrdfModel swaps them under one mutex, so loaders may run on several
 // threads (jetddp grid).
 //
-//   const std::string xml = jetddp::readModelFile("URDF", path);   // "URDF <path>: cannot open the file"
-//   std::string why;
-//   urdf::ModelInterfaceSharedPtr model = jetddp::parseUrdfModel(xml, why);   // null: see `why`
+//   const std::string xml = jetddp::readModelFile("URDF", path);   // "URDF <path>: cannot open the
+//   file" std::string why; urdf::ModelInterfaceSharedPtr model = jetddp::parseUrdfModel(xml, why);
+//   // null: see `why`
 #pragma once
 
 #include <urdf_model/model.h>

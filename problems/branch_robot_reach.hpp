@@ -27,7 +27,8 @@ constexpr int kBranchRobotCoordinates = 10;
 // `dir` holds branch_robot.urdf and branch_robot.srdf (default: robots/ of JetDDP's data,
 // core/data_files.hpp).
 inline std::shared_ptr<const KinematicTree> loadBranchRobot(const std::string& dir = "") {
-  const std::string urdf = dir.empty() ? findDataFile("robots/branch_robot.urdf") : dir + "/branch_robot.urdf";
+  const std::string urdf =
+      dir.empty() ? findDataFile("robots/branch_robot.urdf") : dir + "/branch_robot.urdf";
   const std::string srdf = urdf.substr(0, urdf.size() - 5) + ".srdf";
   return std::make_shared<const KinematicTree>(loadKinematicTree(urdf, srdf, "whole_body"));
 }

@@ -44,8 +44,8 @@ inline DoubleIntegratorProblem makeDoubleIntegratorReach(
   DoubleIntegratorProblem problem(DoubleIntegratorModel{{}, s.integrator}, s.knots, s.dt,
                                   Eigen::Vector4d(1.0, -1.0, 0.0, 0.0));
   using Space = DoubleIntegratorModel::StateSpace;
-  problem.running.push_back(std::make_shared<ControlLossCost<4, 4, 2>>(
-      Eigen::Vector2d::Zero(), s.control.makeLoss<2>()));
+  problem.running.push_back(
+      std::make_shared<ControlLossCost<4, 4, 2>>(Eigen::Vector2d::Zero(), s.control.makeLoss<2>()));
   problem.terminal.push_back(std::make_shared<StateTrackingCost<Space, 2>>(
       doubleIntegratorGoal(), Eigen::Vector4d::Constant(s.terminal_weight)));
   problem.setControlBounds(Eigen::Vector2d::Constant(-s.acceleration_limit),

@@ -8,7 +8,8 @@
 //   about y (back to upright), +5 m in z, +5 m in x, -5 m in z; or a CSV file.
 //   x0 = the first reference state.
 //
-//   jetddp::SatelliteTrackingSettings s;   s.reference_csv = "../shared/reference/...csv";
+//   jetddp::SatelliteTrackingSettings s;
+//   s.reference_csv = jetddp::findDataFile("satellite/com_tracking_reference.csv");
 //   auto problem = jetddp::makeSatelliteTracking(s);
 #pragma once
 
@@ -84,7 +85,8 @@ inline SatelliteProblem makeSatelliteTracking(const SatelliteTrackingSettings& s
   using Space = RigidBodyStateSpace;
   Eigen::Matrix<double, 12, 1> Q = Eigen::Matrix<double, 12, 1>::Zero();
   Q.head<6>().setConstant(s.tracking_weight);
-  problem.running.push_back(std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(refs, Q));
+  problem.running.push_back(
+      std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(refs, Q));
   problem.running.push_back(std::make_shared<ControlLossCost<13, 12, kSatelliteThrusters>>(
       Eigen::Matrix<double, kSatelliteThrusters, 1>::Zero(),
       s.control.makeLoss<kSatelliteThrusters>()));

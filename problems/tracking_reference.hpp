@@ -40,8 +40,8 @@ inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& pat
     for (std::string cell; std::getline(row, cell, ',');) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
-      require(end != cell.c_str() && *end == '\0', "reference ", path, " line ", number,
-              ": '", cell, "' is not a number");
+      require(end != cell.c_str() && *end == '\0', "reference ", path, " line ", number, ": '",
+              cell, "' is not a number");
       values.push_back(v);
     }
     require(values.size() == 13, "reference ", path, " line ", number,
@@ -64,8 +64,8 @@ struct StageMotion {
 };
 
 inline std::vector<RigidBodyState> stagedReference(const RigidBodyState& start,
-                                                   const std::vector<StageMotion>& stages,
-                                                   int hold, int ramp, int knots) {
+                                                   const std::vector<StageMotion>& stages, int hold,
+                                                   int ramp, int knots) {
   require(hold >= 0 && ramp > 0, "staged reference: need hold >= 0 and ramp > 0");
   require(knots >= 1, "staged reference: needs at least one knot");
   std::vector<Eigen::Vector3d> positions = {start.head<3>()};

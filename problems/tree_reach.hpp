@@ -50,8 +50,8 @@ using TreeReachProblem = ShootingProblem<JointSpaceDoubleIntegrator<NQ>>;
 
 template <int NQ>
 Eigen::Matrix<double, 2 * NQ, 1> treeReachStart(const TreeReachSettings& s) {
-  require(static_cast<int>(s.start.size()) == NQ, "tree reach: the start posture has ", s.start.size(),
-          " values, expected ", NQ);
+  require(static_cast<int>(s.start.size()) == NQ, "tree reach: the start posture has ",
+          s.start.size(), " values, expected ", NQ);
   Eigen::Matrix<double, 2 * NQ, 1> x0 = Eigen::Matrix<double, 2 * NQ, 1>::Zero();
   for (int i = 0; i < NQ; ++i) x0[i] = s.start[static_cast<std::size_t>(i)];
   return x0;

@@ -35,7 +35,8 @@ struct TreeReachReport {
 };
 
 template <int NQ>
-TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem, const Trajectory<2 * NQ, NQ>& traj) {
+TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem,
+                                const Trajectory<2 * NQ, NQ>& traj) {
   TreeReachReport r;
   const KinematicTree* tree = nullptr;
   for (const auto& term : problem.terminal)
@@ -44,7 +45,8 @@ TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem, const Traje
       r.reach_error = reach->distance(traj.X.back());
     }
   for (int i = 0; i < NQ; ++i)
-    r.coordinate_names.push_back(tree != nullptr ? tree->coordinateNames()[i] : "q" + std::to_string(i));
+    r.coordinate_names.push_back(tree != nullptr ? tree->coordinateNames()[i]
+                                                 : "q" + std::to_string(i));
   std::vector<double> speed(NQ, 0.0);
   for (const auto& x : traj.X)
     for (int i = 0; i < NQ; ++i) {
@@ -55,8 +57,7 @@ TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem, const Traje
     }
   for (int i = 0; i < NQ; ++i) {
     r.max_speed = std::max(r.max_speed, speed[i]);
-    if (speed[i] > kActiveJointSpeed)
-      r.active_joints.push_back(r.coordinate_names[i]);
+    if (speed[i] > kActiveJointSpeed) r.active_joints.push_back(r.coordinate_names[i]);
   }
   for (const auto& term : problem.running)
     if (const auto* hold = dynamic_cast<const FramePoseHoldCost<NQ>*>(term.get())) {

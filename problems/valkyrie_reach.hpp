@@ -28,13 +28,46 @@ constexpr int kValkyrieCoordinates = 38;
 using ValkyrieProblem = TreeReachProblem<kValkyrieCoordinates>;
 
 inline std::vector<double> valkyrieStartPosture() {
-  return {0, 0, 1.025, 0, 0, 0,                                             // floating base
-          0, 0, -0.49, 1.205, -0.71, 0,                                     // left leg
-          0, 0, -0.49, 1.205, -0.71, 0,                                     // right leg
-          0, 0, 0,                                                          // torso
-          0.300196631343, -1.25, 0, -0.785398163397, 1.571, 0, 0,           // left arm
-          0, 0, 0,                                                          // neck
-          0.300196631343, 1.25, 0, 0.785398163397, 1.571, 0, 0};            // right arm
+  // clang-format off: one body part per line
+  return {0,
+          0,
+          1.025,
+          0,
+          0,
+          0,  // floating base
+          0,
+          0,
+          -0.49,
+          1.205,
+          -0.71,
+          0,  // left leg
+          0,
+          0,
+          -0.49,
+          1.205,
+          -0.71,
+          0,  // right leg
+          0,
+          0,
+          0,  // torso
+          0.300196631343,
+          -1.25,
+          0,
+          -0.785398163397,
+          1.571,
+          0,
+          0,  // left arm
+          0,
+          0,
+          0,  // neck
+          0.300196631343,
+          1.25,
+          0,
+          0.785398163397,
+          1.571,
+          0,
+          0};  // right arm
+  // clang-format on
 }
 
 // The control weight of each loss in the Valkyrie runs: the spec's L2 (1e-3 x 1000) and

@@ -236,7 +236,7 @@ def valkyrie_claims(data):
     ph, _ = read_solve(os.path.join(data, "valkyrie_pseudohuber"))
     if l2 is None or ph is None:
         return [("Valkyrie: L2 moves most joints (~25), the sparse loss a few (~3)",
-                 "not run: ../shared/reference/valkyrie absent", "not measured")], []
+                 "not run: the Valkyrie solves wrote no results", "not measured")], []
     return [("Valkyrie: L2 moves most joints (about 25 with speed > 1e-3), the sparse loss only a few (the task needs "
              "about 3: shoulder and hip), with a handful more slightly moving",
              "L2: %d of 38 move, palm error %s mm, %.2f s; PseudoHuber: %d move (%s), palm error %s mm, %.2f s"

@@ -30,12 +30,12 @@
 namespace jetddp {
 
 enum class BoxQPStatus {
-  Converged,           // small free gradient or small relative improvement
-  AllClamped,          // every variable on an active bound: x is optimal
+  Converged,   // small free gradient or small relative improvement
+  AllClamped,  // every variable on an active bound: x is optimal
   MaxIterations,
-  NotPositiveDefinite, // the free block of H has no Cholesky factor
-  NoDescent,           // the Newton direction does not descend (H badly conditioned)
-  StepTooSmall,        // the line search shrank the step below min_step
+  NotPositiveDefinite,  // the free block of H has no Cholesky factor
+  NoDescent,            // the Newton direction does not descend (H badly conditioned)
+  StepTooSmall,         // the line search shrank the step below min_step
 };
 
 inline std::string to_string(BoxQPStatus s) {
@@ -131,7 +131,8 @@ class BoxQP {
       clamped_old = clamped;
 
       double free_gradient2 = 0.0;
-      for (int j = 0; j < r.num_free; ++j) free_gradient2 += grad_[r.free_index[j]] * grad_[r.free_index[j]];
+      for (int j = 0; j < r.num_free; ++j)
+        free_gradient2 += grad_[r.free_index[j]] * grad_[r.free_index[j]];
       // Not before the first Newton step: a warm start with a small gradient may still be far
       // from the minimiser when H is ill-conditioned, and one step makes it exact.
       if (iter > 0 && std::sqrt(free_gradient2) < options_.gradient_tolerance) {
@@ -153,9 +154,8 @@ class BoxQP {
       const double slope = search_.dot(grad_);
       if (slope >= 0.0) {
         // No descent left: optimal when the free gradient vanishes (the Newton point is x).
-        r.status = std::sqrt(free_gradient2) < options_.gradient_tolerance
-                       ? BoxQPStatus::Converged
-                       : BoxQPStatus::NoDescent;
+        r.status = std::sqrt(free_gradient2) < options_.gradient_tolerance ? BoxQPStatus::Converged
+                                                                           : BoxQPStatus::NoDescent;
         return r;
       }
 

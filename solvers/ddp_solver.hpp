@@ -2,7 +2,8 @@
 //
 // Each iteration:
 //  1. derivatives at every knot: x_{t+1}' = f(x_t, u_t), Fx, Fu (Jets), cost blocks
-//     (scaled by dt on running knots), gaps  fbar_0 = x0 (-) x_0,  fbar_{t+1} = f(x_t,u_t) (-) x_{t+1}.
+//     (scaled by dt on running knots), gaps  fbar_0 = x0 (-) x_0,  fbar_{t+1} = f(x_t,u_t) (-)
+//     x_{t+1}.
 //  2. backward pass, t = N-2 .. 0, with V' = V_{t+1} and V'_x taken at the gap (V'_x + V'_xx fbar):
 //       Qx  = Lx + Fx^T V'_x          Qu  = Lu + Fu^T V'_x
 //       Qxx = Lxx + Fx^T V'_xx Fx     Qux = Lux + Fu^T V'_xx Fx     Quu = Luu + Fu^T V'_xx Fu
@@ -81,9 +82,11 @@ class DdpSolver {
     Vxx_.resize(n);
     gaps_.assign(n, Tangent::Zero());
     if (options_.kind == SolverKind::Ddp) {
-      require(kSecondOrderAvailable, "DdpSolver: full DDP differentiates the step twice with "
-              "nested Jets of ", NDX + NU, " variables; this model has more than ",
-              kMaxSecondOrderVariables, " (use ilqr, fddp, boxddp or boxfddp)");
+      require(kSecondOrderAvailable,
+              "DdpSolver: full DDP differentiates the step twice with "
+              "nested Jets of ",
+              NDX + NU, " variables; this model has more than ", kMaxSecondOrderVariables,
+              " (use ilqr, fddp, boxddp or boxfddp)");
       tensors_.resize(n - 1);
     }
     box_ = isBoxConstrained(options_.kind) && problem_.has_bounds;
@@ -112,7 +115,8 @@ class DdpSolver {
     history_.clear();
     SolverResult result;
     traj_.U = guess.U;
-    if (clamp()) for (auto& u : traj_.U) u = problem_.clamp(u);
+    if (clamp())
+      for (auto& u : traj_.U) u = problem_.clamp(u);
     for (auto& d : knots_) d.k.setZero();  // the box QP warm-starts from k
     if (use_states && isMultipleShooting(options_.kind)) {
       traj_.X = guess.X;
@@ -202,7 +206,8 @@ class DdpSolver {
           history_.push_back(record);
           return finish(result, start, SolverStatus::LineSearchFailed,
                         concat("no step length decreased the cost with regularisation at its "
-                               "maximum ", mu_, " (iteration ", iter, ")"));
+                               "maximum ",
+                               mu_, " (iteration ", iter, ")"));
         }
         increaseRegularization();
       }
@@ -299,8 +304,10 @@ class DdpSolver {
   static constexpr bool kBlockedProducts = NDX >= 48;
   template <class Out, class A, class B>
   static void multiply(Out& out, const A& a, const B& b) {
-    if constexpr (kBlockedProducts) out.noalias() = a * b;
-    else out = a.lazyProduct(b);
+    if constexpr (kBlockedProducts)
+      out.noalias() = a * b;
+    else
+      out = a.lazyProduct(b);
   }
   // out = c + a b; the lazy form stays one fused loop (measurably faster than two passes).
   template <class Out, class C, class A, class B>
@@ -331,11 +338,12 @@ class DdpSolver {
       d.L.setZero();
       for (const auto& term : problem_.running)
         term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
-      if (!d.Fx.allFinite() || !d.Fu.allFinite() || !d.L.Lxx.allFinite() ||
-          !d.L.Luu.allFinite() || !d.L.Lx.allFinite() || !d.L.Lu.allFinite())
+      if (!d.Fx.allFinite() || !d.Fu.allFinite() || !d.L.Lxx.allFinite() || !d.L.Luu.allFinite() ||
+          !d.L.Lx.allFinite() || !d.L.Lu.allFinite())
         return false;
     }
-    if (feasible_) for (auto& g : gaps_) g.setZero();
+    if (feasible_)
+      for (auto& g : gaps_) g.setZero();
     terminal_.setZero();
     const Control zero = Control::Zero();
     for (const auto& term : problem_.terminal)
@@ -362,15 +370,15 @@ class DdpSolver {
       sumProduct(d.Quu, d.L.Luu, d.Fu.transpose(), VxxFu_);
       if constexpr (kSecondOrderAvailable) {
         if (!tensors_.empty())
-          Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux,
-                                d.Quu);
+          Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux, d.Quu);
       }
       d.Quu.diagonal().array() += mu_;
       if (!(box_ ? boxGains(t, d) : newtonGains(d))) return false;
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
       Quuk_.noalias() = d.Quu * d.k;
-      Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_ + d.Qu) + d.Qux.transpose().lazyProduct(d.k);
+      Vx.noalias() =
+          Qx_ + d.K.transpose().lazyProduct(Quuk_ + d.Qu) + d.Qux.transpose().lazyProduct(d.k);
       // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
       // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu).
       sumProduct(Vxx, Qxx_, d.Qux.transpose(), d.K);
@@ -436,7 +444,8 @@ class DdpSolver {
     dv_ = 0.0;
     State x_next = problem_.x0;
     for (int t = 0; t <= last; ++t) {
-      trial_.X[t] = close_gaps ? x_next : State(Space::integrate(x_next, Tangent((alpha - 1.0) * gaps_[t])));
+      trial_.X[t] =
+          close_gaps ? x_next : State(Space::integrate(x_next, Tangent((alpha - 1.0) * gaps_[t])));
       const Tangent dx = Space::difference(traj_.X[t], trial_.X[t]);
       if (!feasible_) dv_ += gaps_[t].dot(Vxx_[t] * dx);
       if (t == last) break;
@@ -474,7 +483,7 @@ class DdpSolver {
   std::vector<IterationRecord> history_;
   Eigen::LLT<MatUU> llt_;
   Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
-  MatUX rhsK_;                               // Qux on the free controls (box variants)
+  MatUX rhsK_;                              // Qux on the free controls (box variants)
   BoxQP<NU> box_qp_;
   Control Quuk_;
   Tangent Qx_;

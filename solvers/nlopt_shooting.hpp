@@ -45,7 +45,9 @@ class NloptShootingSolver {
   using TrajectoryType = Trajectory<NX, NU>;
 
   NloptShootingSolver(const Problem& problem, const NloptOptions& options = NloptOptions())
-      : problem_(problem), options_(options), algorithm_(parseGradientAlgorithm(options.algorithm)) {
+      : problem_(problem),
+        options_(options),
+        algorithm_(parseGradientAlgorithm(options.algorithm)) {
     problem_.validate();
     options_.validate();
     traj_ = TrajectoryType(problem_.knots);
@@ -104,7 +106,8 @@ class NloptShootingSolver {
     nlopt_set_ftol_rel(opt, options_.ftol_rel);
     nlopt_set_ftol_abs(opt, options_.ftol_abs);
     nlopt_set_xtol_rel(opt, options_.xtol_rel);
-    if (options_.lbfgs_memory > 0) nlopt_set_vector_storage(opt, static_cast<unsigned>(options_.lbfgs_memory));
+    if (options_.lbfgs_memory > 0)
+      nlopt_set_vector_storage(opt, static_cast<unsigned>(options_.lbfgs_memory));
 
     history_.clear();
     history_.reserve(static_cast<std::size_t>(options_.max_evaluations) + 8);
@@ -220,11 +223,13 @@ class NloptShootingSolver {
       CostDerivatives<NX, NDX, NU> L;
       L.setZero();
       const typename Traits::Control zero = Traits::Control::Zero();
-      for (const auto& term : problem_.terminal) term->addDerivatives(last, traj_.X[last], zero, 1.0, L);
+      for (const auto& term : problem_.terminal)
+        term->addDerivatives(last, traj_.X[last], zero, 1.0, L);
       typename Traits::Tangent lambda = L.Lx;
       for (int t = last - 1; t >= 0; --t) {
         L.setZero();
-        for (const auto& term : problem_.running) term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, L);
+        for (const auto& term : problem_.running)
+          term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, L);
         const typename Traits::Control g = L.Lu + Fu_[t].transpose().lazyProduct(lambda);
         for (int i = 0; i < NU; ++i) grad[t * NU + i] = g[i];
         // Into L.Lx first: a lazy product must not write the vector it reads.

@@ -39,8 +39,8 @@ inline constexpr std::array<SolverKind, 5> allSolverKinds() {
 inline SolverKind parseSolverKind(const std::string& name) {
   for (SolverKind k : allSolverKinds())
     if (to_string(k) == name) return k;
-  throw InvalidInput(concat("unknown solver '", name,
-                            "': expected one of ddp, ilqr, fddp, boxddp, boxfddp"));
+  throw InvalidInput(
+      concat("unknown solver '", name, "': expected one of ddp, ilqr, fddp, boxddp, boxfddp"));
 }
 
 // Multiple shooting: keeps the states of a guess and closes the gaps (FDDP, BoxFDDP).

@@ -1,4 +1,5 @@
-// --problem double-integrator: a 2-D point mass to the origin (problems/double_integrator_reach.hpp).
+// --problem double-integrator: a 2-D point mass to the origin
+// (problems/double_integrator_reach.hpp).
 #include "app/run_solver.hpp"
 #include "problems/double_integrator_reach.hpp"
 

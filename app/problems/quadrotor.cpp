@@ -31,7 +31,8 @@ ProblemEntry quadrotorEntry() {
     s.control = run.control;
     s.knots = run.knots;
     s.dt = run.dt;
-    const std::vector<double> target = args.numbers("--target", {s.target[0], s.target[1], s.target[2]});
+    const std::vector<double> target =
+        args.numbers("--target", {s.target[0], s.target[1], s.target[2]});
     if (target.size() != 3)
       throw UsageError(concat("--target needs 3 values (x,y,z in m), got ", target.size()));
     s.target = {target[0], target[1], target[2]};

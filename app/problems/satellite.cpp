@@ -16,11 +16,13 @@ SummaryExtras satelliteExtras(const SatelliteProblem& problem,
   for (const auto& u : traj.U)
     for (int i = 0; i < kSatelliteThrusters; ++i) impulse[i] += std::abs(u[i]) * problem.dt;
   std::vector<double> stage_position, stage_orientation;
-  const auto* tracking = dynamic_cast<const StateTrackingCost<RigidBodyStateSpace, kSatelliteThrusters>*>(
-      problem.running.front().get());
+  const auto* tracking =
+      dynamic_cast<const StateTrackingCost<RigidBodyStateSpace, kSatelliteThrusters>*>(
+          problem.running.front().get());
   Eigen::Matrix<double, 12, 1> final_error = Eigen::Matrix<double, 12, 1>::Zero();
   if (tracking != nullptr) {
-    final_error = RigidBodyStateSpace::difference(tracking->reference(problem.knots - 1), traj.X.back());
+    final_error =
+        RigidBodyStateSpace::difference(tracking->reference(problem.knots - 1), traj.X.back());
     for (int end = 349; end < problem.knots; end += 350) {
       const auto d = RigidBodyStateSpace::difference(tracking->reference(end), traj.X[end]);
       stage_position.push_back(d.head<3>().norm());
@@ -41,9 +43,12 @@ ProblemEntry satelliteEntry() {
   e.name = "satellite";
   e.description = "18 thrusters tracking 4 stages on SE(3), 1400 knots (spec section 5)";
   e.integrator_choice = false;
-  e.flags = {{"--urdf", "PATH", "the model (default: the shipped numbers, as in data/satellite/satellite.urdf)", ""},
-             {"--reference", "PATH", "per-knot tracking reference CSV (default: the generated 4 stages, "
-              "as in data/satellite/com_tracking_reference.csv)", ""}};
+  e.flags = {{"--urdf", "PATH",
+              "the model (default: the shipped numbers, as in data/satellite/satellite.urdf)", ""},
+             {"--reference", "PATH",
+              "per-knot tracking reference CSV (default: the generated 4 stages, "
+              "as in data/satellite/com_tracking_reference.csv)",
+              ""}};
   e.defaults = [](LossKind loss) {
     const SatelliteTrackingSettings s;
     ProblemDefaults d;

@@ -7,8 +7,9 @@
 namespace jetddp {
 namespace {
 
-SummaryExtras treeReachExtras(const ValkyrieProblem& problem,
-                              const Trajectory<2 * kValkyrieCoordinates, kValkyrieCoordinates>& traj) {
+SummaryExtras treeReachExtras(
+    const ValkyrieProblem& problem,
+    const Trajectory<2 * kValkyrieCoordinates, kValkyrieCoordinates>& traj) {
   const TreeReachReport r = treeReachReport(problem, traj);
   SummaryExtras extras;
   extras.numbers = {{"active_joints", {static_cast<double>(r.active_joints.size())}},
@@ -29,10 +30,11 @@ ProblemEntry valkyrieEntry() {
   e.description = "38-DoF humanoid reach, 21 knots (spec section 6)";
   e.default_loss = LossKind::L2;
   e.integrator_choice = false;
-  e.flags = {{"--urdf", "PATH", "the robot (default: the shipped data/valkyrie/valkyrie.urdf)", ""},
-             {"--srdf", "PATH", "SRDF with the joint group (default: the URDF's path with .srdf)", ""},
-             {"--group", "G", "SRDF group giving floating base and joint order", "whole_body"},
-             {"--target", "X,Y,Z", "right palm target in m", "0.5,0.2,0.9"}};
+  e.flags = {
+      {"--urdf", "PATH", "the robot (default: the shipped data/valkyrie/valkyrie.urdf)", ""},
+      {"--srdf", "PATH", "SRDF with the joint group (default: the URDF's path with .srdf)", ""},
+      {"--group", "G", "SRDF group giving floating base and joint order", "whole_body"},
+      {"--target", "X,Y,Z", "right palm target in m", "0.5,0.2,0.9"}};
   e.defaults = [](LossKind loss) {
     const TreeReachSettings s = valkyrieReachSettings(loss);
     ProblemDefaults d;
@@ -57,9 +59,10 @@ ProblemEntry valkyrieEntry() {
       s.target = {target[0], target[1], target[2]};
     }
     const std::string urdf = args.has("--urdf") ? args.value("--urdf", "") : defaultValkyrieUrdf();
-    const auto tree = loadValkyrie(urdf, args.value("--srdf", ""), args.value("--group", "whole_body"));
-    return preparedProblem(makeTreeReach<kValkyrieCoordinates>(tree, s), treeReachStart<kValkyrieCoordinates>(s),
-                           run, treeReachExtras);
+    const auto tree =
+        loadValkyrie(urdf, args.value("--srdf", ""), args.value("--group", "whole_body"));
+    return preparedProblem(makeTreeReach<kValkyrieCoordinates>(tree, s),
+                           treeReachStart<kValkyrieCoordinates>(s), run, treeReachExtras);
   };
   return e;
 }

@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
   problem.running.push_back(std::make_shared<jetddp::ControlLossCost<2, 2, 1>>(
       Control::Zero(), jetddp::ElementwiseLoss<1>(jetddp::LossKind::Huber, {1e-3}, {5.0})));
   const Eigen::Vector2d goal(1.0, 0.0);
-  problem.terminal.push_back(std::make_shared<jetddp::StateTrackingCost<jetddp::EuclideanSpace<2>, 1>>(
-      goal, Eigen::Vector2d::Constant(1000.0)));
+  problem.terminal.push_back(
+      std::make_shared<jetddp::StateTrackingCost<jetddp::EuclideanSpace<2>, 1>>(
+          goal, Eigen::Vector2d::Constant(1000.0)));
   problem.setControlBounds(Control(-3.0), Control(3.0));
 
   jetddp::DdpSolver<Slider> solver(problem, jetddp::SolverOptions{});  // BoxFDDP defaults
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
       jetddp::summarize(problem, result, solver.solution(), goal, labels);
   jetddp::writeRunFolder(argv[1], summary, problem, solver.solution(), result.history);
   std::cout << jetddp::summaryText(summary);
-  const bool ok = summary.final_state_error < 1e-2 && 2 * summary.zero_controls > summary.num_controls;
+  const bool ok =
+      summary.final_state_error < 1e-2 && 2 * summary.zero_controls > summary.num_controls;
   return ok ? 0 : 1;
 }

@@ -1,6 +1,5 @@
 // The jetddp program: exit codes, JSON fields, output files, one-line errors.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -42,10 +41,10 @@ double jsonNumber(const std::string& json, const std::string& key) {
 TEST(Cli, DefaultSolveIsTheSparseCartPoleAndConverges) {
   const ProgramRun r = run("solve --json");
   ASSERT_EQ(r.code, 0) << r.out;
-  for (const char* key : {"problem", "solver", "loss", "beta", "lambda", "status", "converged",
-                          "iterations", "cost", "task_cost", "control_cost",
-                          "final_state_error", "zero_controls", "zero_controls_tol",
-                          "num_controls", "max_abs_control", "solve_time_s", "bounds_violation"})
+  for (const char* key :
+       {"problem", "solver", "loss", "beta", "lambda", "status", "converged", "iterations", "cost",
+        "task_cost", "control_cost", "final_state_error", "zero_controls", "zero_controls_tol",
+        "num_controls", "max_abs_control", "solve_time_s", "bounds_violation"})
     EXPECT_NE(r.out.find("\"" + std::string(key) + "\": "), std::string::npos) << key;
   EXPECT_NE(r.out.find("\"problem\": \"cartpole\""), std::string::npos);
   EXPECT_NE(r.out.find("\"loss\": \"huber\""), std::string::npos);
@@ -69,10 +68,10 @@ TEST(Cli, TextSummaryIsReadable) {
 }
 
 TEST(Cli, BadUsageExitsWithTwoAndOneLine) {
-  for (const char* args : {"solve --bogus", "solve --beta 0", "solve --lambda -1", "solve --T 1",
-                           "solve --dt -0.1", "solve --dt abc", "solve --loss huberish",
-                           "solve --solver newton", "solve --problem moon", "solve --T",
-                           "solve --max-iter 2.5", "frobnicate", ""}) {
+  for (const char* args :
+       {"solve --bogus", "solve --beta 0", "solve --lambda -1", "solve --T 1", "solve --dt -0.1",
+        "solve --dt abc", "solve --loss huberish", "solve --solver newton", "solve --problem moon",
+        "solve --T", "solve --max-iter 2.5", "frobnicate", ""}) {
     const ProgramRun r = run(args);
     EXPECT_EQ(r.code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
@@ -134,9 +133,9 @@ TEST(Cli, HelpAndVersion) {
   const ProgramRun help = run("solve --help");
   EXPECT_EQ(help.code, 0);
   // Defaults come from each problem's declaration: the satellite's regularisation is 10.
-  for (const char* text : {"--reg-init R", "satellite=10", "valkyrie=0.001", "--urdf PATH",
-                           "satellite: the model", "valkyrie: the robot", "quadrotor: hover",
-                           "(default cartpole)", "--max-iter N"})
+  for (const char* text :
+       {"--reg-init R", "satellite=10", "valkyrie=0.001", "--urdf PATH", "satellite: the model",
+        "valkyrie: the robot", "quadrotor: hover", "(default cartpole)", "--max-iter N"})
     EXPECT_NE(help.out.find(text), std::string::npos) << text << "\n" << help.out;
   EXPECT_EQ(run("grid --help").code, 0);
   EXPECT_EQ(run("compare --help").code, 0);
@@ -152,8 +151,8 @@ namespace {
 TEST(Cli, CompareRunsEverySolverOnTheSameProblem) {
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_compare";
   std::filesystem::remove_all(dir);
-  const ProgramRun r = run("compare --problem cartpole --solvers boxfddp,lbfgs --loss l2 --out " +
-                           dir.string());
+  const ProgramRun r =
+      run("compare --problem cartpole --solvers boxfddp,lbfgs --loss l2 --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("boxfddp"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("lbfgs"), std::string::npos);
@@ -243,7 +242,8 @@ TEST(Cli, FlagsOfAnotherProblemAreRejected) {
                            "solve --problem satellite --srdf a.srdf", "grid --reference r.csv"}) {
     const ProgramRun r = run(args);
     EXPECT_EQ(r.code, 2) << args;
-    EXPECT_NE(r.out.find("does not apply to --problem"), std::string::npos) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("does not apply to --problem"), std::string::npos)
+        << args << ": " << r.out;
   }
 }
 
@@ -303,17 +303,20 @@ TEST(Cli, GridRowsDoNotDependOnJobs) {
   const std::string rows = withoutTimes((dir / "one.csv").string());
   EXPECT_EQ(rows, withoutTimes((dir / "two.csv").string()));
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 2 * 3 * 2);
-  EXPECT_EQ(rows.rfind("loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
-                       "zero_controls_tol,final_state_error,",
-                       0),
-            0u);
-  EXPECT_NE(rows.find("\npseudohuber,0.10000000000000001,10,converged,"), std::string::npos) << rows;
+  EXPECT_EQ(
+      rows.rfind("loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
+                 "zero_controls_tol,final_state_error,",
+                 0),
+      0u);
+  EXPECT_NE(rows.find("\npseudohuber,0.10000000000000001,10,converged,"), std::string::npos)
+      << rows;
 }
 
 TEST(Cli, GridResumeAfterAnInterruptGivesTheSameFile) {
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_grid_resume";
   std::filesystem::create_directories(dir);
-  const std::string grid = "grid --loss huber,pseudohuber --beta 1e-3:1e-1:5 --lambda 1:100:6 --quiet";
+  const std::string grid =
+      "grid --loss huber,pseudohuber --beta 1e-3:1e-1:5 --lambda 1:100:6 --quiet";
   const std::string full = (dir / "full.csv").string(), part = (dir / "part.csv").string();
   ASSERT_EQ(run(grid + " --out " + full).code, 0);
   // Ctrl-C (SIGINT) part way: exit code 130, the rows written are a prefix of the full file.
@@ -336,12 +339,15 @@ TEST(Cli, GridResumeAfterAnInterruptGivesTheSameFile) {
 TEST(Cli, GridWarmStartAndBadAxes) {
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_grid_warm";
   std::filesystem::create_directories(dir);
-  const ProgramRun warm = run(kGrid + " --warm-start --jobs 2 --out " + (dir / "warm.csv").string());
+  const ProgramRun warm =
+      run(kGrid + " --warm-start --jobs 2 --out " + (dir / "warm.csv").string());
   ASSERT_EQ(warm.code, 0) << warm.out;
-  EXPECT_NE(withoutTimes((dir / "warm.csv").string()).find("huber,0.001,10,converged"), std::string::npos);
+  EXPECT_NE(withoutTimes((dir / "warm.csv").string()).find("huber,0.001,10,converged"),
+            std::string::npos);
   const ProgramRun range = run("grid --lambda 1:10");
   EXPECT_EQ(range.code, 2);
-  EXPECT_NE(range.out.find("--lambda: a range is FIRST:LAST:COUNT, got '1:10'"), std::string::npos) << range.out;
+  EXPECT_NE(range.out.find("--lambda: a range is FIRST:LAST:COUNT, got '1:10'"), std::string::npos)
+      << range.out;
   const ProgramRun negative = run("grid --beta 0,1");
   EXPECT_EQ(negative.code, 2);
   EXPECT_NE(negative.out.find("--beta: values must be finite and > 0, got '0'"), std::string::npos);

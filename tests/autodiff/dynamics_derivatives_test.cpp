@@ -57,7 +57,8 @@ void checkModel(const Model& model, double dt, unsigned seed) {
     const DerivativeCheck first = checkDynamicsDerivatives(model, x, u, dt);
     EXPECT_TRUE(first.passed(1e-7)) << first.report();
     typename ModelTraits<Model>::Tangent lambda;
-    for (int i = 0; i < lambda.size(); ++i) lambda[i] = std::uniform_real_distribution<double>(-2, 2)(rng);
+    for (int i = 0; i < lambda.size(); ++i)
+      lambda[i] = std::uniform_real_distribution<double>(-2, 2)(rng);
     const DerivativeCheck second = checkSecondOrderDerivatives(model, x, u, dt, lambda);
     EXPECT_TRUE(second.passed(1e-6)) << second.report();
   }
@@ -82,10 +83,9 @@ TEST(DynamicsDerivatives, DoubleIntegratorMatchesAndHasNoCurvature) {
   Eigen::Matrix<double, 6, 6> Hxx = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 3, 6> Hux = Eigen::Matrix<double, 3, 6>::Zero();
   Eigen::Matrix3d Huu = Eigen::Matrix3d::Zero();
-  DynamicsDerivatives<Model>::addSecondOrder(model, x, u, 0.1,
-                                             Eigen::Matrix<double, 6, 1>::Ones(), Hxx, Hux, Huu);
-  EXPECT_EQ(Hxx.cwiseAbs().maxCoeff() + Hux.cwiseAbs().maxCoeff() + Huu.cwiseAbs().maxCoeff(),
-            0.0);
+  DynamicsDerivatives<Model>::addSecondOrder(model, x, u, 0.1, Eigen::Matrix<double, 6, 1>::Ones(),
+                                             Hxx, Hux, Huu);
+  EXPECT_EQ(Hxx.cwiseAbs().maxCoeff() + Hux.cwiseAbs().maxCoeff() + Huu.cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(DynamicsDerivatives, SecondOrderTermIsNonTrivialOnTheCartPole) {

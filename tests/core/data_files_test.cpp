@@ -1,5 +1,7 @@
 // Finding the shipped data: $JETDDP_DATA_DIR first, then the install prefix and the source
 // tree, independent of the working directory; a missing file names itself and every place tried.
+#include "core/data_files.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -7,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/data_files.hpp"
 #include "tests/support/error_of.hpp"
 
 namespace jetddp {
@@ -18,9 +19,9 @@ TEST(DataFiles, ShippedFilesAreFoundFromAnyWorkingDirectory) {
   const std::filesystem::path before = std::filesystem::current_path();
   for (const char* dir : {"/", "/tmp"}) {
     std::filesystem::current_path(dir);
-    for (const char* file : {"valkyrie/valkyrie.urdf", "valkyrie/valkyrie.srdf",
-                             "satellite/satellite.urdf", "satellite/com_tracking_reference.csv",
-                             "robots/branch_robot.urdf"}) {
+    for (const char* file :
+         {"valkyrie/valkyrie.urdf", "valkyrie/valkyrie.srdf", "satellite/satellite.urdf",
+          "satellite/com_tracking_reference.csv", "robots/branch_robot.urdf"}) {
       const std::string found = findDataFile(file);
       EXPECT_TRUE(std::filesystem::path(found).is_absolute()) << found;
       EXPECT_TRUE(std::filesystem::is_regular_file(found)) << found;

@@ -1,13 +1,12 @@
 // The rigid-body state space: exp/log maps, inverse pair, unit norm over 1400 steps, and the
 // tangent-space Jacobians that Jets seeded at 0 produce.
-#include <gtest/gtest.h>
+#include "core/rigid_body_state_space.hpp"
 
 #include <ceres/jet.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "core/rigid_body_state_space.hpp"
 
 namespace jetddp {
 namespace {
@@ -113,7 +112,8 @@ TEST(RigidBodyStateSpace, JacobiansAwayFromZeroMatchFiniteDifferences) {
     dp[j] = h;
     dm[j] = -h;
     const Tangent fd = (Space::difference(x0, Space::integrate(x1, dp)) -
-                        Space::difference(x0, Space::integrate(x1, dm))) / (2 * h);
+                        Space::difference(x0, Space::integrate(x1, dm))) /
+                       (2 * h);
     for (int i = 0; i < 12; ++i) EXPECT_NEAR(r[i].v[j], fd[i], 1e-8) << i << "," << j;
   }
 }

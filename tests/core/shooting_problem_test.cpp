@@ -60,8 +60,8 @@ TEST(ShootingProblem, RejectsEmptyCostAndTooFewReferences) {
 
   auto q = makeCartPoleSwingUp();
   std::vector<Eigen::Vector4d> refs(7, Eigen::Vector4d::Zero());
-  q.running.push_back(std::make_shared<StateTrackingCost<EuclideanSpace<4>, 1>>(
-      refs, Eigen::Vector4d::Ones()));
+  q.running.push_back(
+      std::make_shared<StateTrackingCost<EuclideanSpace<4>, 1>>(refs, Eigen::Vector4d::Ones()));
   EXPECT_EQ(validationMessage(q),
             "StateTrackingCost: has 7 references, expected 1 or 200 (one per knot)");
 }

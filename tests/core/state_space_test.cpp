@@ -1,9 +1,8 @@
 // EuclideanSpace: integrate and difference are inverse, for doubles and Jets.
-#include <gtest/gtest.h>
+#include "core/state_space.hpp"
 
 #include <ceres/jet.h>
-
-#include "core/state_space.hpp"
+#include <gtest/gtest.h>
 
 namespace jetddp {
 namespace {

@@ -26,7 +26,9 @@ using Control = Eigen::Matrix<double, NQ, 1>;
 using Term = CostTerm<2 * NQ, 2 * NQ, NQ>;
 using Derivs = CostDerivatives<2 * NQ, 2 * NQ, NQ>;
 
-std::shared_ptr<const KinematicTree> robot() { return loadBranchRobot(std::string(JETDDP_TEST_DATA_DIR) + "/robots"); }
+std::shared_ptr<const KinematicTree> robot() {
+  return loadBranchRobot(std::string(JETDDP_TEST_DATA_DIR) + "/robots");
+}
 
 State randomState(std::mt19937& rng) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -42,13 +44,15 @@ Eigen::Matrix<double, 2 * NQ, 1> gradientByDifferences(const Term& term, int kno
     State xp = x, xm = x;
     xp[i] += h;
     xm[i] -= h;
-    g[i] = (term.value(knot, xp, Control::Zero()) - term.value(knot, xm, Control::Zero())) / (2 * h);
+    g[i] =
+        (term.value(knot, xp, Control::Zero()) - term.value(knot, xm, Control::Zero())) / (2 * h);
   }
   return g;
 }
 
 // Hessian by central differences of the (analytic) gradient.
-Eigen::Matrix<double, 2 * NQ, 2 * NQ> hessianByDifferences(const Term& term, int knot, const State& x) {
+Eigen::Matrix<double, 2 * NQ, 2 * NQ> hessianByDifferences(const Term& term, int knot,
+                                                           const State& x) {
   const double h = 1e-6;
   Eigen::Matrix<double, 2 * NQ, 2 * NQ> H;
   for (int i = 0; i < 2 * NQ; ++i) {
@@ -115,7 +119,8 @@ TEST(TreeCosts, PoseHoldGradientAndHessianAtTheHeldPose) {
       // Gauss-Newton: symmetric positive semidefinite.
       EXPECT_LT((d.Lxx - d.Lxx.transpose()).norm(), 1e-12);
       using Hessian = Eigen::Matrix<double, 2 * NQ, 2 * NQ>;
-      const double smallest = Eigen::SelfAdjointEigenSolver<Hessian>(d.Lxx).eigenvalues().minCoeff();
+      const double smallest =
+          Eigen::SelfAdjointEigenSolver<Hessian>(d.Lxx).eigenvalues().minCoeff();
       EXPECT_GT(smallest, -1e-9);
     }
   }
@@ -139,7 +144,8 @@ TEST(TreeCosts, JointLimitPenaltyOnBothSidesOfEachKink) {
       State y = x;
       y[9] = kink + offset;
       const Derivs d = derivativesOf(limits, 0, y);
-      const double outside = kink == limits.upper()[9] ? std::max(0.0, offset) : std::max(0.0, -offset);
+      const double outside =
+          kink == limits.upper()[9] ? std::max(0.0, offset) : std::max(0.0, -offset);
       EXPECT_NEAR(limits.value(0, y, Control::Zero()), 7.0 * outside * outside, 1e-15);
       if (std::abs(offset) > 1e-6) {  // away from the kink, central differences are exact
         EXPECT_NEAR(d.Lx[9], gradientByDifferences(limits, 0, y)[9], 1e-7) << kink << " " << offset;

@@ -86,7 +86,8 @@ TEST(Summarize, UserProblemGetsTheSummaryFields) {
   RunLabels labels;
   labels.problem = "slider";
   labels.solver = "boxfddp";
-  const SolveSummary s = summarize(problem, r, solver.solution(), Eigen::Vector2d(1.0, 0.0), labels);
+  const SolveSummary s =
+      summarize(problem, r, solver.solution(), Eigen::Vector2d(1.0, 0.0), labels);
   EXPECT_EQ(s.problem, "slider");
   EXPECT_EQ(s.loss, "huber");
   EXPECT_EQ(s.beta, std::vector<double>{1e-3});
@@ -106,8 +107,9 @@ TEST(Summarize, UserProblemGetsTheSummaryFields) {
   EXPECT_EQ(s.exact_zero_controls, exactly);
   EXPECT_LT(s.final_state_error, 0.05);
   const std::string json = summaryJson(s);
-  for (const char* field : {"\"state_names\": [\"position\", \"speed\"]", "\"control_names\": [\"push\"]",
-                            "\"exact_zero_controls\": ", "\"problem\": \"slider\""})
+  for (const char* field :
+       {"\"state_names\": [\"position\", \"speed\"]", "\"control_names\": [\"push\"]",
+        "\"exact_zero_controls\": ", "\"problem\": \"slider\""})
     EXPECT_NE(json.find(field), std::string::npos) << field << "\n" << json;
 }
 

@@ -1,9 +1,10 @@
 // ElementwiseLoss: per-control parameters, the Hessian floor, validation, zero counting.
+#include "losses/elementwise_loss.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "losses/elementwise_loss.hpp"
 #include "losses/sparsity.hpp"
 
 namespace jetddp {
@@ -14,8 +15,8 @@ using Vec3 = Eigen::Vector3d;
 TEST(ElementwiseLoss, PerControlBetaAndLambda) {
   ElementwiseLoss<3> loss(LossKind::Huber, {0.1, 1.0, 2.0}, {1.0, 2.0, 3.0});
   const Vec3 u(0.5, 0.5, -3.0);
-  EXPECT_NEAR(loss.value(u),
-              1.0 * 0.1 * (0.5 - 0.05) + 2.0 * 0.125 + 3.0 * 2.0 * (3.0 - 1.0), 1e-14);
+  EXPECT_NEAR(loss.value(u), 1.0 * 0.1 * (0.5 - 0.05) + 2.0 * 0.125 + 3.0 * 2.0 * (3.0 - 1.0),
+              1e-14);
   EXPECT_TRUE(loss.gradient(u).isApprox(Vec3(0.1, 1.0, -6.0), 1e-14));
 }
 
@@ -48,11 +49,15 @@ TEST(ElementwiseLoss, RejectsBadParametersNamingThem) {
   };
   EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {0.0}, {1.0}); }),
             "loss huber: beta must be finite and > 0, got 0 for control 0");
-  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::L1, {1.0, 1.0, -2.0}, {1.0}); }),
+  EXPECT_EQ(message([] {
+              ElementwiseLoss<3>(LossKind::L1, {1.0, 1.0, -2.0}, {1.0});
+            }),
             "loss l1: beta must be finite and > 0, got -2 for control 2");
   EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::SmoothL1, {1.0}, {-1.0}); }),
             "loss smoothl1: lambda must be finite and >= 0, got -1 for control 0");
-  EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {1.0, 2.0}, {1.0}); }),
+  EXPECT_EQ(message([] {
+              ElementwiseLoss<3>(LossKind::Huber, {1.0, 2.0}, {1.0});
+            }),
             "loss huber: beta needs 1 or 3 values (one per control), got 2");
   EXPECT_EQ(message([] { ElementwiseLoss<3>(LossKind::Huber, {NAN}, {1.0}); }),
             "loss huber: beta must be finite and > 0, got nan for control 0");
@@ -91,11 +96,13 @@ TEST(ElementwiseLoss, SecantCurvatureIsTheChordSlopeOutsideBeta) {
     for (double v : {-5.0, -1.0, -0.2, 0.0, 0.3, 0.9, 4.0}) {
       const Vec3 uu(u, 0, 0);
       const double k = huber.hessianDiagonal(uu)[0];
-      const double q = huber.value(uu) + huber.gradient(uu)[0] * (v - u) + 0.5 * k * (v - u) * (v - u);
+      const double q =
+          huber.value(uu) + huber.gradient(uu)[0] * (v - u) + 0.5 * k * (v - u) * (v - u);
       EXPECT_GE(q + 1e-12, huber.value(Vec3(v, 0, 0))) << "u " << u << " v " << v;
     }
   // Exact and secant agree on L2, and the value and gradient never depend on the model.
-  ElementwiseLoss<3> l2e(LossKind::L2, {1.0}, {1.0}), l2s(LossKind::L2, {1.0}, {1.0}, 1e-6, CurvatureModel::Secant);
+  ElementwiseLoss<3> l2e(LossKind::L2, {1.0}, {1.0}),
+      l2s(LossKind::L2, {1.0}, {1.0}, 1e-6, CurvatureModel::Secant);
   EXPECT_TRUE(l2e.hessianDiagonal(Vec3(3, -2, 0)).isApprox(l2s.hessianDiagonal(Vec3(3, -2, 0))));
   EXPECT_EQ(parseCurvatureModel("secant"), CurvatureModel::Secant);
   EXPECT_THROW(parseCurvatureModel("newton"), InvalidInput);

@@ -60,12 +60,8 @@ void checkDerivatives(bool kink_at_zero) {
 }
 
 TEST(LossDerivatives, L2MatchesFiniteDifferences) { checkDerivatives<L2Loss>(false); }
-TEST(LossDerivatives, L1MatchesFiniteDifferences) {
-  checkDerivatives<L1Loss>(true);
-}
-TEST(LossDerivatives, SmoothL1MatchesFiniteDifferences) {
-  checkDerivatives<SmoothL1Loss>(false);
-}
+TEST(LossDerivatives, L1MatchesFiniteDifferences) { checkDerivatives<L1Loss>(true); }
+TEST(LossDerivatives, SmoothL1MatchesFiniteDifferences) { checkDerivatives<SmoothL1Loss>(false); }
 TEST(LossDerivatives, HuberMatchesFiniteDifferences) { checkDerivatives<HuberLoss>(false); }
 TEST(LossDerivatives, PseudoHuberMatchesFiniteDifferences) {
   checkDerivatives<PseudoHuberLoss>(false);

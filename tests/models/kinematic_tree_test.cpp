@@ -24,19 +24,31 @@ const std::string kSrdf = kRobots + "/branch_robot.srdf";
 
 KinematicTree testRobot() { return loadKinematicTree(kUrdf, kSrdf, "whole_body"); }
 
-Eigen::Matrix3d rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-Eigen::Matrix3d ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-Eigen::Matrix3d rx(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d rz(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+Eigen::Matrix3d ry(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+Eigen::Matrix3d rx(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
 
 TEST(KinematicTree, SrdfGroupGivesFloatingBaseAndOrder) {
   const KinematicTree tree = testRobot();
   ASSERT_EQ(tree.coordinates(), 10);
   EXPECT_TRUE(tree.floating());
   EXPECT_EQ(tree.rootLink(), "base");
-  const std::vector<std::string> expected = {"world_joint_x",     "world_joint_y",  "world_joint_z",
-                                             "world_joint_roll",  "world_joint_pitch",
-                                             "world_joint_yaw",   "shoulder",       "wrist",
-                                             "waist",             "lift"};
+  const std::vector<std::string> expected = {"world_joint_x",
+                                             "world_joint_y",
+                                             "world_joint_z",
+                                             "world_joint_roll",
+                                             "world_joint_pitch",
+                                             "world_joint_yaw",
+                                             "shoulder",
+                                             "wrist",
+                                             "waist",
+                                             "lift"};
   EXPECT_EQ(tree.coordinateNames(), expected);
   EXPECT_EQ(tree.lower(9), 0.0);
   EXPECT_EQ(tree.upper(9), 0.3);
@@ -93,8 +105,8 @@ void expectJacobianMatchesDifferences(const KinematicTree& tree, const std::stri
     qp[c] += h;
     qm[c] -= h;
     const Eigen::Matrix<double, 12, 1> fd = (f(qp.data()) - f(qm.data())) / (2 * h);
-    EXPECT_LT((J.col(c) - fd).norm(), 1e-8) << link << " coordinate " << c << " "
-                                            << tree.coordinateNames()[c];
+    EXPECT_LT((J.col(c) - fd).norm(), 1e-8)
+        << link << " coordinate " << c << " " << tree.coordinateNames()[c];
   }
 }
 
@@ -158,14 +170,16 @@ std::string oneJointUrdf(const std::string& joint) {
 TEST(KinematicTree, BadInputMessages) {
   EXPECT_EQ(errorOf([] { loadKinematicTree("/no/such.urdf"); }),
             "URDF /no/such.urdf: cannot open the file");
-  EXPECT_NE(errorOf([] { parseKinematicTree("<robot name='r'><link name='a'>", "bad.urdf"); })
-                .find("URDF bad.urdf: not a valid URDF"),
+  EXPECT_NE(errorOf([] {
+              parseKinematicTree("<robot name='r'><link name='a'>", "bad.urdf");
+            }).find("URDF bad.urdf: not a valid URDF"),
             std::string::npos);
   EXPECT_EQ(errorOf([] {
-              parseKinematicTree(oneJointUrdf("<joint name='j' type='revolute'><parent link='a'/>"
-                                              "<child link='b'/><axis xyz='0 0 0'/>"
-                                              "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"),
-                                 "zero.urdf");
+              parseKinematicTree(
+                  oneJointUrdf("<joint name='j' type='revolute'><parent link='a'/>"
+                               "<child link='b'/><axis xyz='0 0 0'/>"
+                               "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"),
+                  "zero.urdf");
             }),
             "URDF zero.urdf: kinematic tree: joint 'j': axis (0, 0, 0) is zero or not finite");
   EXPECT_EQ(errorOf([] {
@@ -192,35 +206,41 @@ TEST(KinematicTree, BadInputMessages) {
   KinematicTreeOptions order;
   order.joint_order = {"waist", "lift", "shoulder"};
   EXPECT_EQ(errorOf([&] { loadKinematicTree(kUrdf, order); }),
-            "URDF " + kUrdf + ": kinematic tree: the joint order (3 joints) misses movable joint "
-            "'wrist' (4 movable joints)");
+            "URDF " + kUrdf +
+                ": kinematic tree: the joint order (3 joints) misses movable joint "
+                "'wrist' (4 movable joints)");
   order.joint_order = {"waist", "lift", "shoulder", "elbow"};
   EXPECT_EQ(errorOf([&] { loadKinematicTree(kUrdf, order); }),
             "URDF " + kUrdf + ": kinematic tree: unknown joint 'elbow' (6 joints)");
   order.joint_order = {"waist", "lift", "shoulder", "wrist", "hand_mount"};
   EXPECT_EQ(errorOf([&] { loadKinematicTree(kUrdf, order); }),
-            "URDF " + kUrdf + ": kinematic tree: joint 'hand_mount' of the joint order is fixed: "
-            "it has no coordinate");
+            "URDF " + kUrdf +
+                ": kinematic tree: joint 'hand_mount' of the joint order is fixed: "
+                "it has no coordinate");
   EXPECT_EQ(errorOf([] { testRobot().linkIndex("elbow"); }),
             "kinematic tree: unknown link 'elbow' (7 links, root 'base')");
 }
 
 TEST(KinematicTree, SrdfBadInputMessages) {
-  EXPECT_EQ(errorOf([] { readSrdfGroup("/no/such.srdf", "g"); }), "SRDF /no/such.srdf: cannot open the file");
+  EXPECT_EQ(errorOf([] { readSrdfGroup("/no/such.srdf", "g"); }),
+            "SRDF /no/such.srdf: cannot open the file");
   EXPECT_EQ(errorOf([] { readSrdfGroup(kSrdf, "legs"); }), "SRDF " + kSrdf + ": no group 'legs'");
   EXPECT_EQ(errorOf([] { readSrdfGroup(kSrdf, "with_chain"); }),
-            "SRDF " + kSrdf + ": group 'with_chain' has a <chain> member; only <joint> and <group> "
-            "members are supported");
+            "SRDF " + kSrdf +
+                ": group 'with_chain' has a <chain> member; only <joint> and <group> "
+                "members are supported");
   EXPECT_EQ(errorOf([] { parseSrdfGroup("<robot><group name='g'></robot>", "bad.srdf", "g"); }),
             "SRDF bad.srdf: malformed XML at line 1: Error reading end tag.");
   EXPECT_EQ(errorOf([] { parseSrdfGroup("<robot><group name='g'>", "cut.srdf", "g"); }),
             "SRDF cut.srdf: malformed XML: Error reading Element value.");
   EXPECT_EQ(errorOf([] {
-              parseSrdfGroup("<robot><group name='g'><group name='g'/></group></robot>", "loop.srdf", "g");
+              parseSrdfGroup("<robot><group name='g'><group name='g'/></group></robot>",
+                             "loop.srdf", "g");
             }),
             "SRDF loop.srdf: group 'g' contains itself");
   const std::string fixed = errorOf([] { loadKinematicTree(kUrdf, kSrdf, "with_fixed"); });
-  EXPECT_NE(fixed.find("joint 'hand_mount' of the joint order is fixed"), std::string::npos) << fixed;
+  EXPECT_NE(fixed.find("joint 'hand_mount' of the joint order is fixed"), std::string::npos)
+      << fixed;
   EXPECT_NE(fixed.find("(SRDF group 'with_fixed' of " + kSrdf + ")"), std::string::npos) << fixed;
   const std::string misses = errorOf([] { loadKinematicTree(kUrdf, kSrdf, "arm"); });
   EXPECT_NE(misses.find("misses movable joint 'waist'"), std::string::npos) << misses;

@@ -60,8 +60,7 @@ TEST(Integrators, ConvergeAtTheirOrder) {
                        pendulumError(Integrator::ExplicitEuler, 0.005);
   const double symplectic = pendulumError(Integrator::SemiImplicitEuler, 0.01) /
                             pendulumError(Integrator::SemiImplicitEuler, 0.005);
-  const double rk4 =
-      pendulumError(Integrator::RK4, 0.04) / pendulumError(Integrator::RK4, 0.02);
+  const double rk4 = pendulumError(Integrator::RK4, 0.04) / pendulumError(Integrator::RK4, 0.02);
   EXPECT_NEAR(euler, 2.0, 0.15);
   EXPECT_NEAR(symplectic, 2.0, 0.3);
   EXPECT_NEAR(rk4, 16.0, 1.5);
@@ -76,8 +75,8 @@ TEST(Integrators, ExactStepsOfTheDoubleIntegrator) {
   const Model symplectic{{}, Integrator::SemiImplicitEuler};
   const Model rk4{{}, Integrator::RK4};
   EXPECT_TRUE(euler.step(x, u, dt).isApprox(Eigen::Vector2d(1.0 + dt * 2.0, 2.0 + dt * 3.0)));
-  EXPECT_TRUE(symplectic.step(x, u, dt)
-                  .isApprox(Eigen::Vector2d(1.0 + dt * (2.0 + dt * 3.0), 2.0 + dt * 3.0)));
+  EXPECT_TRUE(symplectic.step(x, u, dt).isApprox(
+      Eigen::Vector2d(1.0 + dt * (2.0 + dt * 3.0), 2.0 + dt * 3.0)));
   // RK4 integrates a constant acceleration exactly.
   EXPECT_TRUE(rk4.step(x, u, dt).isApprox(
       Eigen::Vector2d(1.0 + dt * 2.0 + 0.5 * dt * dt * 3.0, 2.0 + dt * 3.0), 1e-14));

@@ -1,5 +1,7 @@
 // The quadrotor: hover equilibrium, the direction of each rotor's force and torque, free fall,
 // and its tangent-space Jet derivatives (first and second order) against central differences.
+#include "models/quadrotor.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "autodiff/derivative_check.hpp"
 #include "core/model_names.hpp"
-#include "models/quadrotor.hpp"
 #include "problems/quadrotor_flight.hpp"
 #include "tests/support/error_of.hpp"
 
@@ -62,7 +63,8 @@ TEST(Quadrotor, TiltedThrustAcceleratesSideways) {
   // 0.1 rad about +x: the body z axis leans towards -y.
   x[3] = std::sin(0.05);
   x[6] = std::cos(0.05);
-  const State next = quad.step(x, Eigen::Vector4d(Eigen::Vector4d::Constant(quad.hoverThrust())), kDt);
+  const State next =
+      quad.step(x, Eigen::Vector4d(Eigen::Vector4d::Constant(quad.hoverThrust())), kDt);
   EXPECT_NEAR(next[8], -kDt * quad.gravity * std::sin(0.1), 1e-12);
 }
 

@@ -34,7 +34,8 @@ TEST(Satellite, MainThrustersPushAlongZThroughTheCentreOfMass) {
   // bot_0 pushes up (+z), top_0 down (-z), both on the z axis: no torque.
   EXPECT_NEAR(s.thrusters[0].direction.z(), 1.0, 1e-6);
   EXPECT_NEAR(s.thrusters[1].direction.z(), -1.0, 1e-12);
-  for (int i : {0, 1}) EXPECT_LT(s.thrusters[i].position.cross(s.thrusters[i].direction).norm(), 1e-3);
+  for (int i : {0, 1})
+    EXPECT_LT(s.thrusters[i].position.cross(s.thrusters[i].direction).norm(), 1e-3);
   const auto order = satelliteThrusterOrder();
   ASSERT_EQ(order.size(), 18u);
   EXPECT_EQ(order[0], "bot_0");
@@ -45,7 +46,8 @@ TEST(Satellite, MainThrustersPushAlongZThroughTheCentreOfMass) {
 std::string minimalUrdf(const std::string& mass, const std::string& izz, bool with_thrusters) {
   std::string xml = "<robot name=\"sat\"><link name=\"base_link\"><inertial><mass value=\"" + mass +
                     "\"/><origin xyz=\"0 0 0\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" "
-                    "iyz=\"0\" izz=\"" + izz + "\"/></inertial></link>";
+                    "iyz=\"0\" izz=\"" +
+                    izz + "\"/></inertial></link>";
   if (with_thrusters)
     for (const auto& name : satelliteThrusterOrder())
       xml += "<link name=\"thruster_" + name + "\"/><joint name=\"base_to_thruster_" + name +

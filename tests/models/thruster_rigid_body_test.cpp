@@ -1,10 +1,11 @@
 // Physics of the thruster-driven rigid body and its tangent-space Jet derivatives.
+#include "models/thruster_rigid_body.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "autodiff/derivative_check.hpp"
-#include "models/thruster_rigid_body.hpp"
 
 namespace jetddp {
 namespace {
@@ -58,7 +59,7 @@ TEST(ThrusterRigidBody, MainThrusterThroughCentreOfMassTranslates) {
   State x = rest();
   const double force = 200.0, dt = 0.1;
   for (int t = 0; t < 10; ++t) x = b.step(x, Eigen::Vector4d(force, 0, 0, 0), dt);
-  EXPECT_NEAR(x[9], 10 * dt * force / b.mass, 1e-14);  // vz = a t with a = F / m
+  EXPECT_NEAR(x[9], 10 * dt * force / b.mass, 1e-14);    // vz = a t with a = F / m
   EXPECT_EQ(x.segment<3>(10), Eigen::Vector3d::Zero());  // no rotation
   EXPECT_EQ(x.segment<4>(3), rest().segment<4>(3));
   EXPECT_EQ(x[7], 0.0);
@@ -67,8 +68,8 @@ TEST(ThrusterRigidBody, MainThrusterThroughCentreOfMassTranslates) {
 TEST(ThrusterRigidBody, OppositeSteeringPairGivesPureTorque) {
   const Body b = makeBody();
   const State x = b.step(rest(), Eigen::Vector4d(0, 50, 50, 0), 0.1);
-  EXPECT_LT(x.segment<3>(7).norm(), 1e-15);                    // no net force
-  EXPECT_NEAR(x[12], 0.1 * 100.0 / 32000.0, 1e-15);             // tau_z = 2 * 50 N m
+  EXPECT_LT(x.segment<3>(7).norm(), 1e-15);          // no net force
+  EXPECT_NEAR(x[12], 0.1 * 100.0 / 32000.0, 1e-15);  // tau_z = 2 * 50 N m
   EXPECT_EQ(x[10], 0.0);
   EXPECT_EQ(x[11], 0.0);
 }

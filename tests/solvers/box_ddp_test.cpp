@@ -48,8 +48,8 @@ SolveRun solve(LossKind loss, SolverKind kind, bool clamp = false) {
 }
 
 TEST(BoxFddp, SwingsUpWithinThirtyNewtonsWithEveryLoss) {
-  for (LossKind loss : {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber,
-                        LossKind::PseudoHuber}) {
+  for (LossKind loss :
+       {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber, LossKind::PseudoHuber}) {
     for (SolverKind kind : {SolverKind::BoxFddp, SolverKind::BoxDdp}) {
       const SolveRun r = solve(loss, kind);
       const Eigen::Vector4d& x = r.traj.X.back();

@@ -1,13 +1,13 @@
 // BoxQP against exact references: active-set enumeration and the KKT conditions on random
 // problems, and the degenerate cases.
+#include "solvers/box_qp.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include "solvers/box_qp.hpp"
 
 namespace jetddp {
 namespace {
@@ -53,9 +53,12 @@ Eigen::Matrix<double, N, 1> enumerate(const Qp<N>& q) {
     std::vector<int> free;
     int c = code;
     for (int i = 0; i < N; ++i, c /= 3) {
-      if (c % 3 == 1) x[i] = q.lo[i];
-      else if (c % 3 == 2) x[i] = q.hi[i];
-      else free.push_back(i);
+      if (c % 3 == 1)
+        x[i] = q.lo[i];
+      else if (c % 3 == 2)
+        x[i] = q.hi[i];
+      else
+        free.push_back(i);
     }
     if (!free.empty()) {
       const int f = static_cast<int>(free.size());
@@ -64,14 +67,16 @@ Eigen::Matrix<double, N, 1> enumerate(const Qp<N>& q) {
       for (int a = 0; a < f; ++a) {
         rhs[a] = -q.g[free[a]];
         for (int i = 0; i < N; ++i)
-          if (std::find(free.begin(), free.end(), i) == free.end()) rhs[a] -= q.H(free[a], i) * x[i];
+          if (std::find(free.begin(), free.end(), i) == free.end())
+            rhs[a] -= q.H(free[a], i) * x[i];
         for (int b = 0; b < f; ++b) Hff(a, b) = q.H(free[a], free[b]);
       }
       const Eigen::VectorXd xf = Hff.ldlt().solve(rhs);
       for (int a = 0; a < f; ++a) x[free[a]] = xf[a];
     }
     bool feasible = true;
-    for (int i = 0; i < N; ++i) feasible = feasible && x[i] >= q.lo[i] - 1e-12 && x[i] <= q.hi[i] + 1e-12;
+    for (int i = 0; i < N; ++i)
+      feasible = feasible && x[i] >= q.lo[i] - 1e-12 && x[i] <= q.hi[i] + 1e-12;
     if (feasible && objective(q, x) < best_value) {
       best_value = objective(q, x);
       best = x;
@@ -88,9 +93,12 @@ double kktResidual(const Qp<N>& q, const Eigen::Matrix<double, N, 1>& x) {
   for (int i = 0; i < N; ++i) {
     const bool at_lo = x[i] <= q.lo[i], at_hi = x[i] >= q.hi[i];
     double r = std::abs(grad[i]);
-    if (at_lo && at_hi) r = 0.0;                  // fixed variable
-    else if (at_lo) r = std::max(0.0, -grad[i]);  // at lo the gradient must be >= 0
-    else if (at_hi) r = std::max(0.0, grad[i]);   // at hi it must be <= 0
+    if (at_lo && at_hi)
+      r = 0.0;  // fixed variable
+    else if (at_lo)
+      r = std::max(0.0, -grad[i]);  // at lo the gradient must be >= 0
+    else if (at_hi)
+      r = std::max(0.0, grad[i]);  // at hi it must be <= 0
     worst = std::max({worst, r, q.lo[i] - x[i], x[i] - q.hi[i]});
   }
   return worst;

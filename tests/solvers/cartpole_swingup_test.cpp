@@ -39,8 +39,8 @@ void expectSwungUp(const Outcome& o, const std::string& what) {
 
 TEST(CartPoleSwingUp, EveryLossReachesTheGoalWithFddp) {
   std::map<LossKind, std::size_t> zeros;
-  for (LossKind loss : {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber,
-                        LossKind::PseudoHuber}) {
+  for (LossKind loss :
+       {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber, LossKind::PseudoHuber}) {
     const Outcome o = solve(loss, SolverKind::Fddp);
     expectSwungUp(o, to_string(loss));
     zeros[loss] = o.zeros;

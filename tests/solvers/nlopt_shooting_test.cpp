@@ -1,5 +1,7 @@
 // NLopt single shooting: the adjoint gradient against finite differences, the LQR optimum,
 // the cart-pole against BoxFDDP, honest statuses and the failure paths.
+#include "solvers/nlopt_shooting.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -10,7 +12,6 @@
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/double_integrator_reach.hpp"
 #include "solvers/ddp_solver.hpp"
-#include "solvers/nlopt_shooting.hpp"
 #include "tests/support/tight_options.hpp"
 
 namespace jetddp {
@@ -23,7 +24,8 @@ std::vector<double> randomControlsAwayFromKinks(std::size_t n, double beta, unsi
   std::bernoulli_distribution sign(0.5), inside(0.3);
   std::vector<double> U(n);
   for (auto& u : U) {
-    const double m = inside(rng) && beta > 0.3 ? 0.5 * beta * magnitude(rng) / 4.0 : beta + magnitude(rng);
+    const double m =
+        inside(rng) && beta > 0.3 ? 0.5 * beta * magnitude(rng) / 4.0 : beta + magnitude(rng);
     u = sign(rng) ? m : -m;
   }
   return U;
@@ -32,8 +34,8 @@ std::vector<double> randomControlsAwayFromKinks(std::size_t n, double beta, unsi
 template <class Problem>
 void checkAdjointGradient(const Problem& problem, double beta, unsigned seed) {
   NloptShootingSolver<typename Problem::Model> solver(problem);
-  const std::vector<double> U =
-      randomControlsAwayFromKinks(static_cast<std::size_t>((problem.knots - 1) * Problem::NU), beta, seed);
+  const std::vector<double> U = randomControlsAwayFromKinks(
+      static_cast<std::size_t>((problem.knots - 1) * Problem::NU), beta, seed);
   std::vector<double> g;
   const double J = solver.costAndGradient(U, &g);
   EXPECT_TRUE(std::isfinite(J));
@@ -43,7 +45,8 @@ void checkAdjointGradient(const Problem& problem, double beta, unsigned seed) {
     std::vector<double> up = U, um = U;
     up[k] += h;
     um[k] -= h;
-    const double fd = (solver.costAndGradient(up, nullptr) - solver.costAndGradient(um, nullptr)) / (2 * h);
+    const double fd =
+        (solver.costAndGradient(up, nullptr) - solver.costAndGradient(um, nullptr)) / (2 * h);
     worst = std::max(worst, std::abs(fd - g[k]));
     scale = std::max(scale, std::abs(g[k]));
   }
@@ -51,8 +54,8 @@ void checkAdjointGradient(const Problem& problem, double beta, unsigned seed) {
 }
 
 TEST(NloptShooting, AdjointGradientMatchesFiniteDifferences) {
-  for (LossKind loss : {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber,
-                        LossKind::PseudoHuber}) {
+  for (LossKind loss :
+       {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber, LossKind::PseudoHuber}) {
     SCOPED_TRACE(to_string(loss));
     CartPoleSwingUpSettings c;
     c.control.loss = loss;
@@ -106,8 +109,8 @@ TEST(NloptShooting, CartPoleL2WithinOnePercentOfBoxFddpAndInsideBounds) {
   EXPECT_LT(r.cost, 1.01 * reference) << r.message;
   for (const auto& u : lbfgs.solution().U) EXPECT_LE(std::abs(u[0]), 30.0);
   EXPECT_EQ(r.evaluations, static_cast<int>(r.history.size()));
-  std::cout << "[ info     ] l2: boxfddp cost " << reference << ", lbfgs cost " << r.cost
-            << " (" << to_string(r.status) << ", " << r.evaluations << " evaluations)\n";
+  std::cout << "[ info     ] l2: boxfddp cost " << reference << ", lbfgs cost " << r.cost << " ("
+            << to_string(r.status) << ", " << r.evaluations << " evaluations)\n";
 }
 
 TEST(NloptShooting, HonoursBindingBounds) {

@@ -1,9 +1,10 @@
 // The quadrotor flight (problems/quadrotor_flight.hpp) with every solver: it reaches the hover
 // pose, the rotors stay at hover thrust most of the time (the sparse loss on the deviation),
 // and the box solvers keep the thrusts within their bounds.
+#include "problems/quadrotor_flight.hpp"
+
 #include <gtest/gtest.h>
 
-#include "problems/quadrotor_flight.hpp"
 #include "solvers/ddp_solver.hpp"
 
 namespace jetddp {

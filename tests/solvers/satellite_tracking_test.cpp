@@ -1,10 +1,11 @@
 // The full 1400-knot satellite tracking solve of the spec (section 5) with BoxFDDP.
+#include "problems/satellite_tracking.hpp"
+
 #include <gtest/gtest.h>
 
 #include <iostream>
 
 #include "losses/sparsity.hpp"
-#include "problems/satellite_tracking.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "tests/support/tight_options.hpp"
 

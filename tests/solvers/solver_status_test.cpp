@@ -21,7 +21,8 @@ struct FragileIntegrator {
                               double dt) const {
     Eigen::Matrix<T, 1, 1> out;
     out[0] = x[0] + dt * u[0];
-    if (std::abs(valueOf(u[0])) > nan_from) out[0] = out[0] * std::numeric_limits<double>::quiet_NaN();
+    if (std::abs(valueOf(u[0])) > nan_from)
+      out[0] = out[0] * std::numeric_limits<double>::quiet_NaN();
     return out;
   }
 };

@@ -1,5 +1,7 @@
 // Experiment C (spec section 6): Valkyrie reaching with L2 and PseudoHuber control costs
 // (the shipped data/valkyrie model), and the same problem on the shipped test robot.
+#include "problems/valkyrie_reach.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 
 #include "problems/branch_robot_reach.hpp"
 #include "problems/tree_reach_report.hpp"
-#include "problems/valkyrie_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "tests/support/tight_options.hpp"
 
@@ -24,7 +25,8 @@ struct ReachRun {
 template <int NQ>
 ReachRun solveReach(const std::shared_ptr<const KinematicTree>& tree, const TreeReachSettings& s) {
   const TreeReachProblem<NQ> problem = makeTreeReach<NQ>(tree, s);
-  SolverOptions o = tightOptions();  // the spec's: BoxFDDP, up to 500 iterations, gradient tol 1e-4, reg 1e-3
+  SolverOptions o =
+      tightOptions();  // the spec's: BoxFDDP, up to 500 iterations, gradient tol 1e-4, reg 1e-3
   o.kind = SolverKind::BoxFddp;
   o.max_iterations = 500;
   o.gradient_tolerance = 1e-4;
@@ -59,11 +61,11 @@ TEST(ValkyrieReach, L2ReachesWithFeetHeldAndPseudoHuberMovesFarFewerJoints) {
   EXPECT_LT(std::max(l2.report.hold_drift[0], l2.report.hold_drift[1]), 1.5e-3);
   EXPECT_LT(std::max(ph.report.hold_drift[0], ph.report.hold_drift[1]), 1e-3);
   std::cout << "L2: " << l2.report.active_joints.size() << " active joints ("
-            << names(l2.report.active_joints) << "), palm error " << l2.report.reach_error
-            << " m, " << l2.result.iterations << " iterations\n"
+            << names(l2.report.active_joints) << "), palm error " << l2.report.reach_error << " m, "
+            << l2.result.iterations << " iterations\n"
             << "PseudoHuber: " << ph.report.active_joints.size() << " active joints ("
-            << names(ph.report.active_joints) << "), palm error " << ph.report.reach_error
-            << " m, " << ph.result.iterations << " iterations\n";
+            << names(ph.report.active_joints) << "), palm error " << ph.report.reach_error << " m, "
+            << ph.result.iterations << " iterations\n";
   EXPECT_GE(l2.report.active_joints.size(), 20u);  // the paper: about 25
   EXPECT_LE(2 * ph.report.active_joints.size(), l2.report.active_joints.size());
   // The task needs the right shoulder.
