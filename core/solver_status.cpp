@@ -10,6 +10,7 @@ std::string to_string(SolverStatus status) {
     case SolverStatus::RegularizationLimit: return "regularization_limit";
     case SolverStatus::NonFinite: return "non_finite";
     case SolverStatus::StoppedByCallback: return "stopped_by_callback";
+    case SolverStatus::TimeLimit: return "time_limit";
     case SolverStatus::RoundoffLimited: return "roundoff_limited";
     case SolverStatus::Stalled: return "stalled";
     case SolverStatus::Failed: return "failed";

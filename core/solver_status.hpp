@@ -21,13 +21,14 @@ enum class SolverStatus {
   RegularizationLimit,  // Q_uu stayed non positive definite up to the largest regularisation
   NonFinite,            // NaN or infinity in the cost, the rollout or the derivatives
   StoppedByCallback,    // the user's callback asked to stop
+  TimeLimit,            // the wall-time budget (SolverOptions::max_time_s) ran out first
   RoundoffLimited,      // (NLopt) no further progress possible in floating point
   Stalled,              // (NLopt) its tolerance fired but the projected gradient is not small
   Failed,               // (NLopt) any other failure, with NLopt's code in the message
 };
 
 // "converged", "max_iterations", "line_search_failed", "regularization_limit",
-// "non_finite", "stopped_by_callback", "roundoff_limited", "stalled", "failed".
+// "non_finite", "stopped_by_callback", "time_limit", "roundoff_limited", "stalled", "failed".
 std::string to_string(SolverStatus status);
 
 struct IterationRecord {
@@ -38,6 +39,8 @@ struct IterationRecord {
   double step_length = 0.0;           // accepted alpha (0 when no step was taken)
   double expected_improvement = 0.0;  // model decrease for the full step
   double stop_measure = 0.0;          // the quantity compared with the gradient tolerance
+  double step_expected = 0.0;         // model decrease of the accepted step (0: none taken)
+  double step_actual = 0.0;           // actual cost decrease of the accepted step
   double time_s = 0.0;                // wall time since the solve started
 };
 

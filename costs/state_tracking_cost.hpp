@@ -5,6 +5,7 @@
 //   exact on vector spaces), with J = dr/ddx from one Jet pass through the state space.
 // References: one state for every knot, or one per knot (N of them, for tracking).
 // Used as a running term (weight Q, multiplied by dt by the problem) or a terminal one (Qf).
+// setReference() moves a reference in place (receding-horizon tracking).
 //
 //   auto goal = std::make_shared<jetddp::StateTrackingCost<Space, 1>>(
 //       Eigen::Vector4d(0, M_PI, 0, 0), Eigen::Vector4d::Constant(100.0));
@@ -57,6 +58,20 @@ class StateTrackingCost : public CostTerm<Space::NX, Space::NDX, NU> {
 
   const State& reference(int knot) const {
     return references_.size() == 1 ? references_[0] : references_[static_cast<std::size_t>(knot)];
+  }
+  // 1 (a goal) or one per knot (a tracked reference).
+  int referenceCount() const { return static_cast<int>(references_.size()); }
+
+  // Replaces reference `index` (0 .. referenceCount() - 1) in place, allocating nothing: a
+  // receding-horizon loop moves the window of a longer reference every cycle. The problem
+  // holds its terms by shared pointer, so a caller that kept a (non-const) pointer to this
+  // term changes the reference of every solver built on that problem.
+  void setReference(int index, const State& reference) {
+    require(index >= 0 && index < referenceCount(), "StateTrackingCost::setReference: index ",
+            index, " outside 0..", referenceCount() - 1);
+    require(reference.allFinite(), "StateTrackingCost::setReference: reference ", index,
+            " is not finite");
+    references_[static_cast<std::size_t>(index)] = reference;
   }
 
   double value(int knot, const State& x, const Control&) const override {

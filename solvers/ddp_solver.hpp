@@ -90,7 +90,13 @@ class DdpSolver {
       tensors_.resize(n - 1);
     }
     box_ = isBoxConstrained(options_.kind) && problem_.has_bounds;
-    history_.reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
+    // Histories grow with the iterations done; the first few thousand need no reallocation.
+    const std::size_t reserve =
+        static_cast<std::size_t>(std::min(options_.max_iterations, 4096)) + 1;
+    history_.reserve(reserve);
+    result_.history.reserve(reserve);
+    result_.message.reserve(sizeof message_);
+    zero_guess_ = TrajectoryType(problem_.knots);
     nonnegative_cost_ = problem_.costIsNonNegative();
   }
 
@@ -101,19 +107,39 @@ class DdpSolver {
   // Feedback gains of the last backward pass: u = u_t + K_t (x (-) x_t) near the solution.
   const MatUX& feedbackGain(int t) const { return knots_[static_cast<std::size_t>(t)].K; }
 
+  // Moves the initial state (a receding-horizon loop: the measured state). The trajectory of
+  // the next solve starts here; nothing is reallocated.
+  void setInitialState(const State& x0) {
+    require(x0.allFinite(), "DdpSolver::setInitialState: the state is not finite");
+    problem_.x0 = x0;
+  }
+
+  // The regularisation the next solve starts from (SolverOptions::reg_init), e.g. where the
+  // last one ended (regularisation()) when warm-starting a sequence of similar problems.
+  void setInitialRegularization(double mu) {
+    require(std::isfinite(mu) && mu >= 0.0,
+            "DdpSolver::setInitialRegularization: needs a finite value >= 0, got ", mu);
+    options_.reg_init = mu;
+  }
+  // The regularisation at the end of the last solve.
+  double regularization() const { return mu_; }
+
   // Solves from zero controls (rolled out from x0).
-  SolverResult solve() {
-    TrajectoryType guess(problem_.knots);
-    return solve(guess, false);
+  const SolverResult& solve() {
+    zero_guess_.X.assign(traj_.X.size(), State::Zero());
+    zero_guess_.U.assign(traj_.U.size(), Control::Zero());
+    return solve(zero_guess_, false);
   }
 
   // Solves from `guess`. With use_states (FDDP only) the guess's states are kept and the
   // gaps they leave are closed by the solver; otherwise its controls are rolled out.
-  SolverResult solve(const TrajectoryType& guess, bool use_states = false) {
+  // Reuses every buffer: a solve from a guess of the problem's size allocates nothing (a
+  // receding-horizon loop can call it every control cycle). The result stays valid until
+  // the next solve.
+  const SolverResult& solve(const TrajectoryType& guess, bool use_states = false) {
     problem_.validateTrajectory(guess, "DdpSolver::solve");
     const auto start = Clock::now();
     history_.clear();
-    SolverResult result;
     traj_.U = guess.U;
     if (clamp())
       for (auto& u : traj_.U) u = problem_.clamp(u);
@@ -129,22 +155,21 @@ class DdpSolver {
     evaluations_ = 1;
     mu_ = std::max(options_.reg_init, options_.reg_min);
     if (!std::isfinite(cost_) || !allFinite(traj_)) {
-      return finish(result, start, SolverStatus::NonFinite,
+      return finish(start, SolverStatus::NonFinite,
                     "the initial guess gives a non-finite cost or rollout");
     }
 
     bool recalc = true;
     for (int iter = 1; iter <= options_.max_iterations; ++iter) {
-      if (recalc && !computeDerivatives()) {
-        return finish(result, start, SolverStatus::NonFinite,
-                      concat("non-finite derivatives at iteration ", iter));
-      }
+      if (recalc && !computeDerivatives())
+        return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
+                      iter);
       recalc = false;
       while (!backwardPass()) {
         if (mu_ >= options_.reg_max) {
-          return finish(result, start, SolverStatus::RegularizationLimit,
-                        concat("Q_uu is not positive definite even with regularisation ", mu_,
-                               " (iteration ", iter, ")"));
+          return finish(start, SolverStatus::RegularizationLimit,
+                        "Q_uu is not positive definite even with regularisation %g (iteration %d)",
+                        mu_, iter);
         }
         increaseRegularization();
       }
@@ -160,9 +185,9 @@ class DdpSolver {
         record.gap = gapNorm();
         record.time_s = seconds(start);
         history_.push_back(record);
-        return finish(result, start, SolverStatus::Converged,
-                      concat("expected improvement ", record.stop_measure,
-                             " below gradient tolerance ", options_.gradient_tolerance));
+        return finish(start, SolverStatus::Converged,
+                      "expected improvement %g below gradient tolerance %g", record.stop_measure,
+                      options_.gradient_tolerance);
       }
 
       // Line search.
@@ -180,16 +205,14 @@ class DdpSolver {
         const double d1 = dg_ + dv_, d2 = dq_ - 2.0 * dv_;
         const double expected = alpha * (d1 + 0.5 * alpha * d2);
         const double actual = cost_ - trial_cost;
-        const bool tiny_gradient = d1 < 1e-12;
-        const bool ok = expected > 0.0
-                            ? (tiny_gradient || actual > options_.armijo_fraction * expected)
-                            : (tiny_gradient || actual < options_.negative_step_factor * expected);
-        if (ok) {
+        if (acceptable(expected, actual, d1)) {
           std::swap(traj_.X, trial_.X);
           std::swap(traj_.U, trial_.U);
           decrease = actual;
           cost_ = trial_cost;
           accepted_alpha = alpha;
+          record.step_expected = expected;
+          record.step_actual = actual;
           // A full step closes every gap: the rollout is then the true nonlinear one.
           if (alpha == 1.0) feasible_ = true;
           recalc = true;
@@ -204,10 +227,10 @@ class DdpSolver {
           record.cost = cost_;
           record.time_s = seconds(start);
           history_.push_back(record);
-          return finish(result, start, SolverStatus::LineSearchFailed,
-                        concat("no step length decreased the cost with regularisation at its "
-                               "maximum ",
-                               mu_, " (iteration ", iter, ")"));
+          return finish(start, SolverStatus::LineSearchFailed,
+                        "no step length decreased the cost with regularisation at its maximum %g "
+                        "(iteration %d)",
+                        mu_, iter);
         }
         increaseRegularization();
       }
@@ -220,18 +243,22 @@ class DdpSolver {
       history_.push_back(record);
       log(record);
       if (callback_ && !callback_(record)) {
-        return finish(result, start, SolverStatus::StoppedByCallback,
-                      concat("the callback stopped the solver at iteration ", iter));
+        return finish(start, SolverStatus::StoppedByCallback,
+                      "the callback stopped the solver at iteration %d", iter);
       }
       if (accepted_alpha > 0.0 && feasible_ &&
           std::abs(decrease) < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
-        return finish(result, start, SolverStatus::Converged,
-                      concat("cost change ", std::abs(decrease), " below cost tolerance ",
-                             options_.cost_tolerance, " (relative)"));
+        return finish(start, SolverStatus::Converged,
+                      "cost change %g below cost tolerance %g (relative)", std::abs(decrease),
+                      options_.cost_tolerance);
+      }
+      if (record.time_s >= options_.max_time_s) {
+        return finish(start, SolverStatus::TimeLimit,
+                      "reached the time limit %g s after %d iterations", options_.max_time_s, iter);
       }
     }
-    return finish(result, start, SolverStatus::MaxIterations,
-                  concat("reached the iteration limit ", options_.max_iterations));
+    return finish(start, SolverStatus::MaxIterations, "reached the iteration limit %d",
+                  options_.max_iterations);
   }
 
  private:
@@ -271,23 +298,46 @@ class DdpSolver {
     return true;
   }
 
-  SolverResult& finish(SolverResult& result, Clock::time_point start, SolverStatus status,
-                       std::string message) {
+  // Records the outcome in result_. The message is formatted into a fixed buffer and copied
+  // into a string reserved in the constructor: finishing a solve allocates nothing.
+  template <class... Args>
+  const SolverResult& finish(Clock::time_point start, SolverStatus status, const char* format,
+                             Args... args) {
     // Never claim success on a non-finite solution.
     if (status == SolverStatus::Converged && (!std::isfinite(cost_) || !allFinite(traj_))) {
       status = SolverStatus::NonFinite;
-      message = "the solution holds non-finite values";
+      format = "the solution holds non-finite values";
     }
-    result.status = status;
-    result.message = std::move(message);
-    result.iterations = static_cast<int>(history_.size());
-    result.evaluations = evaluations_;
-    result.cost = cost_;
-    result.gap = history_.empty() ? (feasible_ ? 0.0 : gapNorm()) : history_.back().gap;
-    result.history = history_;
-    result.wall_time_s = seconds(start);
-    return result;
+    if constexpr (sizeof...(Args) == 0) {
+      std::snprintf(message_, sizeof message_, "%s", format);
+    } else {
+      std::snprintf(message_, sizeof message_, format, args...);
+    }
+    result_.status = status;
+    result_.message.assign(message_);
+    result_.iterations = static_cast<int>(history_.size());
+    result_.evaluations = evaluations_;
+    result_.cost = cost_;
+    result_.gap = history_.empty() ? (feasible_ ? 0.0 : gapNorm()) : history_.back().gap;
+    result_.history.assign(history_.begin(), history_.end());
+    result_.wall_time_s = seconds(start);
+    return result_;
   }
+
+  // The line-search acceptance of Crocoddyl's FDDP (Mastalli et al. 2020). Where the model
+  // predicts a decrease, the actual decrease must reach armijo_fraction of it (or, with a
+  // negligible slope d1, the cost may not rise beyond round-off). Where it predicts an
+  // increase (closing gaps can cost), the actual increase may be at most
+  // negative_step_factor times the predicted one; never more.
+  bool acceptable(double expected, double actual, double d1) const {
+    if (expected > 0.0) {
+      if (std::abs(d1) < kNegligibleSlope)
+        return actual > -kNegligibleSlope * std::max(1.0, std::abs(cost_));
+      return actual > options_.armijo_fraction * expected;
+    }
+    return actual > options_.negative_step_factor * expected;
+  }
+  static constexpr double kNegligibleSlope = 1e-12;
 
   double gapNorm() const {
     double sum = 0.0;
@@ -494,6 +544,9 @@ class DdpSolver {
   bool nonnegative_cost_ = false;
   bool box_ = false;
   int evaluations_ = 0;
+  SolverResult result_;
+  TrajectoryType zero_guess_;
+  char message_[256] = {};
 };
 
 }  // namespace jetddp

@@ -10,7 +10,7 @@
 // expected change is accepted to close them).
 // Stopping, once feasible: converged when the expected improvement of the full step falls
 // below gradient_tolerance, or when an accepted step changes the cost by less than
-// cost_tolerance * max(1, |J|). Otherwise max_iterations.
+// cost_tolerance * max(1, |J|). Otherwise max_iterations, or time_limit past max_time_s.
 //
 //   jetddp::SolverOptions o;  o.max_iterations = 1000;  o.reg_init = 0.1;
 //   o.validate();   // the solver calls it; throws InvalidInput naming the field
@@ -42,6 +42,9 @@ struct SolverOptions {
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
+  // Wall-time budget of one solve in seconds (infinity: none), checked after each iteration;
+  // the solve then stops with status time_limit, keeping the last accepted trajectory.
+  double max_time_s = INFINITY;
   // Print one line per iteration here when set.
   std::ostream* log = nullptr;
 
@@ -57,6 +60,7 @@ struct SolverOptions {
             reg_max);
     require(reg_init >= 0.0 && std::isfinite(reg_init),
             "SolverOptions: reg_init must be finite and >= 0, got ", reg_init);
+    require(max_time_s > 0.0, "SolverOptions: max_time_s must be > 0, got ", max_time_s);
     require(reg_factor > 1.0, "SolverOptions: reg_factor must be > 1, got ", reg_factor);
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
             line_search_steps);

@@ -41,7 +41,8 @@ jetddp_add_test(test_solvers
   solvers/nlopt_shooting_test.cpp
   solvers/satellite_tracking_test.cpp
   solvers/valkyrie_reach_test.cpp
-  solvers/quadrotor_flight_test.cpp)
+  solvers/quadrotor_flight_test.cpp
+  solvers/warm_start_test.cpp)
 jetddp_add_test(test_io
   io/output_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.

@@ -1,5 +1,6 @@
 // Solver iterations allocate nothing: this program counts every global operator new and
-// checks that the count does not move between the first and the last iteration.
+// checks that the count does not move between the first and the last iteration (and between
+// control cycles of a receding-horizon loop).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include "problems/branch_robot_reach.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "solvers/receding_horizon.hpp"
 #include "tests/support/tight_options.hpp"
 
 namespace {
@@ -94,6 +96,38 @@ TEST(NoAllocation, TreeReachBoxFddpIterationsDoNotAllocate) {
   const SolverResult r = solver.solve();
   EXPECT_GT(r.iterations, 10);
   EXPECT_EQ(at_last - at_first, 0);
+}
+
+}  // namespace
+}  // namespace jetddp
+
+namespace jetddp {
+namespace {
+
+// A receding-horizon loop: every control cycle (shift, new initial state, solve within the
+// budget, first control) allocates nothing once running, BoxFDDP on the cart-pole.
+TEST(NoAllocation, RecedingHorizonCyclesDoNotAllocate) {
+  CartPoleSwingUpSettings settings;
+  settings.knots = 50;
+  CartPoleProblem problem = makeCartPoleSwingUp(settings);
+  problem.x0 = cartPoleGoal() + Eigen::Vector4d(0.0, 0.2, 0.0, 0.0);  // balance from a tilt
+  SolverOptions o = tightOptions();
+  o.kind = SolverKind::BoxFddp;
+  o.reg_init = 0.1;
+  o.max_iterations = 3;
+  RecedingHorizon<CartPoleModel> mpc(problem, o);
+  Trajectory<4, 1> guess(problem.knots);
+  for (auto& x : guess.X) x = problem.x0;
+  mpc.start(guess);
+  Eigen::Vector4d x = problem.x0;
+  long at_second = -1;
+  for (int k = 0; k < 30; ++k) {
+    if (k == 2) at_second = g_allocations.load();
+    const Eigen::Matrix<double, 1, 1> u = mpc.control(x);
+    x = problem.model.step(x, u, problem.dt);
+  }
+  EXPECT_EQ(g_allocations.load() - at_second, 0);
+  EXPECT_TRUE(x.allFinite());
 }
 
 }  // namespace
