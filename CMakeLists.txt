@@ -61,6 +61,7 @@ set(JETDDP_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/jetddp)
 add_library(jetddp_core STATIC
   core/solver_status.cpp
   core/data_files.cpp
+  io/csv_table.cpp
   io/json_writer.cpp
   io/output_files.cpp
   io/run_summary.cpp)

@@ -9,6 +9,7 @@ add_executable(jetddp_cli
   compare_command.cpp
   grid_command.cpp
   grid_axis.cpp
+  mpc_command.cpp
   problems/cartpole.cpp
   problems/pendulum.cpp
   problems/double_integrator.cpp

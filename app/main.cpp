@@ -11,6 +11,7 @@
 
 #include "app/compare_command.hpp"
 #include "app/grid_command.hpp"
+#include "app/mpc_command.hpp"
 #include "app/solve_command.hpp"
 #include "core/data_files.hpp"
 #include "core/error.hpp"
@@ -26,6 +27,8 @@ commands:
              satellite, valkyrie, quadrotor)
   compare    run several solvers (DDP family, NLopt L-BFGS) on the identical problem
   grid       solve a (loss, beta, lambda) grid in parallel, one CSV row per cell
+  mpc        closed-loop simulation: re-solve from the measured state every control step
+             (cartpole, pendulum, satellite), with model error, noise and a push
   data       the folders searched for the shipped data ($JETDDP_DATA_DIR, the install
              prefix, the source tree), or with FILE (e.g. valkyrie/valkyrie.urdf) its path
 
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (command == "solve") return jetddp::runSolveCommand(argc, argv, 2);
     if (command == "compare") return jetddp::runCompareCommand(argc, argv, 2);
     if (command == "grid") return jetddp::runGridCommand(argc, argv, 2);
+    if (command == "mpc") return jetddp::runMpcCommand(argc, argv, 2);
     if (command == "data") {
       if (argc > 3) {
         std::cerr << "jetddp data: takes at most one FILE, got " << argc - 2 << "\n";

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/arg_parser.hpp"
+#include "app/mpc_settings.hpp"
 #include "core/solver_status.hpp"
 #include "io/run_summary.hpp"
 #include "losses/loss_kind.hpp"
@@ -63,6 +64,11 @@ struct ProblemEntry {
   std::vector<FlagSpec> flags;    // flags of this problem only (e.g. --urdf)
   std::function<ProblemDefaults(LossKind)> defaults;
   std::function<PreparedProblem(const ArgParser&, const RunSettings&)> prepare;
+  // Closed-loop simulation (jetddp mpc) with the defaults below; empty: not offered.
+  std::function<MpcRun(const ArgParser&, const RunSettings&, const MpcSettings&)> mpc;
+  int mpc_horizon = 0;                    // default knots of the receding horizon
+  double mpc_duration = 0.0;              // default simulated time, s
+  bool mpc_carry_regularization = false;  // default of jetddp mpc --regularization
 };
 
 // Registration at static initialisation; the entries in name order.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -124,6 +125,12 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 format(NloptOptions{}.ftol_rel)});
   args.declare({"--lbfgs-memory", "M", "L-BFGS correction pairs (NLopt)",
                 std::to_string(NloptOptions{}.lbfgs_memory)});
+  args.declare({"--init", "G",
+                "initial guess: rollout (the problem's controls rolled out from x0), hold (x0 at "
+                "every knot), interpolate (x0 to the goal on the manifold) or FILE (a "
+                "trajectory.csv of an earlier --out); fddp and boxfddp keep the guess's states "
+                "and close the gaps, the single-shooting solvers roll out its controls",
+                "rollout"});
   args.declare({"--clamp", "", "clamp controls to their limits in the forward pass", ""});
   args.declare({"--zero-tol", "TOL", "tolerance of zero_controls_tol", "0.01"});
   args.declare({"--out", "DIR", "output directory", ""});
@@ -207,6 +214,11 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   s.zero_tol = args.number("--zero-tol", 1e-2);
   s.json = args.has("--json");
   s.out = args.value("--out", "");
+  s.init = args.value("--init", "rollout");
+  if (s.init != "rollout" && s.init != "hold" && s.init != "interpolate" &&
+      !std::filesystem::is_regular_file(s.init))
+    throw UsageError("--init: '" + s.init +
+                     "' is neither rollout, hold, interpolate nor an existing trajectory.csv");
   s.umin = args.numbers("--umin", d.umin);
   s.umax = args.numbers("--umax", d.umax);
   require(s.zero_tol >= 0.0, "--zero-tol must be >= 0, got ", s.zero_tol);

@@ -35,6 +35,7 @@ struct RunSettings {
   double dt = 0.0;
   std::string integrator;
   std::vector<double> umin, umax;  // the problem's bounds unless given
+  std::string init = "rollout";    // rollout | hold | interpolate | a trajectory.csv
   double zero_tol = 1e-2;
   bool json = false;
   std::string out;

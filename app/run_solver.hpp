@@ -17,6 +17,7 @@
 #include "io/trajectory_csv.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/nlopt_shooting.hpp"
+#include "solvers/warm_start.hpp"
 
 namespace jetddp {
 
@@ -37,6 +38,16 @@ Control boundsFrom(const std::vector<double>& v, const char* flag) {
   return out;
 }
 
+// --umin/--umax applied to a problem (kept where not given).
+template <class Problem>
+void applyBounds(Problem& problem, const RunSettings& s) {
+  using Control = typename Problem::Control;
+  if (s.umin.empty() && s.umax.empty()) return;
+  const Control lo = s.umin.empty() ? problem.lower : boundsFrom<Control>(s.umin, "--umin");
+  const Control hi = s.umax.empty() ? problem.upper : boundsFrom<Control>(s.umax, "--umax");
+  problem.setControlBounds(lo, hi);
+}
+
 // `extras(problem, trajectory)` adds problem-specific fields; `guess` is the initial control
 // sequence when the caller gives none (empty: zeros).
 template <class Problem, class Extras>
@@ -44,13 +55,8 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
                                 const RunSettings& s, Extras extras,
                                 std::vector<typename Problem::Control> guess = {}) {
   using Model = typename Problem::Model;
-  using Control = typename Problem::Control;
   constexpr int NU = Problem::NU;
-  if (!s.umin.empty() || !s.umax.empty()) {
-    const Control lo = s.umin.empty() ? problem.lower : boundsFrom<Control>(s.umin, "--umin");
-    const Control hi = s.umax.empty() ? problem.upper : boundsFrom<Control>(s.umax, "--umax");
-    problem.setControlBounds(lo, hi);
-  }
+  applyBounds(problem, s);
   problem.validate();
   auto shared = std::make_shared<const Problem>(std::move(problem));
   PreparedProblem prepared;
@@ -62,11 +68,21 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     const std::size_t controls = initial.U.size();
     require(start.empty() || start.size() == controls * NU, "initial controls: got ", start.size(),
             " values, expected ", controls * NU);
+    // --init: the states of hold, interpolate and a file are kept by FDDP and BoxFDDP.
+    bool use_states = false;
     if (!start.empty()) {
       for (std::size_t t = 0; t < controls; ++t)
         for (int i = 0; i < NU; ++i) initial.U[t][i] = start[t * NU + i];
-    } else if (guess.size() == controls) {
-      initial.U = guess;
+    } else if (s.init == "rollout") {
+      if (guess.size() == controls) initial.U = guess;
+    } else if (s.init == "hold" || s.init == "interpolate") {
+      initial = s.init == "hold" ? holdGuess(p) : interpolatedGuess(p, goal);
+      if (guess.size() == controls) initial.U = guess;
+      use_states = true;
+    } else {
+      initial = readTrajectoryCsv<Problem::NX, NU>(s.init, p.knots, stateNamesOf(p.model),
+                                                   controlNamesOf(p.model));
+      use_states = true;
     }
     ProblemRun run;
     auto trajectory = std::make_shared<Trajectory<Problem::NX, NU>>();
@@ -77,7 +93,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
       DdpSolver<Model> ddp(p, options);
       if (stop != nullptr)
         ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
-      run.result = ddp.solve(initial, false);
+      run.result = ddp.solve(initial, use_states);
       *trajectory = ddp.solution();
     } else {
       NloptOptions options = s.nlopt;
@@ -93,6 +109,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     labels.zero_tolerance = s.zero_tol;
     labels.clamp = s.options.clamp_controls;
     run.summary = summarize(p, run.result, *trajectory, goal, labels);
+    run.summary.init = start.empty() ? s.init : "warm-start";
     SummaryExtras more = extras(p, *trajectory);
     run.summary.extras = std::move(more.numbers);
     run.summary.name_extras = std::move(more.names);

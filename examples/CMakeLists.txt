@@ -1,4 +1,5 @@
-foreach(example cartpole_swingup custom_model ddp_vs_lbfgs kinematic_tree_reach quadrotor_flight)
+foreach(example cartpole_swingup custom_model ddp_vs_lbfgs kinematic_tree_reach quadrotor_flight
+                mpc_cartpole)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE jetddp::jetddp jetddp_warnings)
   # Smoke tests: each example exits non-zero when it misses its physical goal.

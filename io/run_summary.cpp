@@ -16,6 +16,7 @@ std::string summaryJson(const SolveSummary& s) {
       .field("lambda", s.lambda)
       .field("curvature", s.curvature)
       .field("integrator", s.integrator)
+      .field("init", s.init)
       .field("knots", s.knots)
       .field("dt", s.dt)
       .field("clamp", s.clamp)

@@ -22,6 +22,7 @@ namespace jetddp {
 
 struct SolveSummary {
   std::string problem, solver, loss, curvature, integrator;
+  std::string init = "rollout";  // the initial guess (rollout, hold, interpolate or a file)
   std::vector<double> beta, lambda;
   int knots = 0;
   double dt = 0.0;

@@ -8,14 +8,18 @@
 // digits (round-trip exact); `nan` reads as NaN in numpy (genfromtxt, loadtxt) and pandas.
 //
 //   std::string csv = jetddp::trajectoryCsv(traj, dt, stateNamesOf(m), controlNamesOf(m));
+//   auto guess = jetddp::readTrajectoryCsv<NX, NU>(path, knots, stateNamesOf(m),
+//   controlNamesOf(m));
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
 #include "core/trajectory.hpp"
+#include "io/csv_table.hpp"
 
 namespace jetddp {
 
@@ -50,6 +54,44 @@ std::string trajectoryCsv(const Trajectory<NX, NU>& traj, double dt,
     out += "\n";
   }
   return out;
+}
+
+// The trajectory of a trajectory.csv written for this model: the header must be t and the
+// given state and control names, one row per knot (`knots` of them), every value finite but
+// the last knot's controls. InvalidInput naming the file and the mismatch otherwise.
+template <int NX, int NU>
+Trajectory<NX, NU> readTrajectoryCsv(const std::string& path, int knots,
+                                     const std::vector<std::string>& state_names,
+                                     const std::vector<std::string>& control_names) {
+  const CsvTable table = readCsvTable(path);
+  std::vector<std::string> expected = {"t"};
+  expected.insert(expected.end(), state_names.begin(), state_names.end());
+  expected.insert(expected.end(), control_names.begin(), control_names.end());
+  if (table.header != expected) {
+    std::string want, got;
+    for (const auto& n : expected) want += (want.empty() ? "" : ",") + n;
+    for (const auto& n : table.header) got += (got.empty() ? "" : ",") + n;
+    throw InvalidInput(concat(path, ": columns ", got, " do not match this problem's ", want));
+  }
+  require(static_cast<int>(table.rows.size()) == knots, path, ": ", table.rows.size(),
+          " knots, expected ", knots);
+  Trajectory<NX, NU> traj(knots);
+  for (int t = 0; t < knots; ++t) {
+    const std::vector<double>& row = table.rows[static_cast<std::size_t>(t)];
+    const int line = table.lines[static_cast<std::size_t>(t)];
+    for (int i = 0; i < NX; ++i) {
+      require(std::isfinite(row[1 + i]), path, " line ", line, ": state ", state_names[i],
+              " is not finite");
+      traj.X[t][i] = row[1 + i];
+    }
+    if (t + 1 == knots) break;
+    for (int i = 0; i < NU; ++i) {
+      require(std::isfinite(row[1 + NX + i]), path, " line ", line, ": control ", control_names[i],
+              " is not finite");
+      traj.U[t][i] = row[1 + NX + i];
+    }
+  }
+  return traj;
 }
 
 }  // namespace jetddp

@@ -70,28 +70,43 @@ inline SolverOptions satelliteTrackingSolverOptions() {
   return o;
 }
 
-// `references` (optional) receives the per-knot reference.
-inline SatelliteProblem makeSatelliteTracking(const SatelliteTrackingSettings& s = {},
-                                              std::vector<RigidBodyState>* references = nullptr) {
-  const SatelliteModel model = s.urdf.empty() ? defaultSatellite() : loadSatelliteUrdf(s.urdf);
+// The reference of `s`: its CSV, or the generated 4 stages, at least `knots` long.
+inline std::vector<RigidBodyState> satelliteReference(const SatelliteTrackingSettings& s,
+                                                      int knots) {
   std::vector<RigidBodyState> refs = s.reference_csv.empty()
-                                         ? defaultSatelliteReference(s.knots)
+                                         ? defaultSatelliteReference(knots)
                                          : loadRigidBodyReference(s.reference_csv);
-  require(static_cast<int>(refs.size()) >= s.knots, "satellite: the reference has ", refs.size(),
-          " knots, expected at least ", s.knots);
+  require(static_cast<int>(refs.size()) >= knots, "satellite: the reference has ", refs.size(),
+          " knots, expected at least ", knots);
+  return refs;
+}
+
+// The problem's tracking terms, to move their references (a receding horizon).
+struct SatelliteTrackingTerms {
+  std::shared_ptr<StateTrackingCost<RigidBodyStateSpace, kSatelliteThrusters>> running, terminal;
+};
+
+// `references` (optional) receives the per-knot reference, `terms` the tracking terms.
+inline SatelliteProblem makeSatelliteTracking(const SatelliteTrackingSettings& s = {},
+                                              std::vector<RigidBodyState>* references = nullptr,
+                                              SatelliteTrackingTerms* terms = nullptr) {
+  const SatelliteModel model = s.urdf.empty() ? defaultSatellite() : loadSatelliteUrdf(s.urdf);
+  std::vector<RigidBodyState> refs = satelliteReference(s, s.knots);
   refs.resize(static_cast<std::size_t>(s.knots));
   if (references != nullptr) *references = refs;
   SatelliteProblem problem(model, s.knots, s.dt, refs.front());
   using Space = RigidBodyStateSpace;
   Eigen::Matrix<double, 12, 1> Q = Eigen::Matrix<double, 12, 1>::Zero();
   Q.head<6>().setConstant(s.tracking_weight);
-  problem.running.push_back(
-      std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(refs, Q));
+  auto running = std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(refs, Q);
+  problem.running.push_back(running);
   problem.running.push_back(std::make_shared<ControlLossCost<13, 12, kSatelliteThrusters>>(
       Eigen::Matrix<double, kSatelliteThrusters, 1>::Zero(),
       s.control.makeLoss<kSatelliteThrusters>()));
-  problem.terminal.push_back(std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(
-      refs.back(), Eigen::Matrix<double, 12, 1>::Constant(s.terminal_weight)));
+  auto terminal = std::make_shared<StateTrackingCost<Space, kSatelliteThrusters>>(
+      refs.back(), Eigen::Matrix<double, 12, 1>::Constant(s.terminal_weight));
+  problem.terminal.push_back(terminal);
+  if (terms != nullptr) *terms = {running, terminal};
   Eigen::Matrix<double, kSatelliteThrusters, 1> upper =
       Eigen::Matrix<double, kSatelliteThrusters, 1>::Constant(s.steering_thrust_limit);
   upper.head<2>().setConstant(s.main_thrust_limit);

@@ -1,12 +1,14 @@
 #!/usr/bin/python3
-"""Draws one run folder (jetddp solve --out DIR, or io/run_folder.hpp for any model) to PNG.
+"""Draws one run folder (jetddp solve --out DIR, or io/run_folder.hpp for any model; or
+jetddp mpc --out DIR) to PNG.
 
     scripts/plot_run.py DIR [-o FILE.png]      (default DIR/run.png)
 
 Three panels: the states over time (named by the model; with many coordinates, the ones that
 move most are labelled), the controls as held steps with their bounds (dashed) and the zero
 band |u - u_ref| <= beta (shaded), and per iteration the cost and the solver's stationarity
-measure (log scales). Headless (matplotlib's Agg backend; Debian python3-matplotlib,
+measure (log scales) - or, for a closed loop (closed_loop.csv), the solve time and iterations
+of every control cycle. Headless (matplotlib's Agg backend; Debian python3-matplotlib,
 python3-numpy, installed by scripts/setup --plots).
 """
 import argparse
@@ -27,6 +29,21 @@ MAX_LABELLED = 8
 
 def fail(message):
     sys.exit("plot_run.py: " + message)
+
+
+def read_closed_loop(directory):
+    """summary, header, data (t, states, controls), nx, nu, cycles (iterations, time, status)."""
+    with open(os.path.join(directory, "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(directory, "closed_loop.csv")) as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0][:-3], rows[1:]
+    if not body:
+        fail(directory + "/closed_loop.csv has no rows")
+    data = np.array([[float(v) for v in row[:-3]] for row in body])
+    cycles = [(int(row[-3]), float(row[-2]), row[-1]) for row in body[:-1]]
+    nx = len(summary["state_names"])
+    return summary, header, data, nx, len(header) - 1 - nx, cycles
 
 
 def read_run(directory):
@@ -77,17 +94,28 @@ def main():
     parser.add_argument("run", help="run folder (summary.json, trajectory.csv, iterations.csv)")
     parser.add_argument("-o", "--output", help="PNG file (default RUN/run.png)")
     args = parser.parse_args()
-    summary, header, data, nx, nu, iterations = read_run(args.run)
+    closed_loop = os.path.isfile(os.path.join(args.run, "closed_loop.csv"))
+    if closed_loop:
+        summary, header, data, nx, nu, cycles = read_closed_loop(args.run)
+        iterations = []
+    else:
+        summary, header, data, nx, nu, iterations = read_run(args.run)
     t = data[:, 0]
     x = data[:, 1:1 + nx]
     u = data[:-1, 1 + nx:1 + nx + nu]
     control_names = header[1 + nx:1 + nx + nu]
 
     fig, axes = plt.subplots(3, 1, figsize=(11, 11), gridspec_kw={"height_ratios": [1.2, 1.2, 1]})
-    title = "%s on %s: %s after %s iterations, cost %.4g; %s of %s controls zero" % (
-        summary.get("solver", "?"), summary.get("problem", "?"), summary.get("status", "?"),
-        summary.get("iterations", "?"), summary.get("cost", float("nan")),
-        summary.get("zero_controls", "?"), summary.get("num_controls", "?"))
+    if closed_loop:
+        title = ("closed loop, %s on %s: final error %.3g, %s of %s controls zero, %.0fx real time"
+                 % (summary.get("solver", "?"), summary.get("problem", "?"),
+                    summary.get("final_error", float("nan")), summary.get("zero_controls", "?"),
+                    summary.get("num_controls", "?"), summary.get("realtime_factor", float("nan"))))
+    else:
+        title = "%s on %s: %s after %s iterations, cost %.4g; %s of %s controls zero" % (
+            summary.get("solver", "?"), summary.get("problem", "?"), summary.get("status", "?"),
+            summary.get("iterations", "?"), summary.get("cost", float("nan")),
+            summary.get("zero_controls", "?"), summary.get("num_controls", "?"))
     fig.suptitle(title, fontsize=11)
 
     plot_lines(axes[0], t, x, header[1:1 + nx], step=False)
@@ -108,7 +136,15 @@ def main():
     ax.set_xlabel("time (s)")
 
     ax = axes[2]
-    if iterations:
+    if closed_loop:
+        tc = t[:-1]
+        ax.plot(tc, [1e6 * c[1] for c in cycles], color="tab:blue", linewidth=0.8)
+        ax.set_ylabel("solve time per cycle (us)", color="tab:blue")
+        twin = ax.twinx()
+        twin.step(tc, [c[0] for c in cycles], where="post", color="tab:red", linewidth=0.8)
+        twin.set_ylabel("iterations per cycle", color="tab:red")
+        ax.set_xlabel("time (s)")
+    elif iterations:
         k = [int(r["iteration"]) for r in iterations]
         cost = [float(r["cost"]) for r in iterations]
         measure = [abs(float(r["stop_measure"])) for r in iterations]
@@ -117,7 +153,7 @@ def main():
         twin = ax.twinx()
         twin.semilogy(k, [m if m > 0 else np.nan for m in measure], color="tab:red", linewidth=0.9)
         twin.set_ylabel("stationarity (stopping measure)", color="tab:red")
-    ax.set_xlabel("iteration")
+        ax.set_xlabel("iteration")
     ax.grid(alpha=0.3)
 
     fig.tight_layout(rect=(0, 0, 1, 0.97))

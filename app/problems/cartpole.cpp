@@ -1,4 +1,5 @@
 // --problem cartpole: the spec's experiment A (problems/cart_pole_swingup.hpp).
+#include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/cart_pole_swingup.hpp"
 
@@ -30,6 +31,24 @@ ProblemEntry cartPoleEntry() {
     s.dt = run.dt;
     s.integrator = parseIntegrator(run.integrator);
     return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), run, NoExtras{});
+  };
+  // Swing up and balance: the horizon of the offline problem recedes; the plant's cart and
+  // pole masses are off by the mass error.
+  e.mpc_horizon = CartPoleSwingUpSettings{}.knots;
+  e.mpc_duration = 4.0;
+  e.mpc = [](const ArgParser&, const RunSettings& run, const MpcSettings& m) {
+    CartPoleSwingUpSettings s;
+    s.control = run.control;
+    s.knots = run.knots;
+    s.dt = run.dt;
+    s.integrator = parseIntegrator(run.integrator);
+    CartPoleProblem problem = makeCartPoleSwingUp(s);
+    applyBounds(problem, run);
+    CartPoleModel plant = problem.model;
+    plant.model.cart_mass *= 1.0 + m.mass_error;
+    plant.model.pole_mass *= 1.0 + m.mass_error;
+    return closedLoop(
+        problem, plant, run, m, [](int) { return cartPoleGoal(); }, [](int) {}, {}, 0.1);
   };
   return e;
 }

@@ -1,4 +1,5 @@
 // --problem pendulum: a torque-limited swing-up (problems/pendulum_swingup.hpp).
+#include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/pendulum_swingup.hpp"
 
@@ -30,6 +31,21 @@ ProblemEntry pendulumEntry() {
     s.dt = run.dt;
     s.integrator = parseIntegrator(run.integrator);
     return preparedProblem(makePendulumSwingUp(s), pendulumGoal(), run, NoExtras{});
+  };
+  e.mpc_horizon = PendulumSwingUpSettings{}.knots;
+  e.mpc_duration = 10.0;
+  e.mpc = [](const ArgParser&, const RunSettings& run, const MpcSettings& m) {
+    PendulumSwingUpSettings s;
+    s.control = run.control;
+    s.knots = run.knots;
+    s.dt = run.dt;
+    s.integrator = parseIntegrator(run.integrator);
+    PendulumProblem problem = makePendulumSwingUp(s);
+    applyBounds(problem, run);
+    PendulumModel plant = problem.model;
+    plant.model.mass *= 1.0 + m.mass_error;
+    return closedLoop(
+        problem, plant, run, m, [](int) { return pendulumGoal(); }, [](int) {}, {}, 0.05);
   };
   return e;
 }

@@ -2,6 +2,7 @@
 // per-thruster impulses and the stage-end tracking errors in the summary.
 #include <cmath>
 
+#include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/satellite_tracking.hpp"
 
@@ -73,6 +74,35 @@ ProblemEntry satelliteEntry() {
     std::vector<RigidBodyState> references;
     SatelliteProblem problem = makeSatelliteTracking(s, &references);
     return preparedProblem(std::move(problem), references.back(), run, satelliteExtras);
+  };
+  // Tracking the whole reference (and 10 s of holding its end) with a 100-knot (10 s) window
+  // that moves every cycle; the
+  // plant's mass and inertia are off by the mass error.
+  e.mpc_horizon = 100;
+  e.mpc_carry_regularization = true;  // its reg_init (10) would damp every cycle's 3 steps
+  e.mpc_duration = SatelliteTrackingSettings{}.knots * SatelliteTrackingSettings{}.dt + 10.0;
+  e.mpc = [](const ArgParser& args, const RunSettings& run, const MpcSettings& m) {
+    SatelliteTrackingSettings s;
+    s.control = run.control;
+    s.dt = run.dt;
+    s.urdf = args.value("--urdf", "");
+    s.reference_csv = args.value("--reference", "");
+    const int cycles = static_cast<int>(std::llround(m.duration / s.dt));
+    const std::vector<RigidBodyState> full = satelliteReference(s, std::max(cycles + 1, run.knots));
+    s.knots = run.knots;
+    SatelliteTrackingTerms terms;
+    SatelliteProblem problem = makeSatelliteTracking(s, nullptr, &terms);
+    applyBounds(problem, run);
+    SatelliteModel plant = problem.model;
+    plant.mass *= 1.0 + m.mass_error;
+    plant.inertia *= 1.0 + m.mass_error;
+    const int last = static_cast<int>(full.size()) - 1;
+    auto at = [&full, last](int k) { return full[static_cast<std::size_t>(std::min(k, last))]; };
+    auto window = [&terms, &at, h = run.knots](int k) {
+      for (int j = 0; j < h; ++j) terms.running->setReference(j, at(k + j));
+      terms.terminal->setReference(0, at(k + h - 1));
+    };
+    return closedLoop(problem, plant, run, m, at, window, {}, 0.1);
   };
   return e;
 }

@@ -1,0 +1,134 @@
+#include "app/mpc_command.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <iostream>
+
+#include "app/run_settings.hpp"
+#include "io/output_files.hpp"
+
+namespace jetddp {
+
+namespace {
+
+std::string problemsWithMpc() {
+  std::string out;
+  for (const ProblemEntry& e : problemRegistry())
+    if (e.mpc) out += (out.empty() ? "" : ", ") + e.name;
+  return out;
+}
+
+// "cartpole=200, pendulum=100, satellite=100": a default of each problem with a closed loop.
+std::string perMpcProblem(const std::function<std::string(const ProblemEntry&)>& value) {
+  std::string out;
+  for (const ProblemEntry& e : problemRegistry())
+    if (e.mpc) out += (out.empty() ? "" : ", ") + e.name + "=" + value(e);
+  return out;
+}
+
+void declareMpcFlags(ArgParser& args) {
+  args.declare(
+      {"--horizon", "N", "knots of the receding horizon",
+       perMpcProblem([](const ProblemEntry& e) { return std::to_string(e.mpc_horizon); })});
+  args.declare({"--duration", "S", "simulated time in s",
+                perMpcProblem([](const ProblemEntry& e) { return concat(e.mpc_duration); })});
+  args.declare({"--iterations", "K", "solver iterations per control cycle", "3"});
+  args.declare({"--max-time", "S", "wall-time budget per cycle in s", "none"});
+  args.declare(
+      {"--mass-error", "F", "the plant's masses and inertias are (1 + F) times the model's", "0"});
+  args.declare(
+      {"--noise", "SIGMA", "standard deviation of Gaussian noise on every applied input", "0"});
+  args.declare({"--seed", "N", "seed of the noise", "1"});
+  args.declare(
+      {"--push", "F[,F..]", "an extra input, one value or one per control, for one cycle", ""});
+  args.declare({"--push-time", "S", "when the push acts", "none"});
+  args.declare({"--regularization", "R",
+                "restart (every cycle from --reg-init) or carry (from where the last cycle "
+                "ended); default per problem: satellite carry, others restart",
+                ""});
+  args.declare({"--out", "DIR", "write summary.json and closed_loop.csv here", ""});
+  declareRunFlags(args, "mpc");
+}
+
+}  // namespace
+
+std::string mpcUsage() {
+  ArgParser args;
+  declareMpcFlags(args);
+  return R"(usage: jetddp mpc [flags]
+
+Closed-loop simulation: at every control step, re-solve the problem from the measured state,
+warm-started from the last solution and within a budget, apply the first control to a plant
+that may differ from the model, integrate, repeat. Problems: )" +
+         problemsWithMpc() + R"(.
+
+)" + args.help() +
+         R"(
+With --out DIR: summary.json and closed_loop.csv (scripts/plot_run.py DIR draws them).
+Exit code: 0 goal reached, 3 missed, 2 bad usage, 1 other errors.
+)";
+}
+
+int runMpcCommand(int argc, const char* const* argv, int first) {
+  return reportingErrors("mpc", [&] {
+    ArgParser args;
+    declareMpcFlags(args);
+    args.parse(argc, argv, first);
+    if (args.has("--help")) {
+      std::cout << mpcUsage();
+      return 0;
+    }
+    for (const char* flag : {"--T", "--init"})
+      if (args.has(flag))
+        throw UsageError(std::string(flag) +
+                         " does not apply to mpc (the horizon is --horizon; "
+                         "each cycle starts from the last solution)");
+    const ProblemEntry& entry = chosenProblem(args);
+    if (!entry.mpc)
+      throw UsageError("mpc: --problem " + entry.name + " has no closed loop (choose one of " +
+                       problemsWithMpc() + ")");
+    RunSettings settings = readRunSettings(args, entry);
+    checkSolverName(settings.solver);
+    if (!nloptAlgorithmOf(settings.solver).empty())
+      throw UsageError("mpc: --solver " + settings.solver + " is not a DDP-family solver");
+    MpcSettings m;
+    m.horizon = args.integer("--horizon", entry.mpc_horizon);
+    if (m.horizon < 2) throw UsageError(concat("--horizon must be >= 2, got ", m.horizon));
+    settings.knots = m.horizon;
+    m.duration = args.number("--duration", entry.mpc_duration);
+    if (!(m.duration > 0.0) || !std::isfinite(m.duration))
+      throw UsageError(concat("--duration must be finite and > 0, got ", m.duration));
+    m.iterations = args.integer("--iterations", m.iterations);
+    if (m.iterations < 1) throw UsageError(concat("--iterations must be >= 1, got ", m.iterations));
+    m.max_time = args.number("--max-time", m.max_time);
+    if (!(m.max_time > 0.0)) throw UsageError(concat("--max-time must be > 0, got ", m.max_time));
+    m.mass_error = args.number("--mass-error", 0.0);
+    if (!(m.mass_error > -1.0) || !std::isfinite(m.mass_error))
+      throw UsageError(concat("--mass-error must be finite and > -1, got ", m.mass_error));
+    m.noise = args.number("--noise", 0.0);
+    if (!(m.noise >= 0.0) || !std::isfinite(m.noise))
+      throw UsageError(concat("--noise must be finite and >= 0, got ", m.noise));
+    const int seed = args.integer("--seed", 1);
+    if (seed < 0) throw UsageError(concat("--seed must be >= 0, got ", seed));
+    m.seed = static_cast<unsigned long long>(seed);
+    m.push = args.numbers("--push", {});
+    m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0);
+    if (!m.push.empty() && !(m.push_time >= 0.0))
+      throw UsageError(concat("--push-time must be >= 0, got ", m.push_time));
+    const std::string reg =
+        args.value("--regularization", entry.mpc_carry_regularization ? "carry" : "restart");
+    if (reg != "carry" && reg != "restart")
+      throw UsageError("--regularization: expected restart or carry, got '" + reg + "'");
+    m.carry_regularization = reg == "carry";
+    const MpcRun run = entry.mpc(args, settings, m);
+    if (!settings.out.empty()) {
+      const std::filesystem::path dir = makeOutputDirectory(settings.out);
+      writeFileAtomically(dir / "closed_loop.csv", run.closed_loop_csv);
+      writeFileAtomically(dir / "summary.json", run.summary_json);
+    }
+    std::cout << (settings.json ? run.summary_json : run.summary_text);
+    return run.goal_reached ? 0 : 3;
+  });
+}
+
+}  // namespace jetddp

@@ -1,0 +1,73 @@
+#include "io/csv_table.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace jetddp {
+
+namespace {
+
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  for (std::string field; std::getline(ss, field, ',');) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  throw InvalidInput(concat(source, ": no column '", name, "'"));
+}
+
+CsvTable readCsvTable(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  require(in.good(), path, ": cannot open the file");
+  CsvTable table;
+  table.source = path;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trimmed(line).empty() || (table.header.empty() && line[0] == '#')) continue;
+    std::vector<std::string> fields = splitFields(line);
+    if (table.header.empty()) {
+      for (auto& f : fields) f = trimmed(f);
+      table.header = fields;
+      continue;
+    }
+    require(fields.size() == table.header.size(), path, " line ", number, ": expected ",
+            table.header.size(), " columns, got ", fields.size());
+    std::vector<double> row;
+    row.reserve(fields.size());
+    for (const std::string& raw : fields) {
+      const std::string field = trimmed(raw);
+      errno = 0;
+      char* end = nullptr;
+      const double v = std::strtod(field.c_str(), &end);
+      require(!field.empty() && end == field.c_str() + field.size() && errno != ERANGE, path,
+              " line ", number, ": '", field, "' is not a number");
+      row.push_back(v);
+    }
+    table.rows.push_back(std::move(row));
+    table.lines.push_back(number);
+  }
+  require(!table.header.empty(), path, ": no header");
+  return table;
+}
+
+}  // namespace jetddp

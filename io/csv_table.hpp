@@ -1,0 +1,30 @@
+// A numeric CSV file with one header row: what trajectory.csv and the tracking references are.
+//
+//   # comment lines (before the header) are skipped; CRLF line ends are accepted
+//   t,p,theta,...          header: the column names
+//   0,0.1,nan,...          rows of numbers ("nan" allowed), as many as the header has columns
+// Errors (InvalidInput) name the file and the line: "x.csv line 7: expected 6 columns, got 5",
+// "x.csv line 3: 'abc' is not a number", "x.csv: cannot open the file", "x.csv: no header".
+//
+//   jetddp::CsvTable table = jetddp::readCsvTable("run/trajectory.csv");
+//   double theta0 = table.rows[0][table.column("theta")];
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace jetddp {
+
+struct CsvTable {
+  std::string source;
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::vector<int> lines;  // file line of each row, for messages
+
+  // Index of a named column; InvalidInput naming the file when absent.
+  int column(const std::string& name) const;
+};
+
+CsvTable readCsvTable(const std::string& path);
+
+}  // namespace jetddp
