@@ -360,3 +360,102 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   EXPECT_EQ(resume.code, 2);
   EXPECT_NE(resume.out.find("is not a jetddp grid file"), std::string::npos) << resume.out;
 }
+
+namespace {
+
+TEST(Cli, InitialGuessesMakeFddpAndIlqrDiffer) {
+  // From an interpolated state guess BoxFDDP keeps the states and closes the gaps; BoxDDP
+  // (single shooting) rolls out the guess's controls, so it solves the same as from a rollout.
+  const ProgramRun fddp = run("solve --solver boxfddp --init interpolate --json");
+  const ProgramRun ddp = run("solve --solver boxddp --init interpolate --json");
+  const ProgramRun ddp_rollout = run("solve --solver boxddp --json");
+  ASSERT_EQ(fddp.code, 0) << fddp.out;
+  ASSERT_EQ(ddp.code, 0) << ddp.out;
+  EXPECT_NE(fddp.out.find("\"init\": \"interpolate\""), std::string::npos);
+  EXPECT_NE(jsonNumber(fddp.out, "iterations"), jsonNumber(ddp.out, "iterations"));
+  EXPECT_EQ(jsonNumber(ddp.out, "iterations"), jsonNumber(ddp_rollout.out, "iterations"));
+  EXPECT_EQ(jsonNumber(ddp.out, "cost"), jsonNumber(ddp_rollout.out, "cost"));
+  EXPECT_LT(jsonNumber(fddp.out, "final_state_error"), 1e-2);
+
+  // compare: FDDP and iLQR are one computation from a feasible start, not from this one.
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_init";
+  std::filesystem::remove_all(dir);
+  const ProgramRun compare =
+      run("compare --solvers fddp,ilqr --init interpolate --json --out " + dir.string());
+  EXPECT_EQ(compare.code, 0) << compare.out;
+  const auto second = compare.out.find("\"solver\": \"ilqr\"");
+  ASSERT_NE(second, std::string::npos) << compare.out;
+  EXPECT_NE(jsonNumber(compare.out.substr(0, second), "iterations"),
+            jsonNumber(compare.out.substr(second), "iterations"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, InitFromAnEarlierRunStartsAtItsSolution) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_init_file";
+  std::filesystem::remove_all(dir);
+  const ProgramRun first = run("solve --out " + dir.string() + " --json");
+  ASSERT_EQ(first.code, 0) << first.out;
+  const std::string file = (dir / "trajectory.csv").string();
+  const ProgramRun again = run("solve --init " + file + " --json");
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_LT(jsonNumber(again.out, "iterations"), 0.2 * jsonNumber(first.out, "iterations"));
+  EXPECT_LE(jsonNumber(again.out, "cost"), jsonNumber(first.out, "cost") * (1 + 1e-9));
+  // A trajectory of another problem is refused, naming the file and the columns.
+  const ProgramRun other = run("solve --problem pendulum --init " + file);
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.out.find("do not match this problem's t,theta,thetadot,torque"),
+            std::string::npos)
+      << other.out;
+  EXPECT_EQ(run("solve --init /no/such/file.csv").code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, MpcSwingsUpAndBalancesWithModelErrorAndNoise) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_mpc";
+  std::filesystem::remove_all(dir);
+  const ProgramRun r = run(
+      "mpc --problem cartpole --mass-error 0.1 --noise 0.5 --seed 7 --json --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_LT(jsonNumber(r.out, "final_error"), 0.1);
+  EXPECT_EQ(jsonNumber(r.out, "cycles"), 400);
+  EXPECT_EQ(jsonNumber(r.out, "bounds_violation"), 0.0);
+  EXPECT_GT(jsonNumber(r.out, "realtime_factor"), 10.0);
+  std::ifstream csv(dir / "closed_loop.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,p,theta,pdot,thetadot,force,iterations,solve_time_s,status");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 401);
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  std::filesystem::remove_all(dir);
+  // A push the controller cannot absorb within the horizon: an honest miss (exit 3).
+  const ProgramRun pushed =
+      run("mpc --problem pendulum --duration 2 --push 500 --push-time 1.9 --json");
+  EXPECT_EQ(pushed.code, 3) << pushed.out;
+  EXPECT_NE(pushed.out.find("\"goal_reached\": false"), std::string::npos);
+}
+
+TEST(Cli, MpcTracksTheSatelliteReference) {
+  const ProgramRun r =
+      run("mpc --problem satellite --duration 20 --mass-error 0.1 --noise 1 --json");
+  EXPECT_TRUE(r.code == 0 || r.code == 3) << r.out;
+  EXPECT_EQ(jsonNumber(r.out, "cycles"), 200);
+  EXPECT_LT(jsonNumber(r.out, "final_error"), 0.1);
+  EXPECT_GT(jsonNumber(r.out, "zero_controls"), 0.5 * jsonNumber(r.out, "num_controls"));
+  EXPECT_GT(jsonNumber(r.out, "realtime_factor"), 10.0);
+}
+
+TEST(Cli, MpcBadUsage) {
+  for (const char* args : {"mpc --problem quadrotor", "mpc --T 50", "mpc --init hold",
+                           "mpc --horizon 1", "mpc --duration 0", "mpc --iterations 0",
+                           "mpc --mass-error -1", "mpc --noise -0.1", "mpc --solver lbfgs",
+                           "mpc --push 1,2", "mpc --regularization sometimes", "mpc --seed -3"}) {
+    const ProgramRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+  }
+  EXPECT_EQ(run("mpc --help").code, 0);
+}
+
+}  // namespace
