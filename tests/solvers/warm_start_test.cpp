@@ -145,8 +145,8 @@ TEST(SolverInALoop, NewInitialStateAndMovedReferenceReuseTheSolver) {
   CartPoleProblem problem(CartPoleModel{CartPole{}, Integrator::ExplicitEuler}, 150, 0.01,
                           cartPoleGoal());
   using Space = CartPoleModel::StateSpace;
-  auto goal = std::make_shared<StateTrackingCost<Space, 1>>(cartPoleGoal(),
-                                                            Eigen::Vector4d::Constant(1e4));
+  auto goal =
+      std::make_shared<StateTrackingCost<Space, 1>>(cartPoleGoal(), Eigen::Vector4d::Constant(1e4));
   problem.running.push_back(std::make_shared<ControlLossCost<4, 4, 1>>(
       Eigen::Matrix<double, 1, 1>(1e-3), ElementwiseLoss<1>(LossKind::Huber, {1e-3}, {1.0})));
   problem.terminal.push_back(goal);
