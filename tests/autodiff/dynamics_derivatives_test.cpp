@@ -6,6 +6,7 @@
 #include <random>
 
 #include "autodiff/derivative_check.hpp"
+#include "models/acrobot.hpp"
 #include "models/cart_pole.hpp"
 #include "models/cart_pole_analytic.hpp"
 #include "models/double_integrator.hpp"
@@ -72,6 +73,33 @@ TEST(DynamicsDerivatives, CartPoleAllIntegratorsMatchFiniteDifferences) {
 TEST(DynamicsDerivatives, PendulumAllIntegratorsMatchFiniteDifferences) {
   for (Integrator i : {Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::RK4})
     checkModel(Discretized<Pendulum>{Pendulum{}, i}, 0.05, 12);
+}
+
+TEST(DynamicsDerivatives, AcrobotAllIntegratorsMatchFiniteDifferences) {
+  for (Integrator i : {Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::RK4})
+    checkModel(Discretized<Acrobot>{Acrobot{}, i}, 0.02, 14);
+}
+
+TEST(DynamicsDerivatives, AcrobotConservesEnergyWithoutTorque) {
+  // E = kinetic + potential (hanging is the minimum); RK4 at 1 ms keeps it to 1e-6 over 2 s.
+  const Acrobot a;
+  auto energy = [&](const Eigen::Vector4d& x) {
+    const double c2 = std::cos(x[1]);
+    const double m11 = a.I1 + a.I2 + a.m1 * a.lc1 * a.lc1 +
+                       a.m2 * (a.l1 * a.l1 + a.lc2 * a.lc2 + 2 * a.l1 * a.lc2 * c2);
+    const double m12 = a.I2 + a.m2 * (a.lc2 * a.lc2 + a.l1 * a.lc2 * c2);
+    const double m22 = a.I2 + a.m2 * a.lc2 * a.lc2;
+    const double kinetic = 0.5 * (m11 * x[2] * x[2] + 2 * m12 * x[2] * x[3] + m22 * x[3] * x[3]);
+    const double potential = -(a.m1 * a.lc1 + a.m2 * a.l1) * a.gravity * std::cos(x[0]) -
+                             a.m2 * a.lc2 * a.gravity * std::cos(x[0] + x[1]);
+    return kinetic + potential;
+  };
+  const Discretized<Acrobot> model{a, Integrator::RK4};
+  Eigen::Vector4d x(1.0, -0.5, 0.3, 2.0);
+  const double e0 = energy(x);
+  const Eigen::Matrix<double, 1, 1> no_torque = Eigen::Matrix<double, 1, 1>::Zero();
+  for (int k = 0; k < 2000; ++k) x = model.step(x, no_torque, 1e-3);
+  EXPECT_NEAR(energy(x), e0, 1e-6 * std::abs(e0));
 }
 
 TEST(DynamicsDerivatives, DoubleIntegratorMatchesAndHasNoCurvature) {

@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "models/acrobot.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/satellite_tracking.hpp"
 #include "solvers/ddp_solver.hpp"
@@ -71,6 +72,36 @@ TEST(WarmStart, ShiftedSolutionWithStatesNeverAcceptsACostBlowUp) {
         EXPECT_LT(rec.cost, 1e3) << to_string(kind) << " iteration " << rec.iteration;
     }
   }
+}
+
+// The acrobot swing-up (401 knots, RK4, |u| <= 20, L2 1e-2, Qf 100) warm-started from its
+// own solution shifted by 50 knots, states kept. The former acceptance test also took any
+// step with a negative slope d1: BoxFDDP then accepted steps that raised the cost to 2.6e5
+// and stopped at the iteration limit at 3x the cold cost. Now: converged, at the cold cost.
+TEST(WarmStart, ShiftedAcrobotSolutionDoesNotBlowUp) {
+  using Model = Discretized<Acrobot>;
+  ShootingProblem<Model> problem(Model{Acrobot{}, Integrator::RK4}, 401, 0.01,
+                                 Eigen::Vector4d::Zero());
+  using Control = Eigen::Matrix<double, 1, 1>;
+  const Eigen::Vector4d upright(M_PI, 0.0, 0.0, 0.0);
+  problem.running.push_back(std::make_shared<ControlLossCost<4, 4, 1>>(
+      Control::Zero(), ElementwiseLoss<1>(LossKind::L2, {1e-2}, {1e-2})));
+  problem.terminal.push_back(std::make_shared<StateTrackingCost<EuclideanSpace<4>, 1>>(
+      upright, Eigen::Vector4d::Constant(100.0)));
+  problem.setControlBounds(Control(-20.0), Control(20.0));
+  const SolverOptions o;  // BoxFDDP, the program's defaults
+  DdpSolver<Model> cold(problem, o);
+  const SolverResult reference = cold.solve();
+  ASSERT_TRUE(reference.converged()) << reference.message;
+  Trajectory<4, 1> shifted = cold.solution();
+  for (int k = 0; k < 50; ++k) shiftByOneKnot(problem, shifted);
+  DdpSolver<Model> warm(problem, o);
+  const SolverResult r = warm.solve(shifted, true);
+  expectHonestSteps(r, o, "boxfddp");
+  EXPECT_TRUE(r.converged()) << r.message;
+  EXPECT_LT(r.cost, 1.01 * reference.cost);
+  EXPECT_LT((warm.solution().X.back() - upright).norm(), 0.02);
+  for (const IterationRecord& rec : r.history) EXPECT_LT(rec.cost, 1e3) << rec.iteration;
 }
 
 TEST(WarmStart, PerturbedSolutionConvergesBackQuickly) {
