@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -194,9 +195,36 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       skip[i] = have.count(cells[i].key()) > 0;
       to_solve += skip[i] ? 0 : 1;
     }
-    std::ofstream file(out, have.empty() ? std::ios::trunc : std::ios::app);
+    // Nothing is touched before the inputs are known to be good: the first cell's problem is
+    // built here (bad values, a missing URDF fail now). Rows then go to a temporary file
+    // beside `out` (holding the earlier rows with --resume) that replaces `out` only when the
+    // grid is complete, or, when interrupted, if that loses nothing (see below).
+    if (!cells.empty()) {
+      RunSettings first_cell = settings;
+      first_cell.control.loss = cells[0].loss;
+      first_cell.control.beta = {cells[0].beta};
+      first_cell.control.lambda = {cells[0].lambda};
+      entry.prepare(args, first_cell);
+    }
+    const std::string temporary =
+        out + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
+    struct RemoveUnlessKept {
+      std::string path;
+      bool keep = false;
+      ~RemoveUnlessKept() {
+        std::error_code ignored;
+        if (!keep) std::filesystem::remove(path, ignored);
+      }
+    } cleanup{temporary};
+    std::ofstream file(temporary, std::ios::trunc);
     if (!file.good()) throw OutputError(concat("cannot write ", out));
-    if (have.empty()) file << kHeader << '\n' << std::flush;
+    if (have.empty()) {
+      file << kHeader << '\n';
+    } else {
+      std::ifstream earlier(out);
+      file << earlier.rdbuf();
+    }
+    file << std::flush;
 
     // Tasks: single cells, or with --warm-start the runs of cells that share loss and beta
     // (solved in order along lambda, each from the previous solution).
@@ -286,14 +314,29 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       }
       ++written;
     }
-    file.flush();
+    file.close();
     std::signal(SIGINT, previous_handler);
     if (!file.good()) throw OutputError(concat("cannot write ", out));
     if (!worker_error.empty()) throw InvalidInput(worker_error);
     progress.update(solved, true);
-    if (written < cells.size()) {
+    const bool complete = written == cells.size();
+    // An interrupted grid replaces `out` only when that loses nothing (a new file, or
+    // --resume: the earlier rows are in the temporary file); an earlier result of another run
+    // stays as it was and the rows solved go beside it.
+    std::error_code exists_error;
+    const bool replace = complete || !have.empty() || !std::filesystem::exists(out, exists_error);
+    const std::string target = replace ? out : out + ".interrupted";
+    std::error_code ec;
+    std::filesystem::rename(temporary, target, ec);
+    if (ec) throw OutputError(concat("cannot write ", target, ": ", ec.message()));
+    cleanup.keep = true;
+    if (!complete) {
       std::cerr << "jetddp grid: interrupted; " << solved << " of " << to_solve
-                << " cells written to " << out << " (rerun with --resume to finish)\n";
+                << " cells written to " << target
+                << (replace ? " (rerun with --resume to finish)"
+                            : concat(" (", out, " is unchanged; move ", target,
+                                     " there and rerun with --resume to finish)"))
+                << "\n";
       return 130;
     }
     if (!args.has("--quiet"))

@@ -314,6 +314,7 @@ TEST(Cli, GridRowsDoNotDependOnJobs) {
 
 TEST(Cli, GridResumeAfterAnInterruptGivesTheSameFile) {
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_grid_resume";
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string grid =
       "grid --loss huber,pseudohuber --beta 1e-3:1e-1:5 --lambda 1:100:6 --quiet";
@@ -334,6 +335,15 @@ TEST(Cli, GridResumeAfterAnInterruptGivesTheSameFile) {
   // Resuming a finished file solves nothing and changes nothing.
   ASSERT_EQ(run(grid + " --out " + part + " --resume").code, 0);
   EXPECT_EQ(withoutTimes(part), complete);
+  // Interrupting a new grid over an earlier result keeps that result byte for byte; the rows
+  // solved go beside it.
+  const std::string earlier = withoutTimes(part);
+  const int again = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(again));
+  EXPECT_EQ(WEXITSTATUS(again), 130);
+  EXPECT_EQ(withoutTimes(part), earlier);
+  EXPECT_TRUE(std::filesystem::exists(part + ".interrupted"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, GridWarmStartAndBadAxes) {
@@ -359,6 +369,39 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   const ProgramRun resume = run("grid --resume --out " + other);
   EXPECT_EQ(resume.code, 2);
   EXPECT_NE(resume.out.find("is not a jetddp grid file"), std::string::npos) << resume.out;
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, FailedRunsLeaveEarlierResultsUntouched) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_untouched";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string grid = (dir / "g.csv").string();
+  ASSERT_EQ(run(kGrid + " --out " + grid).code, 0);
+  const std::string before = fileBytes(grid);
+  // Errors found only when the problem is built: a missing URDF, a bad horizon.
+  for (const char* bad :
+       {"grid --problem valkyrie --urdf /no/such.urdf --lambda 1 --out ", "grid --T -5 --out ",
+        "grid --problem satellite --reference /x.csv --out "}) {
+    const ProgramRun r = run(std::string(bad) + grid);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+    EXPECT_EQ(fileBytes(grid), before) << bad;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string(), "g.csv") << "left behind: " << entry.path();
+  // solve --out and compare --out: the earlier files stay when a run fails.
+  const std::string out = (dir / "run").string();
+  ASSERT_EQ(run("solve --T 30 --out " + out).code % 3, 0);
+  const std::string summary = fileBytes(out + "/summary.json");
+  EXPECT_EQ(run("solve --problem satellite --urdf /no/such.urdf --out " + out).code, 2);
+  EXPECT_EQ(fileBytes(out + "/summary.json"), summary);
+  std::filesystem::remove_all(dir);
 }
 
 namespace {
