@@ -51,15 +51,19 @@ struct SolverOptions {
   void validate() const {
     require(max_iterations >= 0, "SolverOptions: max_iterations must be >= 0, got ",
             max_iterations);
-    require(gradient_tolerance >= 0.0, "SolverOptions: gradient_tolerance must be >= 0, got ",
-            gradient_tolerance);
-    require(cost_tolerance >= 0.0, "SolverOptions: cost_tolerance must be >= 0, got ",
-            cost_tolerance);
+    // Converged means a measure fell below a finite tolerance: an infinite one would call the
+    // first iteration converged.
+    require(std::isfinite(gradient_tolerance) && gradient_tolerance >= 0.0,
+            "SolverOptions: gradient_tolerance must be finite and >= 0, got ", gradient_tolerance);
+    require(std::isfinite(cost_tolerance) && cost_tolerance >= 0.0,
+            "SolverOptions: cost_tolerance must be finite and >= 0, got ", cost_tolerance);
     require(reg_min > 0.0 && reg_min <= reg_max,
             "SolverOptions: need 0 < reg_min <= reg_max, got reg_min ", reg_min, ", reg_max ",
             reg_max);
-    require(reg_init >= 0.0 && std::isfinite(reg_init),
-            "SolverOptions: reg_init must be finite and >= 0, got ", reg_init);
+    // Above reg_max every step is frozen to nothing, which the stopping rules would take for
+    // convergence.
+    require(reg_init >= 0.0 && reg_init <= reg_max,
+            "SolverOptions: reg_init must be in [0, reg_max = ", reg_max, "], got ", reg_init);
     require(max_time_s > 0.0, "SolverOptions: max_time_s must be > 0, got ", max_time_s);
     require(reg_factor > 1.0, "SolverOptions: reg_factor must be > 1, got ", reg_factor);
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",

@@ -489,6 +489,30 @@ TEST(Cli, MpcTracksTheSatelliteReference) {
   EXPECT_GT(jsonNumber(r.out, "realtime_factor"), 10.0);
 }
 
+// Inputs that once crashed the program, looped or gave a false "converged": now exit 2 with
+// one line naming the culprit.
+TEST(Cli, InputsThatMustNotCrashOrPretend) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"solve --gradient-tol inf", "gradient_tolerance must be finite"},
+      {"solve --cost-tol inf", "cost_tolerance must be finite"},
+      {"solve --reg-init 1e300", "reg_init must be in [0, reg_max"},
+      {"solve --solver nlopt:LD_AUGLAG", "needs a subsidiary optimiser"},
+      {"solve --solver nlopt:GD_MLSL_LDS", "needs a subsidiary optimiser"},
+      {"compare --solvers boxfddp,nlopt:LD_AUGLAG_EQ", "needs a subsidiary optimiser"},
+      {"grid --solver nlopt:GD_STOGO", "not in this NLopt build"},
+      {"solve --solver lbfgs --lbfgs-memory 1000000000", "lbfgs_memory must be in 0..1000"},
+      {"solve --solver nlopt:LN_COBYLA", "derivative-free"},
+  };
+  for (const auto& [args, words] : cases) {
+    const ProgramRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(words), std::string::npos) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+  }
+  // The supported ones still solve.
+  EXPECT_EQ(run("solve --solver nlopt:LD_MMA --loss l2 --T 40 --max-iter 50").code % 3, 0);
+}
+
 TEST(Cli, MpcBadUsage) {
   for (const char* args : {"mpc --problem quadrotor", "mpc --T 50", "mpc --init hold",
                            "mpc --horizon 1", "mpc --duration 0", "mpc --iterations 0",

@@ -173,6 +173,22 @@ TEST(NloptShooting, RejectsUnknownAndDerivativeFreeAlgorithms) {
   NloptOptions mma;
   mma.algorithm = "LD_MMA";
   EXPECT_NO_THROW(NloptShootingSolver<CartPoleModel>(problem, mma));
+  // Every supported name constructs; those that need a subsidiary optimiser (NLopt would
+  // crash) or are missing from the build are refused before NLopt sees them.
+  for (const char* const* n = supportedGradientAlgorithms(); *n != nullptr; ++n) {
+    NloptOptions o;
+    o.algorithm = *n;
+    EXPECT_NO_THROW(NloptShootingSolver<CartPoleModel>(problem, o)) << *n;
+  }
+  for (const char* name : {"LD_AUGLAG", "LD_AUGLAG_EQ", "G_MLSL", "GD_MLSL_LDS", "GD_STOGO",
+                           "GD_STOGO_RAND", "LD_LBFGS_NOCEDAL"}) {
+    NloptOptions o;
+    o.algorithm = name;
+    EXPECT_THROW(NloptShootingSolver<CartPoleModel>(problem, o), InvalidInput) << name;
+  }
+  NloptOptions huge;
+  huge.lbfgs_memory = 1000000000;
+  EXPECT_THROW(huge.validate(), InvalidInput);
 }
 
 // x+ = x + dt u, NaN once u > 0.5: the optimiser will walk into it.

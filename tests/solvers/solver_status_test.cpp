@@ -117,5 +117,21 @@ TEST(SolverStatus, ClampKeepsControlsInsideBounds) {
   for (const auto& u : solver.solution().U) EXPECT_LE(u.cwiseAbs().maxCoeff(), 0.5);
 }
 
+// Settings under which "converged" would mean nothing are refused: tolerances must be finite,
+// the initial regularisation at most reg_max (above it every step is frozen to nothing).
+TEST(SolverOptions, RefusesSettingsThatWouldFakeConvergence) {
+  SolverOptions o;
+  o.gradient_tolerance = INFINITY;
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o = SolverOptions{};
+  o.cost_tolerance = INFINITY;
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o = SolverOptions{};
+  o.reg_init = 1e300;
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o.reg_init = o.reg_max;
+  EXPECT_NO_THROW(o.validate());
+}
+
 }  // namespace
 }  // namespace jetddp
