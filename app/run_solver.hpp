@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "app/run_settings.hpp"
 #include "io/summarize.hpp"
 #include "io/trajectory_csv.hpp"
+#include "models/integrators.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/nlopt_shooting.hpp"
 #include "solvers/warm_start.hpp"
@@ -36,6 +38,46 @@ Control boundsFrom(const std::vector<double>& v, const char* flag) {
   Control out;
   for (int i = 0; i < NU; ++i) out[i] = v.size() == 1 ? v[0] : v[i];
   return out;
+}
+
+namespace detail {
+template <class Settings, class = void>
+struct HasIntegratorChoice : std::false_type {};
+template <class Settings>
+struct HasIntegratorChoice<Settings, std::void_t<decltype(std::declval<Settings&>().integrator)>>
+    : std::true_type {};
+}  // namespace detail
+
+// The defaults that a problem's settings struct (control, knots, dt and, where the problem
+// has a choice, an Integrator) gives; `fixed_integrator` names the scheme of the others.
+template <class Settings>
+ProblemDefaults defaultsOf(const Settings& s, const SolverOptions& options,
+                           std::vector<double> umin, std::vector<double> umax,
+                           const std::string& fixed_integrator = "") {
+  ProblemDefaults d;
+  d.options = options;
+  d.control = s.control;
+  d.knots = s.knots;
+  d.dt = s.dt;
+  if constexpr (detail::HasIntegratorChoice<Settings>::value) {
+    d.integrator = to_string(s.integrator);
+  } else {
+    d.integrator = fixed_integrator;
+  }
+  d.umin = std::move(umin);
+  d.umax = std::move(umax);
+  return d;
+}
+
+// The run's control loss, horizon and (where the problem has a choice) integrator, written
+// into a problem's settings struct.
+template <class Settings>
+void takeRunSettings(Settings& s, const RunSettings& run) {
+  s.control = run.control;
+  s.knots = run.knots;
+  s.dt = run.dt;
+  if constexpr (detail::HasIntegratorChoice<Settings>::value)
+    s.integrator = parseIntegrator(run.integrator);
 }
 
 // --umin/--umax applied to a problem (kept where not given).

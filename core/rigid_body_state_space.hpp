@@ -118,6 +118,28 @@ struct RigidBodyStateSpace {
     return out;
   }
 
+  // One step of semi-implicit (symplectic) Euler on the manifold, as the rigid-body models
+  // integrate (the satellite, the quadrotor), from the velocity increments dv (world frame)
+  // and dw (body frame) of the step:
+  //   v+ = v + dv,  w+ = w + dw,  p+ = p + dt v+,  q+ = q * Exp(dt w+).
+  template <class T>
+  static Eigen::Matrix<T, 13, 1> semiImplicitEuler(const Eigen::Matrix<T, 13, 1>& x,
+                                                   const T (&dv)[3], const T (&dw)[3], double dt) {
+    Eigen::Matrix<T, 13, 1> next;
+    for (int k = 0; k < 3; ++k) {
+      next[7 + k] = x[7 + k] + dv[k];
+      next[10 + k] = x[10 + k] + dw[k];
+      next[k] = x[k] + dt * next[7 + k];
+    }
+    const Quaternion<T> q{x[3], x[4], x[5], x[6]};
+    const Quaternion<T> r = multiply(q, exp(dt * next[10], dt * next[11], dt * next[12]));
+    next[3] = r.x;
+    next[4] = r.y;
+    next[5] = r.z;
+    next[6] = r.w;
+    return next;
+  }
+
   // |q| of a state, for drift checks.
   static double quaternionNorm(const Eigen::Matrix<double, 13, 1>& x) {
     return x.segment<4>(3).norm();

@@ -76,21 +76,13 @@ struct Quadrotor {
     const T wdot[3] = {(tau[0] - (inertia[2] - inertia[1]) * w[1] * w[2]) / inertia[0],
                        (tau[1] - (inertia[0] - inertia[2]) * w[2] * w[0]) / inertia[1],
                        (tau[2] - (inertia[1] - inertia[0]) * w[0] * w[1]) / inertia[2]};
-    Eigen::Matrix<T, 13, 1> next;
+    T dv[3], dw[3];
     for (int k = 0; k < 3; ++k) {
-      const T acceleration = (thrust * zw[k]) / mass;
-      next[7 + k] = x[7 + k] + dt * acceleration;
-      next[10 + k] = x[10 + k] + dt * wdot[k];
+      dv[k] = dt * ((thrust * zw[k]) / mass);
+      dw[k] = dt * wdot[k];
     }
-    next[9] = next[9] - dt * gravity;
-    for (int k = 0; k < 3; ++k) next[k] = x[k] + dt * next[7 + k];
-    const Q r = RigidBodyStateSpace::multiply(
-        q, RigidBodyStateSpace::exp(dt * next[10], dt * next[11], dt * next[12]));
-    next[3] = r.x;
-    next[4] = r.y;
-    next[5] = r.z;
-    next[6] = r.w;
-    return next;
+    dv[2] = dv[2] - dt * gravity;
+    return RigidBodyStateSpace::semiImplicitEuler(x, dv, dw, dt);
   }
 };
 

@@ -100,21 +100,13 @@ struct ThrusterRigidBody {
     rhs[2] = tau[2] - (w[0] * Iw[1] - w[1] * Iw[0]);
     const Eigen::Matrix3d inverse_inertia = inertia.inverse();
 
-    Eigen::Matrix<T, 13, 1> next;
+    T dv[3], dw[3];
     for (int k = 0; k < 3; ++k) {
-      next[7 + k] = x[7 + k] + (dt / mass) * fw[k];
-      T wdot = inverse_inertia(k, 0) * rhs[0] + inverse_inertia(k, 1) * rhs[1] +
-               inverse_inertia(k, 2) * rhs[2];
-      next[10 + k] = x[10 + k] + dt * wdot;
-      next[k] = x[k] + dt * next[7 + k];
+      dv[k] = (dt / mass) * fw[k];
+      dw[k] = dt * (inverse_inertia(k, 0) * rhs[0] + inverse_inertia(k, 1) * rhs[1] +
+                    inverse_inertia(k, 2) * rhs[2]);
     }
-    const Q r = RigidBodyStateSpace::multiply(
-        q, RigidBodyStateSpace::exp(dt * next[10], dt * next[11], dt * next[12]));
-    next[3] = r.x;
-    next[4] = r.y;
-    next[5] = r.z;
-    next[6] = r.w;
-    return next;
+    return RigidBodyStateSpace::semiImplicitEuler(x, dv, dw, dt);
   }
 };
 

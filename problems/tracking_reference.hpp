@@ -11,44 +11,31 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
 #include "core/rigid_body_state_space.hpp"
+#include "io/csv_table.hpp"
 
 namespace jetddp {
 
 using RigidBodyState = Eigen::Matrix<double, 13, 1>;
 
 inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& path) {
-  std::ifstream file(path);
-  require(file.good(), "reference ", path, ": cannot open the file");
+  CsvTable table;
+  try {
+    table = readCsvTable(path);  // header row, comments, CRLF; errors name file and line
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(concat("reference ", e.what()));
+  }
+  require(table.header.size() == 13, "reference ", path, ": expected 13 columns, got ",
+          table.header.size(), " in the header");
   std::vector<RigidBodyState> refs;
-  std::string line;
-  bool header_seen = false;
-  for (int number = 1; std::getline(file, line); ++number) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header_seen) {  // the column names
-      header_seen = true;
-      continue;
-    }
-    std::stringstream row(line);
-    std::vector<double> values;
-    for (std::string cell; std::getline(row, cell, ',');) {
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      require(end != cell.c_str() && *end == '\0', "reference ", path, " line ", number, ": '",
-              cell, "' is not a number");
-      values.push_back(v);
-    }
-    require(values.size() == 13, "reference ", path, " line ", number,
-            ": expected 13 columns, got ", values.size());
-    RigidBodyState x = Eigen::Map<const RigidBodyState>(values.data());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    RigidBodyState x = Eigen::Map<const RigidBodyState>(table.rows[r].data());
     const double norm = x.segment<4>(3).norm();
-    require(norm > 1e-9, "reference ", path, " line ", number, ": zero quaternion");
+    require(norm > 1e-9, "reference ", path, " line ", table.lines[r], ": zero quaternion");
     x.segment<4>(3) /= norm;
     refs.push_back(x);
   }

@@ -11,25 +11,14 @@ ProblemEntry cartPoleEntry() {
   e.name = "cartpole";
   e.description = "swing-up, 200 knots, |u| <= 30 N (spec section 4)";
   e.defaults = [](LossKind loss) {
-    const CartPoleSwingUpSettings s;
-    ProblemDefaults d;
-    d.options = cartPoleSwingUpSolverOptions();
-    d.control = s.control;
-    d.control.loss = loss;
-    d.control.lambda = {defaultLambda(loss)};
-    d.knots = s.knots;
-    d.dt = s.dt;
-    d.integrator = to_string(s.integrator);
-    d.umin = {-s.force_limit};
-    d.umax = {s.force_limit};
-    return d;
+    CartPoleSwingUpSettings s;
+    s.control.loss = loss;
+    s.control.lambda = {defaultLambda(loss)};
+    return defaultsOf(s, cartPoleSwingUpSolverOptions(), {-s.force_limit}, {s.force_limit});
   };
   e.prepare = [](const ArgParser&, const RunSettings& run) {
     CartPoleSwingUpSettings s;
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
-    s.integrator = parseIntegrator(run.integrator);
+    takeRunSettings(s, run);
     return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), run, NoExtras{});
   };
   // Swing up and balance: the horizon of the offline problem recedes; the plant's cart and
@@ -38,10 +27,7 @@ ProblemEntry cartPoleEntry() {
   e.mpc_duration = 4.0;
   e.mpc = [](const ArgParser&, const RunSettings& run, const MpcSettings& m) {
     CartPoleSwingUpSettings s;
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
-    s.integrator = parseIntegrator(run.integrator);
+    takeRunSettings(s, run);
     CartPoleProblem problem = makeCartPoleSwingUp(s);
     applyBounds(problem, run);
     CartPoleModel plant = problem.model;

@@ -11,35 +11,21 @@ ProblemEntry pendulumEntry() {
   e.name = "pendulum";
   e.description = "swing-up, 100 knots, |u| <= 5 N m";
   e.defaults = [](LossKind loss) {
-    const PendulumSwingUpSettings s;
-    ProblemDefaults d;
-    d.options = pendulumSwingUpSolverOptions();
-    d.control = s.control;
-    d.control.loss = loss;
-    d.control.lambda = {defaultLambda(loss)};
-    d.knots = s.knots;
-    d.dt = s.dt;
-    d.integrator = to_string(s.integrator);
-    d.umin = {-s.torque_limit};
-    d.umax = {s.torque_limit};
-    return d;
+    PendulumSwingUpSettings s;
+    s.control.loss = loss;
+    s.control.lambda = {defaultLambda(loss)};
+    return defaultsOf(s, pendulumSwingUpSolverOptions(), {-s.torque_limit}, {s.torque_limit});
   };
   e.prepare = [](const ArgParser&, const RunSettings& run) {
     PendulumSwingUpSettings s;
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
-    s.integrator = parseIntegrator(run.integrator);
+    takeRunSettings(s, run);
     return preparedProblem(makePendulumSwingUp(s), pendulumGoal(), run, NoExtras{});
   };
   e.mpc_horizon = PendulumSwingUpSettings{}.knots;
   e.mpc_duration = 10.0;
   e.mpc = [](const ArgParser&, const RunSettings& run, const MpcSettings& m) {
     PendulumSwingUpSettings s;
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
-    s.integrator = parseIntegrator(run.integrator);
+    takeRunSettings(s, run);
     PendulumProblem problem = makePendulumSwingUp(s);
     applyBounds(problem, run);
     PendulumModel plant = problem.model;

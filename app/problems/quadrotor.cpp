@@ -14,23 +14,14 @@ ProblemEntry quadrotorEntry() {
   e.flags = {{"--target", "X,Y,Z", "hover position to reach in m", "1,0.5,0.3"},
              {"--yaw", "RAD", "heading to reach about z", "0.5"}};
   e.defaults = [](LossKind loss) {
-    const QuadrotorFlightSettings s;
-    ProblemDefaults d;
-    d.options = quadrotorFlightSolverOptions();
-    d.control = s.control;
-    d.control.loss = loss;
-    d.knots = s.knots;
-    d.dt = s.dt;
-    d.integrator = "semi-implicit-euler";
-    d.umin = {0.0};
-    d.umax = {s.max_thrust_factor * s.model.hoverThrust()};
-    return d;
+    QuadrotorFlightSettings s;
+    s.control.loss = loss;
+    return defaultsOf(s, quadrotorFlightSolverOptions(), {0.0},
+                      {s.max_thrust_factor * s.model.hoverThrust()}, "semi-implicit-euler");
   };
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     QuadrotorFlightSettings s;
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
+    takeRunSettings(s, run);
     const std::vector<double> target =
         args.numbers("--target", {s.target[0], s.target[1], s.target[2]});
     if (target.size() != 3)

@@ -51,24 +51,15 @@ ProblemEntry satelliteEntry() {
               "as in data/satellite/com_tracking_reference.csv)",
               ""}};
   e.defaults = [](LossKind loss) {
-    const SatelliteTrackingSettings s;
-    ProblemDefaults d;
-    d.options = satelliteTrackingSolverOptions();
-    d.control = s.control;
-    d.control.loss = loss;
-    d.knots = s.knots;
-    d.dt = s.dt;
-    d.integrator = "semi-implicit-euler";
-    d.umin = {0.0};
-    d.umax = {s.main_thrust_limit, s.main_thrust_limit};
-    for (int i = 2; i < kSatelliteThrusters; ++i) d.umax.push_back(s.steering_thrust_limit);
-    return d;
+    SatelliteTrackingSettings s;
+    s.control.loss = loss;
+    std::vector<double> umax = {s.main_thrust_limit, s.main_thrust_limit};
+    for (int i = 2; i < kSatelliteThrusters; ++i) umax.push_back(s.steering_thrust_limit);
+    return defaultsOf(s, satelliteTrackingSolverOptions(), {0.0}, umax, "semi-implicit-euler");
   };
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     SatelliteTrackingSettings s;
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
+    takeRunSettings(s, run);
     s.urdf = args.value("--urdf", "");
     s.reference_csv = args.value("--reference", "");
     std::vector<RigidBodyState> references;
@@ -83,13 +74,11 @@ ProblemEntry satelliteEntry() {
   e.mpc_duration = SatelliteTrackingSettings{}.knots * SatelliteTrackingSettings{}.dt + 10.0;
   e.mpc = [](const ArgParser& args, const RunSettings& run, const MpcSettings& m) {
     SatelliteTrackingSettings s;
-    s.control = run.control;
-    s.dt = run.dt;
+    takeRunSettings(s, run);  // knots: the window
     s.urdf = args.value("--urdf", "");
     s.reference_csv = args.value("--reference", "");
     const int cycles = static_cast<int>(std::llround(m.duration / s.dt));
     const std::vector<RigidBodyState> full = satelliteReference(s, std::max(cycles + 1, run.knots));
-    s.knots = run.knots;
     SatelliteTrackingTerms terms;
     SatelliteProblem problem = makeSatelliteTracking(s, nullptr, &terms);
     applyBounds(problem, run);

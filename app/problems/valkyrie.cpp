@@ -37,21 +37,12 @@ ProblemEntry valkyrieEntry() {
       {"--target", "X,Y,Z", "right palm target in m", "0.5,0.2,0.9"}};
   e.defaults = [](LossKind loss) {
     const TreeReachSettings s = valkyrieReachSettings(loss);
-    ProblemDefaults d;
-    d.options = valkyrieReachSolverOptions();
-    d.control = s.control;
-    d.knots = s.knots;
-    d.dt = s.dt;
-    d.integrator = "euler";
-    d.umin = {-s.control_limit};
-    d.umax = {s.control_limit};
-    return d;
+    return defaultsOf(s, valkyrieReachSolverOptions(), {-s.control_limit}, {s.control_limit},
+                      "euler");
   };
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     TreeReachSettings s = valkyrieReachSettings(run.control.loss);
-    s.control = run.control;
-    s.knots = run.knots;
-    s.dt = run.dt;
+    takeRunSettings(s, run);
     const std::vector<double> target = args.numbers("--target", {});
     if (!target.empty()) {
       if (target.size() != 3)
