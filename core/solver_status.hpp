@@ -9,13 +9,14 @@
 //   if (!r.converged()) std::cerr << to_string(r.status) << ": " << r.message << "\n";
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 namespace jetddp {
 
 enum class SolverStatus {
-  Converged,            // a stopping rule (expected improvement or cost change) was met
+  Converged,            // a stopping rule fired with the stationarity measure below its tolerance
   MaxIterations,        // the iteration budget ran out first
   LineSearchFailed,     // no step length decreased the merit with regularisation at its cap
   RegularizationLimit,  // Q_uu stayed non positive definite up to the largest regularisation
@@ -23,7 +24,7 @@ enum class SolverStatus {
   StoppedByCallback,    // the user's callback asked to stop
   TimeLimit,            // the wall-time budget (SolverOptions::max_time_s) ran out first
   RoundoffLimited,      // (NLopt) no further progress possible in floating point
-  Stalled,              // (NLopt) its tolerance fired but the projected gradient is not small
+  Stalled,              // a stopping rule fired but the projected gradient is not small
   Failed,               // (NLopt) any other failure, with NLopt's code in the message
 };
 
@@ -39,9 +40,12 @@ struct IterationRecord {
   double step_length = 0.0;           // accepted alpha (0 when no step was taken)
   double expected_improvement = 0.0;  // model decrease for the full step
   double stop_measure = 0.0;          // the quantity compared with the gradient tolerance
-  double step_expected = 0.0;         // model decrease of the accepted step (0: none taken)
-  double step_actual = 0.0;           // actual cost decrease of the accepted step
-  double time_s = 0.0;                // wall time since the solve started
+  // The stationarity measure (below) of the trajectory the iteration started from (NaN while
+  // gaps are open: the measure is of the single-shooting cost).
+  double stationarity = 0.0;
+  double step_expected = 0.0;  // model decrease of the accepted step (0: none taken)
+  double step_actual = 0.0;    // actual cost decrease of the accepted step
+  double time_s = 0.0;         // wall time since the solve started
 };
 
 struct SolverResult {
@@ -51,6 +55,15 @@ struct SolverResult {
   int evaluations = 0;  // cost evaluations: rollouts (DDP line search) or objective calls
   double cost = 0.0;
   double gap = 0.0;
+  // The first-order stationarity measure a Converged status was tested with, at the final
+  // trajectory for converged and stalled stops, at the last evaluated one otherwise; NaN when
+  // none was evaluated (open gaps, no iteration). DDP family: the projected gradient of J(u)
+  // relative to its value at the initial controls (DdpSolver, dimensionless); NLopt: the
+  // projected gradient's infinity norm, compared with gradient_tolerance.
+  double stationarity = NAN;
+  // The infinity norm of the projected gradient of J(u) (a bound the gradient pushes against
+  // counts as satisfied), in cost units per control unit.
+  double gradient_norm = NAN;
   double wall_time_s = 0.0;
   std::vector<IterationRecord> history;
 

@@ -25,6 +25,8 @@ std::string summaryJson(const SolveSummary& s) {
       .field("converged", s.converged)
       .field("iterations", s.iterations)
       .field("evaluations", s.evaluations)
+      .field("stationarity", s.stationarity)
+      .field("gradient_norm", s.gradient_norm)
       .field("cost", s.cost)
       .field("task_cost", s.task_cost)
       .field("control_cost", s.control_cost)
@@ -125,11 +127,11 @@ std::string iterationsCsv(const std::vector<IterationRecord>& history) {
   std::ostringstream out;
   out.precision(17);
   out << "iteration,cost,gap,regularization,step_length,expected_improvement,stop_measure,"
-         "time_s\n";
+         "time_s,stationarity\n";
   for (const auto& r : history)
     out << r.iteration << ',' << r.cost << ',' << r.gap << ',' << r.regularization << ','
         << r.step_length << ',' << r.expected_improvement << ',' << r.stop_measure << ','
-        << r.time_s << '\n';
+        << r.time_s << ',' << r.stationarity << '\n';
   return out.str();
 }
 

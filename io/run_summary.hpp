@@ -2,9 +2,9 @@
 // model (io/summarize.hpp fills it from a problem and a solver's result).
 //
 // JSON field names are a public contract: problem, solver, loss, beta, lambda, status,
-// converged, iterations, cost, task_cost, control_cost, final_state_error, zero_controls,
-// zero_controls_tol, exact_zero_controls, num_controls, max_abs_control, solve_time_s,
-// state_names, control_names, and more (summaryJson lists them all).
+// converged, iterations, stationarity, gradient_norm, cost, task_cost, control_cost,
+// final_state_error, zero_controls, zero_controls_tol, exact_zero_controls, num_controls,
+// max_abs_control, solve_time_s, state_names, control_names, and more (summaryJson lists them all).
 //
 //   jetddp::SolveSummary s = jetddp::summarize(problem, result, solver.solution(), goal, labels);
 //   std::cout << jetddp::summaryText(s);
@@ -32,6 +32,9 @@ struct SolveSummary {
   int iterations = 0;
   int evaluations = 0;
   double cost = 0.0, task_cost = 0.0, control_cost = 0.0;
+  // The stationarity measure a converged status was tested with and the projected gradient's
+  // infinity norm (SolverResult; NaN: none evaluated).
+  double stationarity = 0.0, gradient_norm = 0.0;
   double final_state_error = 0.0;
   std::vector<double> final_state, goal;
   std::size_t zero_controls = 0, zero_controls_tol = 0, exact_zero_controls = 0, num_controls = 0;

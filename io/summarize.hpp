@@ -84,6 +84,8 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
   s.converged = result.converged();
   s.iterations = result.iterations;
   s.evaluations = result.evaluations;
+  s.stationarity = result.stationarity;
+  s.gradient_norm = result.gradient_norm;
   s.cost = result.cost;
   const auto breakdown = problem.breakdown(traj);
   s.task_cost = breakdown.task;

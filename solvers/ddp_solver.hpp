@@ -97,6 +97,7 @@ class DdpSolver {
     result_.history.reserve(reserve);
     result_.message.reserve(sizeof message_);
     zero_guess_ = TrajectoryType(problem_.knots);
+    start_controls_.resize(n - 1);
     nonnegative_cost_ = problem_.costIsNonNegative();
   }
 
@@ -143,6 +144,7 @@ class DdpSolver {
     traj_.U = guess.U;
     if (clamp())
       for (auto& u : traj_.U) u = problem_.clamp(u);
+    start_controls_ = traj_.U;             // same size: no allocation
     for (auto& d : knots_) d.k.setZero();  // the box QP warm-starts from k
     if (use_states && isMultipleShooting(options_.kind)) {
       traj_.X = guess.X;
@@ -159,11 +161,19 @@ class DdpSolver {
                     "the initial guess gives a non-finite cost or rollout");
     }
 
+    stationarity_ = gradient_norm_ = initial_gradient_norm_ = NAN;
     bool recalc = true;
     for (int iter = 1; iter <= options_.max_iterations; ++iter) {
       if (recalc && !computeDerivatives())
         return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
                       iter);
+      if (recalc && feasible_) {
+        // At iteration 1 of a feasible start the trajectory is the initial controls' rollout.
+        if (iter == 1) initial_gradient_norm_ = projectedGradientNorm();
+        stationarity_ = relativeStationarity(false);
+      } else if (recalc) {
+        stationarity_ = NAN;
+      }
       recalc = false;
       while (!backwardPass()) {
         if (mu_ >= options_.reg_max) {
@@ -180,14 +190,26 @@ class DdpSolver {
       record.regularization = mu_;
       record.expected_improvement = dg_ + 0.5 * dq_;
       record.stop_measure = std::abs(dg_ + 0.5 * dq_);
+      record.stationarity = stationarity_;
       if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
         record.cost = cost_;
         record.gap = gapNorm();
         record.time_s = seconds(start);
         history_.push_back(record);
-        return finish(start, SolverStatus::Converged,
-                      "expected improvement %g below gradient tolerance %g", record.stop_measure,
-                      options_.gradient_tolerance);
+        // A tiny model decrease is convergence only where the gradient is small too: a huge
+        // regularisation or curvature floor shrinks every step, and with it the decrease.
+        if (std::isnan(stationarity_)) stationarity_ = relativeStationarity(true);
+        if (stationarity_ <= options_.stationarity_tolerance)
+          return finish(start, SolverStatus::Converged,
+                        "expected improvement %g below gradient tolerance %g, stationarity %.3g "
+                        "<= %g (projected gradient %.3g)",
+                        record.stop_measure, options_.gradient_tolerance, stationarity_,
+                        options_.stationarity_tolerance, gradient_norm_);
+        return finish(start, SolverStatus::Stalled,
+                      "expected improvement %g below gradient tolerance %g but stationarity %.3g "
+                      "> %g (projected gradient %.3g): the steps are frozen (regularisation %g)",
+                      record.stop_measure, options_.gradient_tolerance, stationarity_,
+                      options_.stationarity_tolerance, gradient_norm_, mu_);
       }
 
       // Line search.
@@ -248,9 +270,22 @@ class DdpSolver {
       }
       if (accepted_alpha > 0.0 && feasible_ &&
           std::abs(decrease) < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
-        return finish(start, SolverStatus::Converged,
-                      "cost change %g below cost tolerance %g (relative)", std::abs(decrease),
-                      options_.cost_tolerance);
+        // A small change alone may be slow progress: test the gradient where the step landed.
+        if (!computeDerivatives())
+          return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
+                        iter);
+        stationarity_ = relativeStationarity(true);
+        if (stationarity_ <= options_.stationarity_tolerance)
+          return finish(start, SolverStatus::Converged,
+                        "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
+                        "%g (projected gradient %.3g)",
+                        std::abs(decrease), options_.cost_tolerance, stationarity_,
+                        options_.stationarity_tolerance, gradient_norm_);
+        return finish(start, SolverStatus::Stalled,
+                      "cost change %g below cost tolerance %g (relative) but stationarity %.3g > "
+                      "%g (projected gradient %.3g)",
+                      std::abs(decrease), options_.cost_tolerance, stationarity_,
+                      options_.stationarity_tolerance, gradient_norm_);
       }
       if (record.time_s >= options_.max_time_s) {
         return finish(start, SolverStatus::TimeLimit,
@@ -319,6 +354,8 @@ class DdpSolver {
     result_.evaluations = evaluations_;
     result_.cost = cost_;
     result_.gap = history_.empty() ? (feasible_ ? 0.0 : gapNorm()) : history_.back().gap;
+    result_.stationarity = stationarity_;
+    result_.gradient_norm = gradient_norm_;
     result_.history.assign(history_.begin(), history_.end());
     result_.wall_time_s = seconds(start);
     return result_;
@@ -399,6 +436,70 @@ class DdpSolver {
     for (const auto& term : problem_.terminal)
       term->addDerivatives(last, traj_.X[last], zero, 1.0, terminal_);
     return terminal_.Lx.allFinite() && terminal_.Lxx.allFinite();
+  }
+
+  // First-order stationarity, independent of the regularisation and of any curvature floor:
+  // the projected gradient of the single-shooting cost J(u_0..u_{N-2}) relative to its value
+  // at the solve's initial controls,
+  //   stationarity = |g(u)|_inf / |g(u_initial)|_inf,
+  // with g from the costate recursion
+  //   lambda_{N-1} = L^N_x,  g_t = L_u + Fu^T lambda_{t+1},  lambda_t = L_x + Fx^T lambda_{t+1},
+  // where a component pushed against an active bound (u_i at its lower bound with g_i > 0, or
+  // at its upper bound with g_i < 0) counts as zero. Relative, because gradients scale with
+  // each problem's units. A frozen step (huge regularisation or curvature floor) or a warm
+  // start that stops after one small step leaves the gradient where it started (measure near
+  // 1) and is never called converged. 0 when |g(u)| <= stationarity_absolute.
+  // Sets gradient_norm_; needs computeDerivatives() at the (feasible) trajectory. Its first
+  // call in a solve may roll out the initial controls (a start from states has gaps, where
+  // g is not defined), reusing the derivative buffers: only when `at_stop`; mid-solve it then
+  // gives NaN.
+  double relativeStationarity(bool at_stop) {
+    gradient_norm_ = projectedGradientNorm();
+    if (gradient_norm_ <= options_.stationarity_absolute) return 0.0;
+    if (std::isnan(initial_gradient_norm_)) {
+      if (!at_stop) return NAN;  // mid-solve the derivative buffers are still needed
+      initial_gradient_norm_ = gradientAtInitialControls();
+    }
+    return gradient_norm_ / initial_gradient_norm_;
+  }
+
+  // |g|_inf at the current trajectory (see relativeStationarity).
+  double projectedGradientNorm() {
+    const int last = problem_.knots - 1;
+    const bool bounded = clamp();
+    costate_ = terminal_.Lx;
+    double norm = 0.0;
+    for (int t = last - 1; t >= 0; --t) {
+      const KnotData& d = knots_[static_cast<std::size_t>(t)];
+      gradient_.noalias() = d.L.Lu + d.Fu.transpose().lazyProduct(costate_);
+      Qx_.noalias() = d.L.Lx + d.Fx.transpose().lazyProduct(costate_);
+      costate_ = Qx_;
+      const Control& u = traj_.U[static_cast<std::size_t>(t)];
+      for (int i = 0; i < NU; ++i) {
+        const double g = gradient_[i];
+        if (!std::isfinite(g)) return INFINITY;
+        const bool held = bounded && ((u[i] <= problem_.lower[i] && g > 0.0) ||
+                                      (u[i] >= problem_.upper[i] && g < 0.0));
+        if (!held) norm = std::max(norm, std::abs(g));
+      }
+    }
+    return norm;
+  }
+
+  // projectedGradientNorm() at the initial controls rolled out; the solution stays in traj_
+  // (swapped aside into trial_ meanwhile), the derivative buffers are overwritten.
+  double gradientAtInitialControls() {
+    std::swap(traj_.X, trial_.X);
+    std::swap(traj_.U, trial_.U);
+    traj_.U = start_controls_;
+    const bool was_feasible = feasible_;
+    feasible_ = true;
+    problem_.rollout(traj_);
+    const double norm = computeDerivatives() ? projectedGradientNorm() : INFINITY;
+    feasible_ = was_feasible;
+    std::swap(traj_.X, trial_.X);
+    std::swap(traj_.U, trial_.U);
+    return norm;
   }
 
   // False when Q_uu + mu I is not positive definite or V blows up.
@@ -513,10 +614,11 @@ class DdpSolver {
 
   void log(const IterationRecord& r) const {
     if (options_.log == nullptr) return;
-    char line[160];
-    std::snprintf(line, sizeof line, "%5d  cost %.8e  gap %.2e  reg %.1e  step %.4f  dV_exp %.3e\n",
+    char line[192];
+    std::snprintf(line, sizeof line,
+                  "%5d  cost %.8e  gap %.2e  reg %.1e  step %.4f  dV_exp %.3e  grad %.3e\n",
                   r.iteration, r.cost, r.gap, r.regularization, r.step_length,
-                  r.expected_improvement);
+                  r.expected_improvement, r.stationarity);
     *options_.log << line;
   }
 
@@ -535,11 +637,14 @@ class DdpSolver {
   Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
   MatUX rhsK_;                              // Qux on the free controls (box variants)
   BoxQP<NU> box_qp_;
-  Control Quuk_;
-  Tangent Qx_;
+  Control Quuk_, gradient_;
+  Tangent Qx_, costate_;
   MatXX Qxx_, VxxFx_;
   MatXU VxxFu_;
   double cost_ = 0.0, mu_ = 0.0, dg_ = 0.0, dq_ = 0.0, dv_ = 0.0;
+  double stationarity_ = NAN;  // relativeStationarity() at the last derivative evaluation
+  double gradient_norm_ = NAN, initial_gradient_norm_ = NAN;
+  std::vector<Control> start_controls_;  // the solve's initial controls
   bool feasible_ = true;
   bool nonnegative_cost_ = false;
   bool box_ = false;

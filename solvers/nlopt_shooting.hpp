@@ -137,6 +137,8 @@ class NloptShootingSolver {
     problem_.rollout(traj_);
     result.cost = problem_.cost(traj_);
     result.evaluations = result.iterations;
+    result.stationarity = projected_gradient_;
+    result.gradient_norm = projected_gradient_;
     result.history = history_;
     result.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
     mapStatus(code, result);

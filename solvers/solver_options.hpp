@@ -8,9 +8,12 @@
 // the actual decrease is at least armijo_fraction times the model's expected decrease
 // (Crocoddyl's rule; with gaps open, a cost increase up to negative_step_factor times the
 // expected change is accepted to close them).
-// Stopping, once feasible: converged when the expected improvement of the full step falls
-// below gradient_tolerance, or when an accepted step changes the cost by less than
-// cost_tolerance * max(1, |J|). Otherwise max_iterations, or time_limit past max_time_s.
+// Stopping, once feasible: when the expected improvement of the full step falls below
+// gradient_tolerance, or when an accepted step changes the cost by less than
+// cost_tolerance * max(1, |J|), the solve is converged if the projected gradient has fallen
+// to stationarity_tolerance times its value at the initial controls (ddp_solver.hpp,
+// relativeStationarity), stalled otherwise. Else max_iterations, or time_limit past
+// max_time_s.
 //
 //   jetddp::SolverOptions o;  o.max_iterations = 1000;  o.reg_init = 0.1;
 //   o.validate();   // the solver calls it; throws InvalidInput naming the field
@@ -31,6 +34,12 @@ struct SolverOptions {
   int max_iterations = 1000;
   double gradient_tolerance = 1e-5;
   double cost_tolerance = 1e-6;
+  // Either rule above is convergence only when the stationarity measure (SolverResult::
+  // stationarity: the projected gradient of J(u) relative to its value at the initial controls)
+  // is at most stationarity_tolerance, or the projected gradient itself at most
+  // stationarity_absolute; otherwise stalled.
+  double stationarity_tolerance = 5e-2;
+  double stationarity_absolute = 1e-10;
   double reg_init = 0.1;
   double reg_min = 1e-9;
   double reg_max = 1e9;
@@ -57,6 +66,12 @@ struct SolverOptions {
             "SolverOptions: gradient_tolerance must be finite and >= 0, got ", gradient_tolerance);
     require(std::isfinite(cost_tolerance) && cost_tolerance >= 0.0,
             "SolverOptions: cost_tolerance must be finite and >= 0, got ", cost_tolerance);
+    require(std::isfinite(stationarity_tolerance) && stationarity_tolerance >= 0.0,
+            "SolverOptions: stationarity_tolerance must be finite and >= 0, got ",
+            stationarity_tolerance);
+    require(std::isfinite(stationarity_absolute) && stationarity_absolute >= 0.0,
+            "SolverOptions: stationarity_absolute must be finite and >= 0, got ",
+            stationarity_absolute);
     require(reg_min > 0.0 && reg_min <= reg_max,
             "SolverOptions: need 0 < reg_min <= reg_max, got reg_min ", reg_min, ", reg_max ",
             reg_max);

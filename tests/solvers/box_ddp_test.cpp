@@ -79,16 +79,27 @@ TEST(BoxFddp, BeatsForwardPassClampingOnHuber) {
   EXPECT_LT(box.result.cost, clamped.result.cost);
 }
 
-TEST(BoxFddp, FlatHuberWithoutL2TermStillConverges) {
-  // lambda 1e4: outside beta the control cost has zero curvature; only the floor keeps Q_uu PD.
+TEST(BoxFddp, FlatHuberWithoutL2TermConvergesAndSlowProgressIsNotCalledConvergence) {
+  // lambda 1e4: outside beta the control cost has zero curvature; only the floor keeps Q_uu PD,
+  // and progress is slow. With the default cost tolerance a step's change falls below it at
+  // J = 136 while the projected gradient is still a tenth of its start: stalled, not converged.
+  // Run on, the solve reaches J = 117.5 and a gradient a hundred times below its start.
   CartPoleSwingUpSettings s;
   s.control.loss = LossKind::Huber;
   s.control.lambda = {1e4};
   const auto problem = makeCartPoleSwingUp(s);
-  DdpSolver<CartPoleModel> solver(problem, cartPoleOptions(SolverKind::BoxFddp));
+  SolverOptions o = cartPoleOptions(SolverKind::BoxFddp);
+  DdpSolver<CartPoleModel> early(problem, o);
+  const SolverResult stop = early.solve();
+  EXPECT_EQ(stop.status, SolverStatus::Stalled) << stop.message;
+  o.cost_tolerance = 1e-9;
+  o.max_iterations = 5000;
+  DdpSolver<CartPoleModel> solver(problem, o);
   const SolverResult r = solver.solve();
   EXPECT_EQ(r.status, SolverStatus::Converged) << r.message;
-  EXPECT_TRUE(std::isfinite(r.cost));
+  EXPECT_LT(r.cost, 0.9 * stop.cost);
+  EXPECT_LE(r.stationarity, 1e-2 * r.history.front().stationarity);
+  EXPECT_GT(stop.stationarity, 1e-2 * stop.history.front().stationarity);
   for (const auto& u : solver.solution().U) EXPECT_LE(std::abs(u[0]), 30.0);
 }
 
