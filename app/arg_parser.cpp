@@ -1,6 +1,7 @@
 #include "app/arg_parser.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -13,6 +14,22 @@ double parseNumber(const std::string& text, const std::string& what) {
   if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
     throw UsageError(what + ": '" + text + "' is not a number");
   return v;
+}
+
+std::string Range::describe() const {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
+  if (low == -HUGE_VAL && high == HUGE_VAL) return "finite";
+  if (high == HUGE_VAL) return std::string("finite and ") + (low_open ? "> " : ">= ") + text(low);
+  if (low == -HUGE_VAL) return "finite and <= " + text(high);
+  return "in " + std::string(low_open ? "(" : "[") + text(low) + ", " + text(high) + "]";
+}
+
+bool Range::contains(double v) const {
+  return std::isfinite(v) && (low_open ? v > low : v >= low) && v <= high;
 }
 
 void ArgParser::declare(const FlagSpec& flag) {
@@ -65,6 +82,8 @@ void ArgParser::parse(int argc, const char* const* argv, int first) {
       arg = arg.substr(0, eq);
       has_inline = true;
     }
+    const bool known = switches_.count(arg) || values_.count(arg);
+    if (known && given_.count(arg)) throw UsageError("flag " + arg + " is given twice");
     if (switches_.count(arg)) {
       if (has_inline) throw UsageError("flag " + arg + " takes no value");
       given_[arg] = "";
@@ -73,6 +92,11 @@ void ArgParser::parse(int argc, const char* const* argv, int first) {
         given_[arg] = inline_value;
       } else {
         if (i + 1 >= argc) throw UsageError("flag " + arg + " needs a value");
+        const std::string next = argv[i + 1];
+        // "--beta --lambda 3": the value is missing, not "--lambda" (negative numbers such as
+        // "-1" are values).
+        if (next.rfind("--", 0) == 0)
+          throw UsageError("flag " + arg + " needs a value, got the flag " + next);
         given_[arg] = argv[++i];
       }
     } else {
@@ -87,17 +111,23 @@ std::string ArgParser::value(const std::string& name, const std::string& fallbac
   return it == given_.end() ? fallback : it->second;
 }
 
-double ArgParser::number(const std::string& name, double fallback) const {
-  const auto it = given_.find(name);
-  return it == given_.end() ? fallback : parseNumber(it->second, name);
-}
-
-int ArgParser::integer(const std::string& name, int fallback) const {
+double ArgParser::number(const std::string& name, double fallback, const Range& range) const {
   const auto it = given_.find(name);
   if (it == given_.end()) return fallback;
   const double v = parseNumber(it->second, name);
-  if (v != static_cast<double>(static_cast<int>(v)))
-    throw UsageError(name + ": '" + it->second + "' is not an integer");
+  if (!range.contains(v))
+    throw UsageError(name + " must be " + range.describe() + ", got '" + it->second + "'");
+  return v;
+}
+
+int ArgParser::integer(const std::string& name, int fallback, int low, int high) const {
+  const auto it = given_.find(name);
+  if (it == given_.end()) return fallback;
+  const double v = parseNumber(it->second, name);
+  // Range first: casting a double outside int's range is undefined behaviour.
+  if (!(v >= low && v <= high) || v != std::floor(v))
+    throw UsageError(name + " must be an integer in [" + std::to_string(low) + ", " +
+                     std::to_string(high) + "], got '" + it->second + "'");
   return static_cast<int>(v);
 }
 
@@ -109,14 +139,19 @@ std::vector<std::string> splitList(const std::string& text) {
   return out;
 }
 
-std::vector<double> ArgParser::numbers(const std::string& name,
-                                       const std::vector<double>& fallback) const {
+std::vector<double> ArgParser::numbers(const std::string& name, const std::vector<double>& fallback,
+                                       const Range& range) const {
   const auto it = given_.find(name);
   if (it == given_.end()) return fallback;
   std::vector<double> out;
   std::stringstream ss(it->second);
   std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(parseNumber(item, name));
+  while (std::getline(ss, item, ',')) {
+    const double v = parseNumber(item, name);
+    if (!range.contains(v))
+      throw UsageError(name + ": values must be " + range.describe() + ", got '" + item + "'");
+    out.push_back(v);
+  }
   if (out.empty()) throw UsageError(name + ": needs at least one number");
   return out;
 }

@@ -1,17 +1,22 @@
 // Command-line flags of the form --name VALUE, --name=VALUE and --switch, declared once with
 // their help text and default, so that parsing and the help come from one declaration.
 //
-// parse() rejects undeclared flags with a UsageError that names the flag, so the program can
-// print one line and exit with code 2. help() formats the declared flags in order.
+// parse() rejects undeclared flags, a flag given twice, a switch given a value and a value
+// flag followed by another flag instead of its value, each with a UsageError that names the
+// flag, so the program can print one line and exit with code 2. Numbers are read whole
+// (strtod), finite, and checked against a Range naming the flag. help() formats the declared
+// flags in order.
 //
 //   jetddp::ArgParser args;
 //   args.declare({"--loss", "L", "control loss", "huber"});
 //   args.declare({"--json", "", "JSON on stdout", ""});       // no meta: a switch
 //   args.parse(argc, argv, 2);                                 // skip program and command
 //   std::string loss = args.value("--loss", "huber");
-//   double beta = args.number("--beta", 1e-3);                 // UsageError on "abc"
+//   double beta = args.number("--beta", 1e-3, jetddp::positive()); // UsageError on "abc", 0
+//   int knots = args.integer("--T", 200, 2, 100000);
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -24,6 +29,17 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The values a numeric flag accepts: finite, within [low, high] ((low, high] when low_open).
+struct Range {
+  double low = -HUGE_VAL, high = HUGE_VAL;
+  bool low_open = false;
+  // "finite and > 0", "in [0, 1e+09]", "finite".
+  std::string describe() const;
+  bool contains(double v) const;
+};
+inline Range positive() { return {0.0, HUGE_VAL, true}; }
+inline Range nonNegative() { return {0.0, HUGE_VAL, false}; }
 
 struct FlagSpec {
   std::string name;      // "--reg-init"
@@ -40,10 +56,13 @@ class ArgParser {
 
   bool has(const std::string& name) const { return given_.count(name) > 0; }
   std::string value(const std::string& name, const std::string& fallback) const;
-  double number(const std::string& name, double fallback) const;
-  int integer(const std::string& name, int fallback) const;
-  // A comma-separated list of numbers ("1e-3" or "1e-3,2e-3").
-  std::vector<double> numbers(const std::string& name, const std::vector<double>& fallback) const;
+  // UsageError "--dt must be finite and > 0, got '0'" outside the range (default: finite).
+  double number(const std::string& name, double fallback, const Range& range = Range()) const;
+  // UsageError "--T must be an integer in [2, 100000], got '-5'" otherwise.
+  int integer(const std::string& name, int fallback, int low, int high) const;
+  // A comma-separated list of numbers ("1e-3" or "1e-3,2e-3"), each within `range`.
+  std::vector<double> numbers(const std::string& name, const std::vector<double>& fallback,
+                              const Range& range = Range()) const;
   // The flags given on the command line, in name order.
   std::vector<std::string> givenFlags() const;
 

@@ -1,5 +1,6 @@
 #include "app/compare_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -30,7 +31,9 @@ Runs each solver on the identical problem and compares them.
 
 )" + args.help() +
          R"(
-Writes compare.csv and convergence_<solver>.csv under --out (default jetddp_compare).
+Writes compare.csv and convergence_<solver>.csv under --out (default jetddp_compare), once
+every solve has finished. Exit code 0 when every solver converged, 3 when one did not (its
+status says why), 2 on bad usage, 1 on other errors.
 )";
 }
 
@@ -97,16 +100,20 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
         splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs"));
     if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
     for (const auto& solver : solvers) checkSolverName(solver);
-    const std::filesystem::path dir =
-        makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
+    // Every solve runs before any file is touched: a run that fails part way leaves the
+    // previous run's files as they were.
     std::vector<SolveSummary> rows;
+    std::vector<std::string> convergence;
     const PreparedProblem problem = entry.prepare(args, settings);
     for (const auto& solver : solvers) {
       const ProblemRun run = problem.solve(solver, {}, nullptr);
       rows.push_back(run.summary);
-      writeFileAtomically(dir / ("convergence_" + fileSafe(solver) + ".csv"),
-                          convergenceCsv(run.result.history));
+      convergence.push_back(convergenceCsv(run.result.history));
     }
+    const std::filesystem::path dir =
+        makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
+    for (std::size_t i = 0; i < solvers.size(); ++i)
+      writeFileAtomically(dir / ("convergence_" + fileSafe(solvers[i]) + ".csv"), convergence[i]);
     writeFileAtomically(dir / "compare.csv", compareCsv(rows));
     if (settings.json) {
       std::cout << "[\n";
@@ -121,7 +128,10 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
                 << to_string(settings.control.loss) << "\n"
                 << table(rows);
     }
-    return 0;
+    // The program's exit-code contract: 0 only when every solver converged.
+    const bool all_converged =
+        std::all_of(rows.begin(), rows.end(), [](const SolveSummary& r) { return r.converged; });
+    return all_converged ? 0 : 3;
   });
 }
 

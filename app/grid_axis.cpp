@@ -21,8 +21,9 @@ std::vector<double> parseGridAxis(const std::string& text, const std::string& fl
     if (!(count >= 1.0) || count != std::floor(count) || count > 10000)
       throw UsageError(
           concat(flag, ": range count must be an integer in 1..10000, got '", parts[2], "'"));
-    if (!(first > 0.0) || !(last > 0.0))
-      throw UsageError(concat(flag, ": a log range needs FIRST and LAST > 0, got '", text, "'"));
+    if (!(first > 0.0) || !(last > 0.0) || !std::isfinite(first) || !std::isfinite(last))
+      throw UsageError(
+          concat(flag, ": a log range needs finite FIRST and LAST > 0, got '", text, "'"));
     const int n = static_cast<int>(count);
     for (int i = 0; i < n; ++i) {
       const double f = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);

@@ -1,5 +1,7 @@
 #include "app/mpc_command.hpp"
 
+#include <climits>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -92,29 +94,16 @@ int runMpcCommand(int argc, const char* const* argv, int first) {
     if (!nloptAlgorithmOf(settings.solver).empty())
       throw UsageError("mpc: --solver " + settings.solver + " is not a DDP-family solver");
     MpcSettings m;
-    m.horizon = args.integer("--horizon", entry.mpc_horizon);
-    if (m.horizon < 2) throw UsageError(concat("--horizon must be >= 2, got ", m.horizon));
+    m.horizon = args.integer("--horizon", entry.mpc_horizon, 2, entry.max_knots);
     settings.knots = m.horizon;
-    m.duration = args.number("--duration", entry.mpc_duration);
-    if (!(m.duration > 0.0) || !std::isfinite(m.duration))
-      throw UsageError(concat("--duration must be finite and > 0, got ", m.duration));
-    m.iterations = args.integer("--iterations", m.iterations);
-    if (m.iterations < 1) throw UsageError(concat("--iterations must be >= 1, got ", m.iterations));
-    m.max_time = args.number("--max-time", m.max_time);
-    if (!(m.max_time > 0.0)) throw UsageError(concat("--max-time must be > 0, got ", m.max_time));
-    m.mass_error = args.number("--mass-error", 0.0);
-    if (!(m.mass_error > -1.0) || !std::isfinite(m.mass_error))
-      throw UsageError(concat("--mass-error must be finite and > -1, got ", m.mass_error));
-    m.noise = args.number("--noise", 0.0);
-    if (!(m.noise >= 0.0) || !std::isfinite(m.noise))
-      throw UsageError(concat("--noise must be finite and >= 0, got ", m.noise));
-    const int seed = args.integer("--seed", 1);
-    if (seed < 0) throw UsageError(concat("--seed must be >= 0, got ", seed));
-    m.seed = static_cast<unsigned long long>(seed);
+    m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e6, true});
+    m.iterations = args.integer("--iterations", m.iterations, 1, 100000);
+    m.max_time = args.number("--max-time", m.max_time, {0.0, HUGE_VAL, true});
+    m.mass_error = args.number("--mass-error", 0.0, {-1.0, 100.0, true});
+    m.noise = args.number("--noise", 0.0, nonNegative());
+    m.seed = static_cast<unsigned long long>(args.integer("--seed", 1, 0, INT_MAX));
     m.push = args.numbers("--push", {});
-    m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0);
-    if (!m.push.empty() && !(m.push_time >= 0.0))
-      throw UsageError(concat("--push-time must be >= 0, got ", m.push_time));
+    m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0, nonNegative());
     const std::string reg =
         args.value("--regularization", entry.mpc_carry_regularization ? "carry" : "restart");
     if (reg != "carry" && reg != "restart")

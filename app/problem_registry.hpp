@@ -62,6 +62,9 @@ struct ProblemEntry {
   LossKind default_loss = LossKind::Huber;
   bool integrator_choice = true;  // false: --integrator does not apply (fixed scheme)
   std::vector<FlagSpec> flags;    // flags of this problem only (e.g. --urdf)
+  // The largest --T: every knot holds its derivative blocks, so memory grows with T times the
+  // model's size squared; the bound keeps a typo from allocating without limit.
+  int max_knots = 100000;
   std::function<ProblemDefaults(LossKind)> defaults;
   std::function<PreparedProblem(const ArgParser&, const RunSettings&)> prepare;
   // Closed-loop simulation (jetddp mpc) with the defaults below; empty: not offered.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -62,6 +63,20 @@ std::string problemHelp() {
   std::string out;
   for (const ProblemEntry& e : problemRegistry())
     out += (out.empty() ? "" : "; ") + e.name + ": " + e.description;
+  return out;
+}
+
+// A bounds flag: numbers, -inf / inf for no bound, never NaN.
+std::vector<double> boundsFlag(const ArgParser& args, const std::string& flag,
+                               const std::vector<double>& fallback) {
+  if (!args.has(flag)) return fallback;
+  std::vector<double> out;
+  for (const std::string& item : splitList(args.value(flag, ""))) {
+    const double v = parseNumber(item, flag);
+    if (std::isnan(v)) throw UsageError(flag + ": 'nan' is not a bound (inf: none)");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError(flag + ": needs at least one number");
   return out;
 }
 
@@ -182,36 +197,37 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
                             : parsed(parseLossKind, args.value("--loss", ""));
   const ProblemDefaults d = problem.defaults(loss);
   s.solver = args.value("--solver", to_string(d.options.kind));
+  if (args.has("--solver")) checkSolverName(s.solver);
   s.options = d.options;
-  const int max_iter = args.integer("--max-iter", d.options.max_iterations);
+  const int max_iter = args.integer("--max-iter", d.options.max_iterations, 1, kMaxIterations);
   s.options.max_iterations = max_iter;
-  s.options.gradient_tolerance = args.number("--gradient-tol", d.options.gradient_tolerance);
-  s.options.cost_tolerance = args.number("--cost-tol", d.options.cost_tolerance);
-  s.options.reg_init = args.number("--reg-init", d.options.reg_init);
+  s.options.gradient_tolerance =
+      args.number("--gradient-tol", d.options.gradient_tolerance, nonNegative());
+  s.options.cost_tolerance = args.number("--cost-tol", d.options.cost_tolerance, nonNegative());
+  s.options.reg_init = args.number("--reg-init", d.options.reg_init, {0.0, d.options.reg_max});
   s.options.clamp_controls = args.has("--clamp");
   if (args.has("--verbose")) s.options.log = &std::cerr;
   // NLopt counts objective evaluations, several per quasi-Newton iteration (64-bit: no
   // overflow for large limits).
-  s.nlopt.max_evaluations =
-      static_cast<int>(std::min<long long>(5LL * std::max(max_iter, 1), INT_MAX));
+  s.nlopt.max_evaluations = static_cast<int>(std::min<long long>(5LL * max_iter, INT_MAX));
   s.nlopt.gradient_tolerance = s.options.gradient_tolerance;
-  s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel);
-  s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory);
+  s.nlopt.ftol_rel = args.number("--nlopt-ftol", s.nlopt.ftol_rel, {0.0, 1.0});
+  s.nlopt.lbfgs_memory = args.integer("--lbfgs-memory", s.nlopt.lbfgs_memory, 1, 1000);
   s.control = d.control;
   s.control.loss = loss;
   if (!loss_from_caller) {
-    s.control.beta = args.numbers("--beta", s.control.beta);
-    s.control.lambda = args.numbers("--lambda", s.control.lambdaOrDefault());
+    s.control.beta = args.numbers("--beta", s.control.beta, positive());
+    s.control.lambda = args.numbers("--lambda", s.control.lambdaOrDefault(), nonNegative());
   }
-  s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor);
+  s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor, nonNegative());
   s.control.curvature = parsed(parseCurvatureModel, args.value("--curvature", "exact"));
-  s.knots = args.integer("--T", d.knots);
-  s.dt = args.number("--dt", d.dt);
+  s.knots = args.integer("--T", d.knots, 2, problem.max_knots);
+  s.dt = args.number("--dt", d.dt, positive());
   if (args.has("--integrator") && !problem.integrator_choice)
     throw UsageError("--integrator does not apply to --problem " + problem.name +
                      " (it integrates with " + d.integrator + ")");
   s.integrator = to_string(parsed(parseIntegrator, args.value("--integrator", d.integrator)));
-  s.zero_tol = args.number("--zero-tol", 1e-2);
+  s.zero_tol = args.number("--zero-tol", 1e-2, nonNegative());
   s.json = args.has("--json");
   s.out = args.value("--out", "");
   s.init = args.value("--init", "rollout");
@@ -219,9 +235,16 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
       !std::filesystem::is_regular_file(s.init))
     throw UsageError("--init: '" + s.init +
                      "' is neither rollout, hold, interpolate nor an existing trajectory.csv");
-  s.umin = args.numbers("--umin", d.umin);
-  s.umax = args.numbers("--umax", d.umax);
-  require(s.zero_tol >= 0.0, "--zero-tol must be >= 0, got ", s.zero_tol);
+  s.umin = boundsFlag(args, "--umin", d.umin);
+  s.umax = boundsFlag(args, "--umax", d.umax);
+  const std::size_t n = std::max(s.umin.size(), s.umax.size());
+  for (std::size_t i = 0;
+       i < n && (s.umin.size() == 1 || s.umax.size() == 1 || s.umin.size() == s.umax.size()); ++i) {
+    const double lo = s.umin[std::min(i, s.umin.size() - 1)];
+    const double hi = s.umax[std::min(i, s.umax.size() - 1)];
+    if (lo > hi)
+      throw UsageError(concat("--umin ", lo, " is above --umax ", hi, " for control ", i));
+  }
   s.options.validate();
   s.nlopt.validate();
   return s;

@@ -25,6 +25,10 @@
 
 namespace jetddp {
 
+// The largest --max-iter (and --iterations): a bound on the work, and on the memory of the
+// per-iteration history, that a typo cannot exceed.
+constexpr int kMaxIterations = 10000000;
+
 struct RunSettings {
   std::string problem = "cartpole";
   std::string solver = "boxfddp";  // a SolverKind name, "lbfgs" or "nlopt:<ALGORITHM>"

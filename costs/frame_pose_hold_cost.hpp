@@ -66,7 +66,8 @@ class FramePoseHoldCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
     const Coordinates q = x.template head<NQ>();
     Eigen::Matrix<double, 6, 1> r;
     Eigen::Matrix<double, 6, NQ> J;
-    sparseJacobian<6, NQ>([this](const auto* qq) { return residual(qq); }, q, active_, r, J);
+    sparseJacobian<6, NQ>([self = this](const auto* qq) { return self->residual(qq); }, q, active_,
+                          r, J);
     addGaussNewton<6, NQ>(J, r, active_, weight * weight_, out.Lx, out.Lxx);
     return weight_ * r.squaredNorm();
   }

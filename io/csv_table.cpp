@@ -36,6 +36,14 @@ int CsvTable::column(const std::string& name) const {
 CsvTable readCsvTable(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   require(in.good(), path, ": cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  require(!in.bad(), path, ": cannot read the file");
+  return parseCsvTable(text.str(), path);
+}
+
+CsvTable parseCsvTable(const std::string& text, const std::string& path) {
+  std::stringstream in(text);
   CsvTable table;
   table.source = path;
   std::string line;
@@ -46,7 +54,16 @@ CsvTable readCsvTable(const std::string& path) {
     if (trimmed(line).empty() || (table.header.empty() && line[0] == '#')) continue;
     std::vector<std::string> fields = splitFields(line);
     if (table.header.empty()) {
-      for (auto& f : fields) f = trimmed(f);
+      // A file without its header would silently lose its first row as column names.
+      bool all_numbers = true;
+      for (auto& f : fields) {
+        f = trimmed(f);
+        char* end = nullptr;
+        std::strtod(f.c_str(), &end);
+        all_numbers = all_numbers && !f.empty() && end == f.c_str() + f.size();
+      }
+      require(!all_numbers, path, " line ", number,
+              ": expected a header naming the columns, got a row of numbers");
       table.header = fields;
       continue;
     }

@@ -60,10 +60,10 @@ std::string trajectoryCsv(const Trajectory<NX, NU>& traj, double dt,
 // given state and control names, one row per knot (`knots` of them), every value finite but
 // the last knot's controls. InvalidInput naming the file and the mismatch otherwise.
 template <int NX, int NU>
-Trajectory<NX, NU> readTrajectoryCsv(const std::string& path, int knots,
-                                     const std::vector<std::string>& state_names,
-                                     const std::vector<std::string>& control_names) {
-  const CsvTable table = readCsvTable(path);
+Trajectory<NX, NU> trajectoryFromCsvTable(const CsvTable& table, int knots,
+                                          const std::vector<std::string>& state_names,
+                                          const std::vector<std::string>& control_names) {
+  const std::string& path = table.source;
   std::vector<std::string> expected = {"t"};
   expected.insert(expected.end(), state_names.begin(), state_names.end());
   expected.insert(expected.end(), control_names.begin(), control_names.end());
@@ -92,6 +92,13 @@ Trajectory<NX, NU> readTrajectoryCsv(const std::string& path, int knots,
     }
   }
   return traj;
+}
+
+template <int NX, int NU>
+Trajectory<NX, NU> readTrajectoryCsv(const std::string& path, int knots,
+                                     const std::vector<std::string>& state_names,
+                                     const std::vector<std::string>& control_names) {
+  return trajectoryFromCsvTable<NX, NU>(readCsvTable(path), knots, state_names, control_names);
 }
 
 }  // namespace jetddp

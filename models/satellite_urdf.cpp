@@ -16,10 +16,10 @@ SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& sou
                                   const std::vector<std::string>& thrusters) {
   require(static_cast<int>(thrusters.size()) == kSatelliteThrusters, "satellite URDF ", source,
           ": needs ", kSatelliteThrusters, " thrusters, got ", thrusters.size());
-  std::string why;  // urdfdom's reason; this loader's message stays its own
+  std::string why;  // urdfdom's reason, quoted: the line or element it choked on
   const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, why);
-  require(model != nullptr, "satellite URDF ", source,
-          ": not a valid URDF (malformed XML or model)");
+  require(model != nullptr, "satellite URDF ", source, ": not a valid URDF",
+          why.empty() ? std::string(" (malformed XML or model)") : " (urdfdom: " + why + ")");
   const urdf::LinkConstSharedPtr base = model->getRoot();
   require(base != nullptr && base->inertial != nullptr, "satellite URDF ", source,
           ": the root link has no <inertial>");

@@ -1,8 +1,9 @@
 // Per-knot rigid-body references: read from CSV, or generated from hold-then-ramp stages.
 //
 // CSV (like com_tracking_reference.csv): '#' comment lines, one header line, then one row per
-// knot with 13 numbers px py pz qx qy qz qw vx vy vz wx wy wz. The quaternion is normalised;
-// errors name the file and line ("expected 13 columns, got 12").
+// knot with 13 finite numbers px py pz qx qy qz qw vx vy vz wx wy wz. The quaternion is
+// normalised; errors name the file and line ("expected 13 columns, got 12", "px is not
+// finite").
 // Stages: starting from `start`, stage k holds its start pose for `hold` knots, then ramps to
 // the next pose over `ramp` knots: position linearly, orientation by slerp; velocities zero.
 //
@@ -11,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -22,18 +24,17 @@ namespace jetddp {
 
 using RigidBodyState = Eigen::Matrix<double, 13, 1>;
 
-inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& path) {
-  CsvTable table;
-  try {
-    table = readCsvTable(path);  // header row, comments, CRLF; errors name file and line
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(concat("reference ", e.what()));
-  }
+// The reference in a table read from `path` (named in messages).
+inline std::vector<RigidBodyState> rigidBodyReference(const CsvTable& table) {
+  const std::string& path = table.source;
   require(table.header.size() == 13, "reference ", path, ": expected 13 columns, got ",
           table.header.size(), " in the header");
   std::vector<RigidBodyState> refs;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     RigidBodyState x = Eigen::Map<const RigidBodyState>(table.rows[r].data());
+    for (int i = 0; i < 13; ++i)
+      require(std::isfinite(x[i]), "reference ", path, " line ", table.lines[r], ": ",
+              table.header[static_cast<std::size_t>(i)], " is not finite");
     const double norm = x.segment<4>(3).norm();
     require(norm > 1e-9, "reference ", path, " line ", table.lines[r], ": zero quaternion");
     x.segment<4>(3) /= norm;
@@ -41,6 +42,16 @@ inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& pat
   }
   require(!refs.empty(), "reference ", path, ": no data rows");
   return refs;
+}
+
+inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& path) {
+  CsvTable table;
+  try {
+    table = readCsvTable(path);  // header row, comments, CRLF; errors name file and line
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(concat("reference ", e.what()));
+  }
+  return rigidBodyReference(table);
 }
 
 // A target pose of a stage: position change and rotation (axis * angle, body frame) relative

@@ -27,6 +27,7 @@ SummaryExtras treeReachExtras(
 ProblemEntry valkyrieEntry() {
   ProblemEntry e;
   e.name = "valkyrie";
+  e.max_knots = 5000;  // 76 states: about 0.5 MB of derivative blocks per knot
   e.description = "38-DoF humanoid reach, 21 knots (spec section 6)";
   e.default_loss = LossKind::L2;
   e.integrator_choice = false;

@@ -59,8 +59,11 @@ std::string minimalUrdf(const std::string& mass, const std::string& izz, bool wi
 TEST(Satellite, UrdfErrorsNameTheCulprit) {
   EXPECT_EQ(errorOf([] { loadSatelliteUrdf("/nonexistent/sat.urdf"); }),
             "satellite URDF /nonexistent/sat.urdf: cannot open the file");
-  EXPECT_EQ(errorOf([] { parseSatelliteUrdf("<robot name='x'><link name=", "bad.urdf"); }),
-            "satellite URDF bad.urdf: not a valid URDF (malformed XML or model)");
+  // urdfdom's own reason is kept, as the tree loader keeps it.
+  const std::string malformed =
+      errorOf([] { parseSatelliteUrdf("<robot name='x'><link name=", "bad.urdf"); });
+  EXPECT_EQ(malformed.rfind("satellite URDF bad.urdf: not a valid URDF (urdfdom: ", 0), 0u)
+      << malformed;
   EXPECT_EQ(errorOf([] { parseSatelliteUrdf(minimalUrdf("10", "1", false), "few.urdf"); }),
             "satellite URDF few.urdf: no joint 'base_to_thruster_bot_0' for thruster 'bot_0'");
   EXPECT_EQ(errorOf([] { parseSatelliteUrdf(minimalUrdf("0", "1", true), "m.urdf"); }),
