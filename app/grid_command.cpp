@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "app/grid_axis.hpp"
+#include "app/grid_file.hpp"
 #include "app/run_settings.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
@@ -25,10 +27,6 @@
 namespace jetddp {
 
 namespace {
-
-const char* kHeader =
-    "loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
-    "zero_controls_tol,final_state_error,solve_time_s,converged,max_abs_control";
 
 void declareGridFlags(ArgParser& args) {
   args.declare({"--loss", "L[,L..]", "losses of the grid", "the problem's"});
@@ -52,12 +50,15 @@ std::string gridUsage() {
   return std::string(R"(usage: jetddp grid [flags]
 
 Solves one problem for every (loss, beta, lambda) of a grid and writes one CSV row per cell:
-  )") + kHeader +
+  )") + kGridHeader +
          R"(
 
 )" + args.help() +
          R"(
-Ctrl-C stops after the running cells; the rows written are kept (exit code 130).
+Exit code 0 when every cell has its row: a cell that did not converge is a result of the study,
+not a failure of the run (its status and converged columns say how it ended, and the last line
+on stderr counts them). Ctrl-C stops after the running cells; the rows written are kept (exit
+code 130). 2 on bad usage (nothing written), 1 on other errors.
 )";
 }
 
@@ -73,7 +74,7 @@ std::string number(double v) {
 struct Cell {
   LossKind loss;
   double beta, lambda;
-  std::string key() const { return to_string(loss) + "," + number(beta) + "," + number(lambda); }
+  std::string key() const { return gridCellKey(loss, beta, lambda); }
 };
 
 std::string rowOf(const Cell& c, const SolveSummary& s) {
@@ -85,20 +86,48 @@ std::string rowOf(const Cell& c, const SolveSummary& s) {
   return out.str();
 }
 
-// The keys (loss,beta,lambda) of the rows already in `path`.
-std::set<std::string> existingKeys(const std::string& path) {
-  std::set<std::string> keys;
-  std::ifstream in(path);
-  if (!in.good()) return keys;
-  std::string line;
-  if (!std::getline(in, line)) return keys;
-  if (line != kHeader)
-    throw UsageError(concat("--resume: ", path, " is not a jetddp grid file (its header differs)"));
-  while (std::getline(in, line)) {
-    const std::vector<std::string> fields = splitList(line);
-    if (fields.size() >= 3) keys.insert(fields[0] + "," + fields[1] + "," + fields[2]);
+// The shortest text that reads back as exactly v ("0.05", not "0.050000000000000003").
+std::string shortest(double v) {
+  char buf[40];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
   }
-  return keys;
+  return buf;
+}
+
+std::string joined(const std::vector<double>& values) {
+  std::string out;
+  for (double v : values) out += (out.empty() ? "" : ",") + shortest(v);
+  return out;
+}
+
+// Every setting that changes a cell's result (the cells' own loss, beta and lambda aside).
+GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& entry,
+                                    const RunSettings& s, bool warm) {
+  GridConfiguration c;
+  c.add("version", JETDDP_VERSION);
+  c.add("problem", s.problem);
+  c.add("solver", s.solver);
+  c.add("T", std::to_string(s.knots));
+  c.add("dt", shortest(s.dt));
+  c.add("integrator", s.integrator);
+  c.add("umin", joined(s.umin));
+  c.add("umax", joined(s.umax));
+  c.add("max_iter", std::to_string(s.options.max_iterations));
+  c.add("gradient_tol", shortest(s.options.gradient_tolerance));
+  c.add("cost_tol", shortest(s.options.cost_tolerance));
+  c.add("reg_init", shortest(s.options.reg_init));
+  c.add("hessian_floor", shortest(s.control.hessian_floor));
+  c.add("curvature", to_string(s.control.curvature));
+  c.add("init", s.init);
+  c.add("clamp", s.options.clamp_controls ? "1" : "0");
+  c.add("zero_tol", shortest(s.zero_tol));
+  c.add("nlopt_ftol", shortest(s.nlopt.ftol_rel));
+  c.add("lbfgs_memory", std::to_string(s.nlopt.lbfgs_memory));
+  c.add("warm_start", warm ? "1" : "0");
+  for (const FlagSpec& f : entry.flags) c.add(f.name.substr(2), args.value(f.name, f.fallback));
+  return c;
 }
 
 std::string duration(double s) {
@@ -161,8 +190,7 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     RunSettings settings = readRunSettings(args, entry, true);
     settings.options.log = nullptr;  // one log per cell would interleave
     checkSolverName(settings.solver);
-    const int jobs = args.integer("--jobs", 1);
-    if (jobs < 1 || jobs > 256) throw UsageError(concat("--jobs must be in 1..256, got ", jobs));
+    const int jobs = args.integer("--jobs", 1, 1, 256);
     const std::string out = settings.out.empty() ? "grid.csv" : settings.out;
     const bool warm = args.has("--warm-start");
 
@@ -187,8 +215,11 @@ int runGridCommand(int argc, const char* const* argv, int first) {
         for (double lambda : lambdas) cells.push_back({loss, beta, lambda});
     }
 
-    const std::set<std::string> have =
-        args.has("--resume") ? existingKeys(out) : std::set<std::string>{};
+    const GridConfiguration configuration = gridConfiguration(args, entry, settings, warm);
+    const ResumedGrid earlier =
+        args.has("--resume") ? readGridForResume(out, configuration) : ResumedGrid{};
+    if (!earlier.note.empty()) std::cerr << "jetddp grid: " << earlier.note << "\n";
+    const std::set<std::string>& have = earlier.keys;
     std::vector<bool> skip(cells.size(), false);
     int to_solve = 0;
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -218,13 +249,7 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     } cleanup{temporary};
     std::ofstream file(temporary, std::ios::trunc);
     if (!file.good()) throw OutputError(concat("cannot write ", out));
-    if (have.empty()) {
-      file << kHeader << '\n';
-    } else {
-      std::ifstream earlier(out);
-      file << earlier.rdbuf();
-    }
-    file << std::flush;
+    file << configuration.line() << '\n' << kGridHeader << '\n' << earlier.rows << std::flush;
 
     // Tasks: single cells, or with --warm-start the runs of cells that share loss and beta
     // (solved in order along lambda, each from the previous solution).
@@ -243,6 +268,7 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     std::mutex mutex;
     std::condition_variable changed;
     std::atomic<std::size_t> next_task{0};
+    std::atomic<int> converged_cells{0};
     std::string worker_error;
 
     auto solveCell = [&](std::size_t i, std::vector<double>& previous) {
@@ -256,6 +282,7 @@ int runGridCommand(int argc, const char* const* argv, int first) {
           problem.solve(cell.solver, warm ? previous : std::vector<double>{}, &g_interrupted);
       if (run.result.status == SolverStatus::StoppedByCallback) return std::string();  // no row
       previous = run.controls;
+      if (run.summary.converged) ++converged_cells;
       return rowOf(cells[i], run.summary);
     };
 
@@ -324,7 +351,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
     // --resume: the earlier rows are in the temporary file); an earlier result of another run
     // stays as it was and the rows solved go beside it.
     std::error_code exists_error;
-    const bool replace = complete || !have.empty() || !std::filesystem::exists(out, exists_error);
+    const bool replace =
+        complete || args.has("--resume") || !std::filesystem::exists(out, exists_error);
     const std::string target = replace ? out : out + ".interrupted";
     std::error_code ec;
     std::filesystem::rename(temporary, target, ec);
@@ -340,7 +368,8 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       return 130;
     }
     if (!args.has("--quiet"))
-      std::cerr << "jetddp grid: " << solved << " cells solved"
+      std::cerr << "jetddp grid: " << solved << " cells solved (" << converged_cells.load()
+                << " converged)"
                 << (to_solve < static_cast<int>(cells.size())
                         ? concat(", ", cells.size() - static_cast<std::size_t>(to_solve),
                                  " already in the file")

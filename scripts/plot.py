@@ -43,8 +43,9 @@ def loss_value(name, x, beta):
 
 
 def read_grid(path):
+    # A grid file starts with its "# jetddp grid configuration: ..." line.
     with open(path) as f:
-        return list(csv.DictReader(f))
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def read_trajectory(directory):

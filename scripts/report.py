@@ -21,8 +21,9 @@ SATELLITE_LIMITS = np.array([200.0, 200.0] + [50.0] * 16)
 def read_grid(path):
     if not os.path.exists(path):
         return []
+    # A grid file starts with its "# jetddp grid configuration: ..." line.
     with open(path) as f:
-        return list(csv.DictReader(f))
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def read_solve(directory):
