@@ -23,6 +23,7 @@ option(JETDDP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # to JetDDP's own objects only (it is not part of the exported usage requirements): a
 # consumer chooses its own architecture flags. The compiled library parts pass no
 # SIMD-aligned Eigen types across their interface, so mixing flags is safe.
+option(JETDDP_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz)" OFF)
 option(JETDDP_MARCH_NATIVE "Compile JetDDP's own targets for the host CPU (-march=native)" ON)
 
 include(GNUInstallDirs)
@@ -116,6 +117,9 @@ if(JETDDP_BUILD_EXAMPLES)
 endif()
 if(JETDDP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(JETDDP_BUILD_TESTS OR JETDDP_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(JETDDP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -44,12 +44,20 @@ jetddp_add_test(test_solvers
   solvers/quadrotor_flight_test.cpp
   solvers/warm_start_test.cpp)
 jetddp_add_test(test_io
-  io/output_test.cpp)
+  io/output_test.cpp
+  io/csv_table_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)
 jetddp_add_test(test_app
-  app/cli_test.cpp)
+  app/cli_test.cpp
+  app/grid_file_test.cpp
+  app/arg_parser_test.cpp
+  app/bad_input_test.cpp)
+target_link_libraries(test_app PRIVATE jetddp_app_parsers)
+target_compile_definitions(test_app PRIVATE
+  JETDDP_BAD_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.tsv"
+  JETDDP_BAD_INPUT_FILES="${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_files")
 target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>")
 add_dependencies(test_app jetddp_cli)
 

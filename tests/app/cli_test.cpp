@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -76,7 +77,7 @@ TEST(Cli, BadUsageExitsWithTwoAndOneLine) {
     EXPECT_EQ(r.code, 2) << args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
   }
-  EXPECT_NE(run("solve --beta 0").out.find("beta must be finite and > 0, got 0"),
+  EXPECT_NE(run("solve --beta 0").out.find("--beta: values must be finite and > 0, got '0'"),
             std::string::npos);
   EXPECT_NE(run("solve --bogus").out.find("unknown flag '--bogus'"), std::string::npos);
 }
@@ -168,8 +169,12 @@ TEST(Cli, CompareRunsEverySolverOnTheSameProblem) {
   EXPECT_TRUE(std::filesystem::exists(dir / "convergence_lbfgs.csv"));
   std::filesystem::remove_all(dir);
 
+  // L-BFGS stops at its evaluation limit here: compare exits 3 (not every solver converged),
+  // and 0 when all did.
   const ProgramRun json = run("compare --solvers boxfddp,lbfgs --json --out " + dir.string());
-  ASSERT_EQ(json.code, 0) << json.out;
+  ASSERT_EQ(json.code, 3) << json.out;
+  EXPECT_NE(json.out.find("\"status\": \"max_iterations\""), std::string::npos) << json.out;
+  EXPECT_EQ(run("compare --solvers boxfddp,fddp --out " + dir.string()).code, 0);
   EXPECT_EQ(json.out.front(), '[');
   EXPECT_NE(json.out.find("\"solver\": \"lbfgs\""), std::string::npos);
   std::filesystem::remove_all(dir);
@@ -302,12 +307,15 @@ TEST(Cli, GridRowsDoNotDependOnJobs) {
   ASSERT_EQ(two.code, 0) << two.out;
   const std::string rows = withoutTimes((dir / "one.csv").string());
   EXPECT_EQ(rows, withoutTimes((dir / "two.csv").string()));
-  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 2 * 3 * 2);
-  EXPECT_EQ(
-      rows.rfind("loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
-                 "zero_controls_tol,final_state_error,",
-                 0),
-      0u);
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 2 + 2 * 3 * 2);
+  // The configuration line, then the header.
+  EXPECT_EQ(rows.rfind("# jetddp grid configuration: version=", 0), 0u) << rows;
+  EXPECT_NE(rows.find("; problem=cartpole; solver=boxfddp; T=200; dt=0.01;"), std::string::npos)
+      << rows;
+  EXPECT_NE(
+      rows.find("\nloss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
+                "zero_controls_tol,final_state_error,"),
+      std::string::npos);
   EXPECT_NE(rows.find("\npseudohuber,0.10000000000000001,10,converged,"), std::string::npos)
       << rows;
 }
@@ -352,8 +360,27 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   const ProgramRun warm =
       run(kGrid + " --warm-start --jobs 2 --out " + (dir / "warm.csv").string());
   ASSERT_EQ(warm.code, 0) << warm.out;
-  EXPECT_NE(withoutTimes((dir / "warm.csv").string()).find("huber,0.001,10,converged"),
-            std::string::npos);
+  const ProgramRun cold = run(kGrid + " --out " + (dir / "cold.csv").string());
+  ASSERT_EQ(cold.code, 0) << cold.out;
+  // A warm-started cell is called converged only at its cold cost (it once was after one
+  // iteration 16-18% above); the others say stalled.
+  std::ifstream warm_rows(dir / "warm.csv"), cold_rows(dir / "cold.csv");
+  int rows = 0, warm_converged = 0;
+  for (std::string w, c; std::getline(warm_rows, w) && std::getline(cold_rows, c);) {
+    if (w[0] == '#' || w.rfind("loss,", 0) == 0) continue;
+    std::vector<std::string> wf, cf;
+    std::stringstream ws(w), cs(c);
+    for (std::string f; std::getline(ws, f, ',');) wf.push_back(f);
+    for (std::string f; std::getline(cs, f, ',');) cf.push_back(f);
+    ASSERT_EQ(wf.size(), 14u) << w;
+    EXPECT_EQ(wf[0] + wf[1] + wf[2], cf[0] + cf[1] + cf[2]);
+    ++rows;
+    if (wf[3] != "converged") continue;
+    ++warm_converged;
+    EXPECT_LE(std::stod(wf[5]), 1.005 * std::stod(cf[5])) << w << "\n" << c;
+  }
+  EXPECT_EQ(rows, 12);
+  EXPECT_GE(warm_converged, 6);  // the first lambda of each run is a cold start
   const ProgramRun range = run("grid --lambda 1:10");
   EXPECT_EQ(range.code, 2);
   EXPECT_NE(range.out.find("--lambda: a range is FIRST:LAST:COUNT, got '1:10'"), std::string::npos)
@@ -363,12 +390,13 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   EXPECT_NE(negative.out.find("--beta: values must be finite and > 0, got '0'"), std::string::npos);
   const ProgramRun jobs = run("grid --jobs 0");
   EXPECT_EQ(jobs.code, 2);
-  EXPECT_NE(jobs.out.find("--jobs must be in 1..256, got 0"), std::string::npos);
+  EXPECT_NE(jobs.out.find("--jobs must be an integer in [1, 256], got '0'"), std::string::npos);
   const std::string other = (dir / "other.csv").string();
   { std::ofstream(other) << "a,b\n1,2\n"; }
   const ProgramRun resume = run("grid --resume --out " + other);
   EXPECT_EQ(resume.code, 2);
-  EXPECT_NE(resume.out.find("is not a jetddp grid file"), std::string::npos) << resume.out;
+  EXPECT_NE(resume.out.find("has no configuration line (not a jetddp grid file"), std::string::npos)
+      << resume.out;
 }
 
 std::string fileBytes(const std::string& path) {
@@ -423,9 +451,10 @@ TEST(Cli, InitialGuessesMakeFddpAndIlqrDiffer) {
   // compare: FDDP and iLQR are one computation from a feasible start, not from this one.
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_init";
   std::filesystem::remove_all(dir);
+  // Plain FDDP from the interpolated states reaches its iteration limit: exit 3.
   const ProgramRun compare =
       run("compare --solvers fddp,ilqr --init interpolate --json --out " + dir.string());
-  EXPECT_EQ(compare.code, 0) << compare.out;
+  EXPECT_EQ(compare.code, 3) << compare.out;
   const auto second = compare.out.find("\"solver\": \"ilqr\"");
   ASSERT_NE(second, std::string::npos) << compare.out;
   EXPECT_NE(jsonNumber(compare.out.substr(0, second), "iterations"),
@@ -493,14 +522,15 @@ TEST(Cli, MpcTracksTheSatelliteReference) {
 // one line naming the culprit.
 TEST(Cli, InputsThatMustNotCrashOrPretend) {
   const std::pair<const char*, const char*> cases[] = {
-      {"solve --gradient-tol inf", "gradient_tolerance must be finite"},
-      {"solve --cost-tol inf", "cost_tolerance must be finite"},
-      {"solve --reg-init 1e300", "reg_init must be in [0, reg_max"},
+      {"solve --gradient-tol inf", "--gradient-tol must be finite and >= 0, got 'inf'"},
+      {"solve --cost-tol inf", "--cost-tol must be finite and >= 0, got 'inf'"},
+      {"solve --reg-init 1e300", "--reg-init must be in [0, 1e+09], got '1e300'"},
       {"solve --solver nlopt:LD_AUGLAG", "needs a subsidiary optimiser"},
       {"solve --solver nlopt:GD_MLSL_LDS", "needs a subsidiary optimiser"},
       {"compare --solvers boxfddp,nlopt:LD_AUGLAG_EQ", "needs a subsidiary optimiser"},
       {"grid --solver nlopt:GD_STOGO", "not in this NLopt build"},
-      {"solve --solver lbfgs --lbfgs-memory 1000000000", "lbfgs_memory must be in 0..1000"},
+      {"solve --solver lbfgs --lbfgs-memory 1000000000",
+       "--lbfgs-memory must be an integer in [1, 1000], got '1000000000'"},
       {"solve --solver nlopt:LN_COBYLA", "derivative-free"},
   };
   for (const auto& [args, words] : cases) {

@@ -1,0 +1,1 @@
+garbage, not XML

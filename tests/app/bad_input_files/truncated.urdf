@@ -1,0 +1,1 @@
+<robot name="cut"><link name="a"><inertial><mass value="1"/>
