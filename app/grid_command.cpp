@@ -186,9 +186,14 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       std::cout << gridUsage();
       return 0;
     }
+    if (args.has("--json"))
+      throw UsageError("--json does not apply to grid (the rows go to --out as CSV)");
+    if (args.has("--verbose"))
+      throw UsageError(
+          "--verbose does not apply to grid (cells run in parallel; --quiet hides "
+          "the progress)");
     const ProblemEntry& entry = chosenProblem(args);
     RunSettings settings = readRunSettings(args, entry, true);
-    settings.options.log = nullptr;  // one log per cell would interleave
     checkSolverName(settings.solver);
     const int jobs = args.integer("--jobs", 1, 1, 256);
     const std::string out = settings.out.empty() ? "grid.csv" : settings.out;

@@ -130,6 +130,11 @@ GridConfiguration GridConfiguration::parse(const std::string& text) {
     const auto eq = item.find('=');
     require(eq != std::string::npos && eq > 0, "grid configuration item '", item,
             "' is not name=value");
+    // Names are ours (letters, digits, '_', '-'): anything else is not a file we wrote, and
+    // would not survive line() unchanged (found by fuzzing: fuzz/regressions/grid_resume/).
+    for (char ch : item.substr(0, eq))
+      require(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-',
+              "grid configuration item '", item, "' has a malformed name");
     c.add(item.substr(0, eq), unescaped(item.substr(eq + 1)));
   }
   return c;

@@ -92,6 +92,8 @@ std::string summaryText(const SolveSummary& s) {
       << "  status         " << s.status << ": " << s.message << "\n"
       << "  iterations     " << s.iterations << " (" << s.evaluations << " cost evaluations) in "
       << s.solve_time_s << " s (" << s.time_per_iteration_s * 1e6 << " us per iteration)\n"
+      << "  stationarity   " << s.stationarity << " (projected gradient " << s.gradient_norm
+      << ")\n"
       << "  cost           " << s.cost << " (task " << s.task_cost << ", control " << s.control_cost
       << ")\n"
       << "  final state    [" << list(s.final_state) << "], error " << s.final_state_error

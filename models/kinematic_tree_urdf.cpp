@@ -37,7 +37,7 @@ KinematicTree parseKinematicTree(const std::string& xml, const std::string& sour
   std::string why;
   const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, why);
   require(model != nullptr, "URDF ", source, ": not a valid URDF",
-          why.empty() ? std::string() : " (urdfdom: " + why + ")");
+          why.empty() ? std::string() : " (" + why + ")");
   const urdf::LinkConstSharedPtr root = model->getRoot();
   require(root != nullptr, "URDF ", source, ": no root link");
   if (!options.floating_base_link.empty()) {

@@ -19,7 +19,7 @@ SatelliteModel parseSatelliteUrdf(const std::string& xml, const std::string& sou
   std::string why;  // urdfdom's reason, quoted: the line or element it choked on
   const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, why);
   require(model != nullptr, "satellite URDF ", source, ": not a valid URDF",
-          why.empty() ? std::string(" (malformed XML or model)") : " (urdfdom: " + why + ")");
+          why.empty() ? std::string(" (malformed XML or model)") : " (" + why + ")");
   const urdf::LinkConstSharedPtr base = model->getRoot();
   require(base != nullptr && base->inertial != nullptr, "satellite URDF ", source,
           ": the root link has no <inertial>");

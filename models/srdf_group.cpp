@@ -96,6 +96,8 @@ SrdfGroup readSrdfGroup(const std::string& path, const std::string& group) {
 
 SrdfGroup parseSrdfGroup(const std::string& xml, const std::string& source,
                          const std::string& group) {
+  const std::string not_text = invalidXmlText(xml);
+  require(not_text.empty(), "SRDF ", source, ": not UTF-8 text (", not_text, ")");
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   // TinyXML knows no line for errors at the end of the text (row 0).

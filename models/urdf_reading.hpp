@@ -20,7 +20,13 @@ namespace jetddp {
 // The whole file; InvalidInput "<what> <path>: cannot open the file" when it cannot be read.
 std::string readModelFile(const std::string& what, const std::string& path);
 
-// The parsed model, or null with urdfdom's first error message in `error` ("" if it gave none).
+// "" when `text` is UTF-8 without NUL bytes (all TinyXML parses safely), else what is wrong
+// ("byte 17 is not valid UTF-8").
+std::string invalidXmlText(const std::string& text);
+
+// The parsed model, or null with the reason in `error`: the text is not UTF-8, the joints do
+// not form a tree (a link its own parent, two parents, a cycle), or urdfdom's first error
+// message ("urdfdom: ..."; "" if it gave none).
 urdf::ModelInterfaceSharedPtr parseUrdfModel(const std::string& xml, std::string& error);
 
 }  // namespace jetddp

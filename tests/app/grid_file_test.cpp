@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/arg_parser.hpp"
+#include "core/error.hpp"
 
 namespace jetddp {
 namespace {
@@ -49,6 +50,10 @@ TEST(GridFile, ConfigurationLineRoundTripsAnyValue) {
   EXPECT_EQ(back.fields(), c.fields());
   EXPECT_EQ(back.differences(c), "");
   EXPECT_EQ(configuration("fddp").differences(c), "solver: file fddp, this run boxfddp");
+  // Only names we write parse (a fuzzed line once round-tripped to another configuration).
+  EXPECT_THROW(GridConfiguration::parse("# jetddp grid configuration:   so43=1"), InvalidInput);
+  EXPECT_THROW(GridConfiguration::parse("# jetddp grid configuration: a b=1"), InvalidInput);
+  EXPECT_THROW(GridConfiguration::parse("# jetddp grid configuration: a=%4"), InvalidInput);
 }
 
 TEST(GridFile, ResumeReadsRowsAndKeys) {
