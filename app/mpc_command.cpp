@@ -96,7 +96,8 @@ int runMpcCommand(int argc, const char* const* argv, int first) {
     MpcSettings m;
     m.horizon = args.integer("--horizon", entry.mpc_horizon, 2, entry.max_knots);
     settings.knots = m.horizon;
-    m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e6, true});
+    // At most 1e4 s: a million control cycles of the cart-pole (dt 0.01 s), minutes of work.
+    m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e4, true});
     m.iterations = args.integer("--iterations", m.iterations, 1, 100000);
     m.max_time = args.number("--max-time", m.max_time, {0.0, HUGE_VAL, true});
     m.mass_error = args.number("--mass-error", 0.0, {-1.0, 100.0, true});

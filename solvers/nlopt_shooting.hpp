@@ -110,7 +110,9 @@ class NloptShootingSolver {
       nlopt_set_vector_storage(opt, static_cast<unsigned>(options_.lbfgs_memory));
 
     history_.clear();
-    history_.reserve(static_cast<std::size_t>(options_.max_evaluations) + 8);
+    // The history grows with the evaluations done; the first few thousand need no reallocation
+    // (reserving the allowed maximum would take gigabytes for a large --max-iter).
+    history_.reserve(static_cast<std::size_t>(std::min(options_.max_evaluations, 4096)) + 8);
     error_.clear();
     start_ = Clock::now();
     double final_cost = HUGE_VAL;
