@@ -117,6 +117,7 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("max_iter", std::to_string(s.options.max_iterations));
   c.add("gradient_tol", shortest(s.options.gradient_tolerance));
   c.add("cost_tol", shortest(s.options.cost_tolerance));
+  c.add("stationarity_tol", shortest(s.options.stationarity_tolerance));
   c.add("reg_init", shortest(s.options.reg_init));
   c.add("hessian_floor", shortest(s.control.hessian_floor));
   c.add("curvature", to_string(s.control.curvature));

@@ -134,6 +134,12 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
   args.declare(
       {"--cost-tol", "C", "stop when an accepted step changes J by < C max(1, |J|)",
        defaultOf([](const ProblemDefaults& d) { return format(d.options.cost_tolerance); })});
+  args.declare({"--stationarity-tol", "S",
+                "a stop is converged only when the projected gradient of J(u) has fallen to S "
+                "times its value at the initial controls (DDP family), stalled otherwise",
+                defaultOf([](const ProblemDefaults& d) {
+                  return format(d.options.stationarity_tolerance);
+                })});
   args.declare({"--reg-init", "R", "initial regularisation",
                 defaultOf([](const ProblemDefaults& d) { return format(d.options.reg_init); })});
   args.declare({"--nlopt-ftol", "F", "NLopt's relative function tolerance",
@@ -204,6 +210,8 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   s.options.gradient_tolerance =
       args.number("--gradient-tol", d.options.gradient_tolerance, nonNegative());
   s.options.cost_tolerance = args.number("--cost-tol", d.options.cost_tolerance, nonNegative());
+  s.options.stationarity_tolerance =
+      args.number("--stationarity-tol", d.options.stationarity_tolerance, {0.0, 1.0});
   s.options.reg_init = args.number("--reg-init", d.options.reg_init, {0.0, d.options.reg_max});
   s.options.clamp_controls = args.has("--clamp");
   if (args.has("--verbose")) s.options.log = &std::cerr;

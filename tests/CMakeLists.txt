@@ -55,6 +55,9 @@ jetddp_add_test(test_app
   app/arg_parser_test.cpp
   app/bad_input_test.cpp)
 target_link_libraries(test_app PRIVATE jetddp_app_parsers)
+# One test per table line, discovered after linking: an edited table relinks test_app.
+set_source_files_properties(app/bad_input_test.cpp PROPERTIES
+  OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.tsv)
 target_compile_definitions(test_app PRIVATE
   JETDDP_BAD_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.tsv"
   JETDDP_BAD_INPUT_FILES="${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_files")
