@@ -80,16 +80,6 @@ bool isCount(const std::string& text) {
   return true;
 }
 
-bool isStatus(const std::string& text) {
-  for (SolverStatus s :
-       {SolverStatus::Converged, SolverStatus::MaxIterations, SolverStatus::LineSearchFailed,
-        SolverStatus::RegularizationLimit, SolverStatus::NonFinite, SolverStatus::StoppedByCallback,
-        SolverStatus::TimeLimit, SolverStatus::RoundoffLimited, SolverStatus::Stalled,
-        SolverStatus::Failed})
-    if (text == to_string(s)) return true;
-  return false;
-}
-
 // "" when `line` is a well-formed row, else what is wrong with it.
 std::string rowProblem(const std::string& line) {
   const std::vector<std::string> f = fieldsOf(line);
@@ -101,7 +91,7 @@ std::string rowProblem(const std::string& line) {
   }
   for (std::size_t i : {1u, 2u, 5u, 6u, 7u, 10u, 11u, 13u})
     if (!isNumber(f[i])) return concat("field ", i + 1, " '", f[i], "' is not a number");
-  if (!isStatus(f[3])) return concat("'", f[3], "' is not a solver status");
+  if (!isSolverStatusName(f[3])) return concat("'", f[3], "' is not a solver status");
   for (std::size_t i : {4u, 8u, 9u})
     if (!isCount(f[i])) return concat("field ", i + 1, " '", f[i], "' is not a count");
   if (f[12] != "0" && f[12] != "1") return concat("converged must be 0 or 1, got '", f[12], "'");

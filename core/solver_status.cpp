@@ -18,4 +18,10 @@ std::string to_string(SolverStatus status) {
   return "unknown";
 }
 
+bool isSolverStatusName(const std::string& name) {
+  for (int k = 0; k <= static_cast<int>(SolverStatus::Failed); ++k)
+    if (name == to_string(static_cast<SolverStatus>(k))) return true;
+  return false;
+}
+
 }  // namespace jetddp

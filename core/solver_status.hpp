@@ -26,11 +26,14 @@ enum class SolverStatus {
   RoundoffLimited,      // (NLopt) no further progress possible in floating point
   Stalled,              // a stopping rule fired but the projected gradient is not small
   Failed,               // (NLopt) any other failure, with NLopt's code in the message
+                        // (keep Failed last: isSolverStatusName walks the enum up to it)
 };
 
 // "converged", "max_iterations", "line_search_failed", "regularization_limit",
 // "non_finite", "stopped_by_callback", "time_limit", "roundoff_limited", "stalled", "failed".
 std::string to_string(SolverStatus status);
+// True when `name` is to_string of some status (e.g. a status column read back from a file).
+bool isSolverStatusName(const std::string& name);
 
 struct IterationRecord {
   int iteration = 0;
