@@ -121,6 +121,7 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("reg_init", shortest(s.options.reg_init));
   c.add("hessian_floor", shortest(s.control.hessian_floor));
   c.add("curvature", to_string(s.control.curvature));
+  c.add("loss_model", to_string(s.options.loss_model));
   c.add("init", s.init);
   c.add("clamp", s.options.clamp_controls ? "1" : "0");
   c.add("zero_tol", shortest(s.zero_tol));

@@ -109,6 +109,11 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 "loss curvature in Q_uu: exact (the paper) or secant (l'(u)/u outside beta: "
                 "fewer backtracking steps)",
                 "exact"});
+  args.declare({"--loss-model", "M",
+                "how the DDP family models an l1, smoothl1 or huber loss: exact (kept exact in "
+                "the backward-pass subproblem: exact zeros), taylor (its floored second-order "
+                "model, as in the paper) or auto (exact for l1 only)",
+                "auto"});
   args.declare({"--T", "N", "number of knots",
                 defaultOf([](const ProblemDefaults& d) { return std::to_string(d.knots); })});
   args.declare({"--dt", "DT", "time step in s",
@@ -229,6 +234,7 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   }
   s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor, nonNegative());
   s.control.curvature = parsed(parseCurvatureModel, args.value("--curvature", "exact"));
+  s.options.loss_model = parsed(parseLossModel, args.value("--loss-model", "auto"));
   s.knots = args.integer("--T", d.knots, 2, problem.max_knots);
   s.dt = args.number("--dt", d.dt, positive());
   if (args.has("--integrator") && !problem.integrator_choice)

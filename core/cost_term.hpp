@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "losses/kinked_loss.hpp"
+
 namespace jetddp {
 
 enum class CostKind { Task, Control };
@@ -60,6 +62,21 @@ class CostTerm {
   // Adds weight * gradient and weight * Hessian to `out`; returns the unweighted value.
   virtual double addDerivatives(int knot, const State& x, const Control& u, double weight,
                                 Derivatives& out) const = 0;
+
+  // A kinked control loss to be minimised exactly (losses/kinked_loss.hpp): a term whose
+  // cost is  smooth(x, u) + phi(u)  with phi the same at every knot fills `phi` (unweighted)
+  // and returns true; the DDP solvers then keep phi exact in their backward-pass subproblem
+  // (solvers/kinked_qp.hpp) and take only the smooth part's derivatives, from
+  // addSmoothDerivatives. value() and addDerivatives() always include phi.
+  virtual bool kinkedPart(KinkedLoss<NU>& phi) const {
+    (void)phi;
+    return false;
+  }
+  // The derivatives of the cost without its kinkedPart(); returns the full unweighted value.
+  virtual double addSmoothDerivatives(int knot, const State& x, const Control& u, double weight,
+                                      Derivatives& out) const {
+    return addDerivatives(knot, x, u, weight, out);
+  }
 };
 
 }  // namespace jetddp

@@ -61,6 +61,27 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
     return e.dot(r_.cwiseProduct(e)) + loss_.value(e);
   }
 
+  // L1, SmoothL1 and Huber are kinked losses (losses/kinked_loss.hpp); L2 and PseudoHuber
+  // are smooth and keep their Taylor model.
+  bool kinkedPart(KinkedLoss<NU>& phi) const override {
+    const LossKind k = loss_.kind();
+    if (k != LossKind::L1 && k != LossKind::SmoothL1 && k != LossKind::Huber) return false;
+    for (int i = 0; i < NU; ++i) {
+      const double lambda = loss_.lambda()[i], beta = loss_.beta()[i];
+      phi.width[i] = k == LossKind::L1 ? 0.0 : beta;
+      phi.slope[i] = k == LossKind::Huber ? lambda * beta : lambda;
+    }
+    phi.center = reference_;
+    return true;
+  }
+  double addSmoothDerivatives(int, const State&, const Control& u, double weight,
+                              Derivatives& out) const override {
+    const Control e = u - reference_;
+    out.Lu.noalias() += weight * 2.0 * r_.cwiseProduct(e);
+    out.Luu.diagonal().noalias() += weight * 2.0 * r_;
+    return e.dot(r_.cwiseProduct(e)) + loss_.value(e);
+  }
+
  private:
   Control r_;
   ElementwiseLoss<NU> loss_;

@@ -11,6 +11,10 @@
 //       k = -(Quu + mu I)^-1 Qu,  K = -(Quu + mu I)^-1 Qux
 //       (box variants: k from the box QP  min 0.5 k^T Quu k + Qu^T k, lo - u <= k <= hi - u,
 //        warm-started at the previous k; K = -(Quu_FF)^-1 Qux_F on the free controls, 0 else)
+//       (a kinked control loss phi: L1, SmoothL1, Huber, SolverOptions::loss_model: Q without
+//        phi, k from  min 0.5 k^T Quu k + Qu^T k + phi(u + k)  (and the box) solved exactly by
+//        kinked_qp.hpp; K on its free controls with Quu + diag(phi''); held ones stay at
+//        the kink. The expected improvement takes phi's exact change.)
 //       V_x  = Qx + K^T Quu k + K^T Qu + Qux^T k                 (Tassa 2014's general form)
 //       V_xx = Qxx + K^T Quu K + K^T Qux + Qux^T K + mu I = Qxx + Qux^T K + mu I
 //              (K_F = -Quu_FF^-1 Qux_F, K_C = 0)
@@ -46,6 +50,7 @@
 #include "core/solver_status.hpp"
 #include "solvers/box_qp.hpp"
 #include "solvers/cholesky_solve.hpp"
+#include "solvers/kinked_qp.hpp"
 #include "solvers/solver_options.hpp"
 
 namespace jetddp {
@@ -99,6 +104,7 @@ class DdpSolver {
     zero_guess_ = TrajectoryType(problem_.knots);
     start_controls_.resize(n - 1);
     nonnegative_cost_ = problem_.costIsNonNegative();
+    findKinkedTerm();
   }
 
   void setCallback(Callback callback) { callback_ = std::move(callback); }
@@ -314,6 +320,8 @@ class DdpSolver {
     MatUX Qux;
     Control k;
     MatUX K;
+    Control phi_slope;  // kinked loss: phi' at u + k on the free controls
+    double phi_change;  // kinked loss: phi(u) - phi(u + k)
   };
 
   bool clamp() const { return (options_.clamp_controls || box_) && problem_.has_bounds; }
@@ -423,8 +431,13 @@ class DdpSolver {
                                    tensors_[static_cast<std::size_t>(t)]);
       }
       d.L.setZero();
-      for (const auto& term : problem_.running)
-        term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
+      for (std::size_t i = 0; i < problem_.running.size(); ++i) {
+        const auto& term = problem_.running[i];
+        if (static_cast<int>(i) == kinked_term_)
+          term->addSmoothDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
+        else
+          term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
+      }
       if (!d.Fx.allFinite() || !d.Fu.allFinite() || !d.L.Lxx.allFinite() || !d.L.Luu.allFinite() ||
           !d.L.Lx.allFinite() || !d.L.Lu.allFinite())
         return false;
@@ -445,14 +458,14 @@ class DdpSolver {
   // with g from the costate recursion
   //   lambda_{N-1} = L^N_x,  g_t = L_u + Fu^T lambda_{t+1},  lambda_t = L_x + Fx^T lambda_{t+1},
   // where a component pushed against an active bound (u_i at its lower bound with g_i > 0, or
-  // at its upper bound with g_i < 0) counts as zero. Relative, because gradients scale with
-  // each problem's units. A frozen step (huge regularisation or curvature floor) or a warm
-  // start that stops after one small step leaves the gradient where it started (measure near
-  // 1) and is never called converged. 0 when |g(u)| <= stationarity_absolute.
-  // Sets gradient_norm_; needs computeDerivatives() at the (feasible) trajectory. Its first
-  // call in a solve may roll out the initial controls (a start from states has gaps, where
-  // g is not defined), reusing the derivative buffers: only when `at_stop`; mid-solve it then
-  // gives NaN.
+  // at its upper bound with g_i < 0) counts as zero, and with a kinked loss g_i is the
+  // minimum-norm subgradient (0 at the kink while |g_i| <= the L1 slope). Relative, because
+  // gradients scale with each problem's units. A frozen step (huge regularisation or curvature
+  // floor) or a warm start that stops after one small step leaves the gradient where it started
+  // (measure near 1) and is never called converged. 0 when |g(u)| <= stationarity_absolute. Sets
+  // gradient_norm_; needs computeDerivatives() at the (feasible) trajectory. Its first call in a
+  // solve may roll out the initial controls (a start from states has gaps, where g is not defined),
+  // reusing the derivative buffers: only when `at_stop`; mid-solve it then gives NaN.
   double relativeStationarity(bool at_stop) {
     gradient_norm_ = projectedGradientNorm();
     if (gradient_norm_ <= options_.stationarity_absolute) return 0.0;
@@ -478,9 +491,17 @@ class DdpSolver {
       for (int i = 0; i < NU; ++i) {
         const double g = gradient_[i];
         if (!std::isfinite(g)) return INFINITY;
-        const bool held = bounded && ((u[i] <= problem_.lower[i] && g > 0.0) ||
-                                      (u[i] >= problem_.upper[i] && g < 0.0));
-        if (!held) norm = std::max(norm, std::abs(g));
+        // The one-sided slopes of J along u_i: equal, unless a kinked loss has its kink here.
+        double left = g, right = g;
+        if (kinked_) {
+          const double y = u[i] - phi_.center[i];
+          left += phi_.slopeLeft(i, y);
+          right += phi_.slopeRight(i, y);
+        }
+        if (bounded && u[i] <= problem_.lower[i]) left = -INFINITY;  // cannot decrease
+        if (bounded && u[i] >= problem_.upper[i]) right = INFINITY;  // cannot increase
+        const double residual = right < 0.0 ? -right : (left > 0.0 ? left : 0.0);
+        norm = std::max(norm, residual);
       }
     }
     return norm;
@@ -524,14 +545,18 @@ class DdpSolver {
           Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux, d.Quu);
       }
       d.Quu.diagonal().array() += mu_;
-      if (!(box_ ? boxGains(t, d) : newtonGains(d))) return false;
+      const bool ok = kinked_ ? kinkedGains(t, d) : box_ ? boxGains(t, d) : newtonGains(d);
+      if (!ok) return false;
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
-      Quuk_.noalias() = d.Quu * d.k;
-      Vx.noalias() =
-          Qx_ + d.K.transpose().lazyProduct(Quuk_ + d.Qu) + d.Qux.transpose().lazyProduct(d.k);
+      // The gradient of the step's model at k: Quu k + Qu, plus phi' on the kinked loss's
+      // free controls (zero on the free controls when the subproblem is solved exactly).
+      Quuk_.noalias() = d.Quu * d.k + d.Qu;
+      if (kinked_) Quuk_ += d.phi_slope;
+      Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
       // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
-      // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu).
+      // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu; with a
+      // kinked loss, Quu + diag(phi'') of the free controls' pieces).
       sumProduct(Vxx, Qxx_, d.Qux.transpose(), d.K);
       // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
       Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
@@ -567,6 +592,49 @@ class DdpSolver {
     return true;
   }
 
+  // The model of the cost change along the step, m(alpha) = alpha (dg + alpha dq / 2): the
+  // smooth part's quadratic model, and with a kinked loss its exact change phi(u) - phi(u + k)
+  // in dg (by convexity phi(u + alpha k) <= (1 - alpha) phi(u) + alpha phi(u + k), so m is a
+  // lower bound of the decrease the model predicts: the proximal-Newton decrement of Lee, Sun
+  // and Saunders 2014).
+  // k from the subproblem with the kinked loss exact (and the box when bounded), K on its
+  // free controls with the curvature of their pieces.
+  bool kinkedGains(int t, KnotData& d) {
+    const Control& u = traj_.U[static_cast<std::size_t>(t)];
+    const auto& qp =
+        box_ ? kinked_qp_.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, u, phi_, d.k)
+             : kinked_qp_.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, phi_, d.k);
+    if (!qp.ok()) return false;
+    d.k = qp.x;
+    d.phi_slope = qp.slope;
+    d.phi_change = phi_.value(u) - phi_.value(u + d.k);
+    d.K.setZero();
+    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
+    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+    return true;
+  }
+
+  // The first running term with a kinked part (CostTerm::kinkedPart) is minimised exactly
+  // under LossModel::Exact, and under Auto when all its kinks are L1 ones (width 0); its
+  // slopes are weighted by dt like every running cost. Further kinked terms keep their
+  // Taylor models.
+  void findKinkedTerm() {
+    kinked_term_ = -1;
+    kinked_ = false;
+    if (options_.loss_model == LossModel::Taylor) return;
+    for (std::size_t i = 0; i < problem_.running.size(); ++i) {
+      KinkedLoss<NU> phi;
+      if (!problem_.running[i]->kinkedPart(phi) || !phi.any()) continue;
+      if (options_.loss_model == LossModel::Auto && (phi.width.array() > 0.0).any()) return;
+      phi.slope *= problem_.dt;
+      phi_ = phi;
+      kinked_term_ = static_cast<int>(i);
+      kinked_ = true;
+      return;
+    }
+  }
+
   void updateExpectedImprovement() {
     dg_ = 0.0;
     dq_ = 0.0;
@@ -575,6 +643,7 @@ class DdpSolver {
       const KnotData& d = knots_[static_cast<std::size_t>(t)];
       dg_ -= d.Qu.dot(d.k);
       dq_ -= d.k.dot(d.Quu * d.k);
+      if (kinked_) dg_ += d.phi_change;
     }
     if (!feasible_) {
       for (int t = 0; t <= last; ++t) {
@@ -637,6 +706,12 @@ class DdpSolver {
   Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
   MatUX rhsK_;                              // Qux on the free controls (box variants)
   BoxQP<NU> box_qp_;
+  KinkedQP<NU> kinked_qp_;
+  KinkedLoss<NU> phi_;  // the kinked loss, dt-weighted (kinked_ only)
+  int kinked_term_ = -1;
+  bool kinked_ = false;
+  const Control unbounded_lo_ = Control::Constant(-INFINITY);
+  const Control unbounded_hi_ = Control::Constant(INFINITY);
   Control Quuk_, gradient_;
   Tangent Qx_, costate_;
   MatXX Qxx_, VxxFx_;

@@ -23,6 +23,7 @@
 #include <ostream>
 
 #include "core/error.hpp"
+#include "solvers/loss_model.hpp"
 #include "solvers/solver_kind.hpp"
 
 namespace jetddp {
@@ -48,6 +49,10 @@ struct SolverOptions {
   int line_search_steps = 10;
   double armijo_fraction = 0.1;
   double negative_step_factor = 2.0;
+  // How a kinked control loss (L1, SmoothL1, Huber: CostTerm::kinkedPart) enters the
+  // backward pass: kept exact in the subproblem (solvers/kinked_qp.hpp), or its Taylor model
+  // (loss_model.hpp; auto: exact for L1 only).
+  LossModel loss_model = LossModel::Auto;
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;

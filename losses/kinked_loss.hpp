@@ -1,0 +1,85 @@
+// The part of a control cost that the solvers treat exactly instead of by its Taylor model:
+// a separable, convex, piecewise-quadratic loss with one kink (L1) or a narrow quadratic well
+// (SmoothL1, Huber), per control i:
+//
+//   phi(u) = sum_i s_i h(u_i - z_i; b_i),    s_i >= 0 (slope), b_i >= 0 (width), z_i (centre)
+//   h(y; 0) = |y|                                                            (L1)
+//   h(y; b) = y^2 / (2 b)  for |y| <= b,   |y| - b / 2  else                 (SmoothL1 shape)
+//
+// So  lambda L1 = (s = lambda, b = 0),  lambda SmoothL1(beta) = (lambda, beta),
+//     lambda Huber(beta) = (lambda beta, beta)   (Huber = beta SmoothL1).
+// On each piece h is exactly quadratic: phi_i'(u) = a (u - z) + c with
+//   y < -b: a = 0, c = -s;   |y| <= b (b > 0): a = s / b, c = 0;   y > b: a = 0, c = s.
+// At y = 0 with b = 0 the slope jumps from -s to s (the kink that makes exact zeros); with
+// b > 0 the slope is continuous and only the curvature jumps at y = -b and y = b.
+// Why keep it exact: its second-order Taylor model is either flat (zero curvature outside
+// the well: DDP's step overshoots the kink and the line search cuts it down) or far too
+// steep (s / b inside), which is what made the sparse solves take hundreds of iterations.
+// solvers/kinked_qp.hpp minimises a quadratic plus phi exactly.
+//
+//   jetddp::KinkedLoss<2> phi;  phi.slope << 0.25, 0.25;  // width, centre zero: L1
+//   double v = phi.value(u);
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace jetddp {
+
+template <int N>
+struct KinkedLoss {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  Vec slope = Vec::Zero();
+  Vec width = Vec::Zero();
+  Vec center = Vec::Zero();
+
+  // One piece of h around a point: phi_i' = curvature * (u - z) + offset on [lower, upper]
+  // (in y = u - z coordinates).
+  struct Piece {
+    double curvature, offset, lower, upper;
+  };
+
+  double value(const Vec& u) const {
+    double sum = 0.0;
+    for (int i = 0; i < N; ++i) sum += value(i, u[i] - center[i]);
+    return sum;
+  }
+  double value(int i, double y) const {
+    const double s = slope[i], b = width[i], a = std::abs(y);
+    if (s == 0.0) return 0.0;
+    return a < b ? s * y * y / (2.0 * b) : s * (a - 0.5 * b);  // a < b: never 0 / 0
+  }
+  // The one-sided slopes of phi_i at y (equal except at the L1 kink).
+  double slopeLeft(int i, double y) const {
+    const double s = slope[i], b = width[i];
+    if (y <= -b) return -s;
+    return y > b ? s : s * y / b;  // b > 0 here
+  }
+  double slopeRight(int i, double y) const {
+    const double s = slope[i], b = width[i];
+    if (y >= b) return s;
+    return y < -b ? -s : s * y / b;
+  }
+  // The piece that contains y, or starts at y and goes right (to_right) / left.
+  Piece piece(int i, double y, bool to_right) const {
+    const double s = slope[i], b = width[i];
+    if (s == 0.0) return {0.0, 0.0, -INFINITY, INFINITY};  // no loss on this control
+    const bool below = to_right ? y < -b : y <= -b;
+    const bool above = to_right ? y >= b : y > b;
+    if (below) return {0.0, -s, -INFINITY, -b};
+    if (above) return {0.0, s, b, INFINITY};
+    return {s / b, 0.0, -b, b};  // only reached with b > 0
+  }
+  // The minimum-norm element of the subdifferential of g y + phi_i at y: the stationarity
+  // residual of one coordinate (0 where g lies within [-s, s] at the kink).
+  double residual(int i, double y, double g) const {
+    const double left = g + slopeLeft(i, y), right = g + slopeRight(i, y);
+    if (right < 0.0) return right;
+    if (left > 0.0) return left;
+    return 0.0;
+  }
+  bool any() const { return (slope.array() > 0.0).any(); }
+};
+
+}  // namespace jetddp

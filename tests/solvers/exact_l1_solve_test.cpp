@@ -1,0 +1,86 @@
+// The kinked loss kept exact in the backward pass (LossModel, kinked_qp.hpp) on full solves:
+// the cart-pole swing-up with L1 (spec section 4, lambda 0.025, |u| <= 30 N). Zeros are exact
+// (u == 0.0) and survive the forward pass, the solve converges honestly (stationarity with
+// the minimum-norm subgradient), and it beats the Taylor model of the same loss.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "losses/sparsity.hpp"
+#include "problems/cart_pole_swingup.hpp"
+#include "solvers/ddp_solver.hpp"
+#include "tests/solvers/cartpole_solver_options.hpp"
+
+namespace jetddp {
+namespace {
+
+struct Outcome {
+  SolverResult result;
+  Trajectory<4, 1> traj;
+  std::size_t exact_zeros = 0;
+  std::size_t near_zeros = 0;  // 0 < |u| <= 1e-9: zeros that a rounding step would have lost
+};
+
+Outcome solveL1(SolverKind kind, LossModel model, LossKind loss = LossKind::L1) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = loss;
+  const auto problem = makeCartPoleSwingUp(s);
+  SolverOptions o = cartPoleOptions(kind);
+  o.loss_model = model;
+  DdpSolver<CartPoleModel> solver(problem, o);
+  Outcome out{solver.solve(), solver.solution()};
+  for (const auto& u : out.traj.U) {
+    out.exact_zeros += u[0] == 0.0 ? 1 : 0;
+    out.near_zeros += u[0] != 0.0 && std::abs(u[0]) <= 1e-9 ? 1 : 0;
+  }
+  return out;
+}
+
+void expectSwungUp(const Outcome& o) {
+  const Eigen::Vector4d& x = o.traj.X.back();
+  EXPECT_NEAR(x[1], M_PI, 1e-2);
+  EXPECT_LT(std::abs(x[0]), 5e-2);
+  EXPECT_LT(std::abs(x[3]), 1e-2);
+}
+
+TEST(ExactL1, BoxFddpConvergesWithExactZeros) {
+  const Outcome exact = solveL1(SolverKind::BoxFddp, LossModel::Auto);
+  expectSwungUp(exact);
+  EXPECT_EQ(exact.result.status, SolverStatus::Converged) << exact.result.message;
+  EXPECT_LE(exact.result.stationarity, 0.05);
+  // Measured: 114 iterations, cost 0.5019, 94 of 199 controls exactly 0.0.
+  EXPECT_LT(exact.result.iterations, 200);
+  EXPECT_GE(exact.exact_zeros, 80u);
+  EXPECT_EQ(exact.near_zeros, 0u);
+  // The Taylor model of |u| (flat, floored) leaves no exact zero and a higher cost.
+  const Outcome taylor = solveL1(SolverKind::BoxFddp, LossModel::Taylor);
+  EXPECT_EQ(taylor.exact_zeros, 0u);
+  EXPECT_LT(exact.result.cost, taylor.result.cost);
+  EXPECT_LT(exact.result.iterations, taylor.result.iterations);
+}
+
+// Without bounds in the backward pass (FDDP, iLQR) the kink alone holds controls at zero.
+TEST(ExactL1, UnboundedSolversKeepExactZeros) {
+  for (SolverKind kind : {SolverKind::Fddp, SolverKind::Ilqr}) {
+    const Outcome o = solveL1(kind, LossModel::Exact);
+    expectSwungUp(o);
+    EXPECT_NE(o.result.status, SolverStatus::NonFinite) << to_string(kind);
+    EXPECT_GE(o.exact_zeros, 60u) << to_string(kind);
+    EXPECT_EQ(o.near_zeros, 0u) << to_string(kind);
+  }
+}
+
+// The exact model of SmoothL1 and Huber: controls inside the quadratic well are not exact
+// zeros, but the solve converges and keeps the cost value of the loss (the Taylor and exact
+// solves evaluate the same objective at their solutions).
+TEST(ExactL1, ExactWellsConverge) {
+  for (LossKind loss : {LossKind::Huber, LossKind::SmoothL1}) {
+    const Outcome o = solveL1(SolverKind::BoxFddp, LossModel::Exact, loss);
+    expectSwungUp(o);
+    EXPECT_EQ(o.result.status, SolverStatus::Converged) << to_string(loss) << o.result.message;
+    EXPECT_LT(o.result.iterations, 200) << to_string(loss);
+  }
+}
+
+}  // namespace
+}  // namespace jetddp
