@@ -122,6 +122,10 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("hessian_floor", shortest(s.control.hessian_floor));
   c.add("curvature", to_string(s.control.curvature));
   c.add("loss_model", to_string(s.options.loss_model));
+  c.add("smoothing_stages", std::to_string(s.options.smoothing_stages));
+  c.add("smoothing_ratio", shortest(s.options.smoothing_ratio));
+  c.add("smoothing_tol", shortest(s.options.smoothing_tolerance));
+  c.add("smoothing_iter", std::to_string(s.options.smoothing_stage_iterations));
   c.add("init", s.init);
   c.add("clamp", s.options.clamp_controls ? "1" : "0");
   c.add("zero_tol", shortest(s.zero_tol));

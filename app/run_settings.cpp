@@ -147,6 +147,23 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 })});
   args.declare({"--reg-init", "R", "initial regularisation",
                 defaultOf([](const ProblemDefaults& d) { return format(d.options.reg_init); })});
+  args.declare({"--smoothing-stages", "N",
+                "smoothing continuation: solve up to N versions with the sparse loss smoothed "
+                "(widths a sixth of the control range times RHO^k) before the problem itself "
+                "(0: off; never from --init FILE or grid --warm-start)",
+                defaultOf([](const ProblemDefaults& d) {
+                  return std::to_string(d.options.smoothing_stages);
+                })});
+  args.declare({"--smoothing-ratio", "RHO", "width ratio of successive smoothing stages, in (0, 1)",
+                format(SolverOptions{}.smoothing_ratio)});
+  args.declare(
+      {"--smoothing-tol", "C",
+       "a smoothing stage ends when a step changes its cost by less than C (relative)",
+       defaultOf([](const ProblemDefaults& d) { return format(d.options.smoothing_tolerance); })});
+  args.declare({"--smoothing-iter", "N", "iterations per smoothing stage at most",
+                defaultOf([](const ProblemDefaults& d) {
+                  return std::to_string(d.options.smoothing_stage_iterations);
+                })});
   args.declare({"--nlopt-ftol", "F", "NLopt's relative function tolerance",
                 format(NloptOptions{}.ftol_rel)});
   args.declare({"--lbfgs-memory", "M", "L-BFGS correction pairs (NLopt)",
@@ -219,6 +236,14 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
       args.number("--stationarity-tol", d.options.stationarity_tolerance, {0.0, 1.0});
   s.options.reg_init = args.number("--reg-init", d.options.reg_init, {0.0, d.options.reg_max});
   s.options.clamp_controls = args.has("--clamp");
+  s.options.smoothing_stages =
+      args.integer("--smoothing-stages", d.options.smoothing_stages, 0, 100);
+  s.options.smoothing_ratio =
+      args.number("--smoothing-ratio", d.options.smoothing_ratio, {1e-6, 1.0 - 1e-6});
+  s.options.smoothing_tolerance =
+      args.number("--smoothing-tol", d.options.smoothing_tolerance, {0.0, 1.0});
+  s.options.smoothing_stage_iterations =
+      args.integer("--smoothing-iter", d.options.smoothing_stage_iterations, 1, kMaxIterations);
   if (args.has("--verbose")) s.options.log = &std::cerr;
   // NLopt counts objective evaluations, several per quasi-Newton iteration (64-bit: no
   // overflow for large limits).

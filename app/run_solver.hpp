@@ -111,7 +111,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     require(start.empty() || start.size() == controls * NU, "initial controls: got ", start.size(),
             " values, expected ", controls * NU);
     // --init: the states of hold, interpolate and a file are kept by FDDP and BoxFDDP.
-    bool use_states = false;
+    bool use_states = false, use_states_from_file = false;
     if (!start.empty()) {
       for (std::size_t t = 0; t < controls; ++t)
         for (int i = 0; i < NU; ++i) initial.U[t][i] = start[t * NU + i];
@@ -125,12 +125,15 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
       initial = readTrajectoryCsv<Problem::NX, NU>(s.init, p.knots, stateNamesOf(p.model),
                                                    controlNamesOf(p.model));
       use_states = true;
+      use_states_from_file = true;
     }
     ProblemRun run;
     auto trajectory = std::make_shared<Trajectory<Problem::NX, NU>>();
     const std::string algorithm = nloptAlgorithmOf(solver);
     if (algorithm.empty()) {
-      SolverOptions options = s.options;
+      // A warm start (grid --warm-start, --init FILE) already lies in a basin: no smoothing.
+      SolverOptions options =
+          !start.empty() || use_states_from_file ? warmStartOptions(s.options) : s.options;
       options.kind = parseSolverKind(solver);
       DdpSolver<Model> ddp(p, options);
       if (stop != nullptr)

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "losses/kinked_loss.hpp"
@@ -71,6 +72,14 @@ class CostTerm {
   virtual bool kinkedPart(KinkedLoss<NU>& phi) const {
     (void)phi;
     return false;
+  }
+  // A copy whose sparsity-inducing control loss is smoothed: its kink or quadratic well
+  // widened to at least `width` (per control, in control units), its slope far from zero
+  // unchanged; nullptr when the term has no such loss. The DDP solvers' smoothing
+  // continuation (SolverOptions::smoothing_stages) solves a sequence of these first.
+  virtual std::shared_ptr<const CostTerm> smoothed(const Control& width) const {
+    (void)width;
+    return nullptr;
   }
   // The derivatives of the cost without its kinkedPart(); returns the full unweighted value.
   virtual double addSmoothDerivatives(int knot, const State& x, const Control& u, double weight,

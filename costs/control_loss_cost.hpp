@@ -14,7 +14,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "core/cost_term.hpp"
 #include "core/error.hpp"
@@ -73,6 +76,24 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
     }
     phi.center = reference_;
     return true;
+  }
+  // L1 becomes SmoothL1 of that width; SmoothL1 widens its well; Huber and PseudoHuber widen
+  // beta and scale lambda by beta / beta' so that their slope lambda beta far from zero stays.
+  std::shared_ptr<const Base> smoothed(const Control& width) const override {
+    const LossKind k = loss_.kind();
+    if (k == LossKind::L2 || (width.array() <= 0.0).all()) return nullptr;
+    std::vector<double> beta(NU), lambda(NU);
+    for (int i = 0; i < NU; ++i) {
+      const double b = loss_.beta()[i], l = loss_.lambda()[i];
+      const double wide = k == LossKind::L1 ? width[i] : std::max(b, width[i]);
+      beta[i] = wide > 0.0 ? wide : b;
+      const bool keeps_slope = k == LossKind::Huber || k == LossKind::PseudoHuber;
+      lambda[i] = keeps_slope ? l * b / beta[i] : l;
+    }
+    const LossKind kind = k == LossKind::L1 ? LossKind::SmoothL1 : k;
+    return std::make_shared<ControlLossCost>(
+        r_, ElementwiseLoss<NU>(kind, beta, lambda, loss_.hessianFloor(), loss_.curvatureModel()),
+        reference_);
   }
   double addSmoothDerivatives(int, const State&, const Control& u, double weight,
                               Derivatives& out) const override {

@@ -104,7 +104,7 @@ class DdpSolver {
     zero_guess_ = TrajectoryType(problem_.knots);
     start_controls_.resize(n - 1);
     nonnegative_cost_ = problem_.costIsNonNegative();
-    findKinkedTerm();
+    buildStages();
   }
 
   void setCallback(Callback callback) { callback_ = std::move(callback); }
@@ -159,7 +159,8 @@ class DdpSolver {
       problem_.rollout(traj_);
       feasible_ = true;
     }
-    cost_ = problem_.cost(traj_);
+    activateStage(0);
+    cost_ = totalCost(traj_);
     evaluations_ = 1;
     mu_ = std::max(options_.reg_init, options_.reg_min);
     if (!std::isfinite(cost_) || !allFinite(traj_)) {
@@ -173,7 +174,7 @@ class DdpSolver {
       if (recalc && !computeDerivatives())
         return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
                       iter);
-      if (recalc && feasible_) {
+      if (recalc && feasible_ && finalStage()) {
         // At iteration 1 of a feasible start the trajectory is the initial controls' rollout.
         if (iter == 1) initial_gradient_norm_ = projectedGradientNorm();
         stationarity_ = relativeStationarity(false);
@@ -197,6 +198,11 @@ class DdpSolver {
       record.expected_improvement = dg_ + 0.5 * dq_;
       record.stop_measure = std::abs(dg_ + 0.5 * dq_);
       record.stationarity = stationarity_;
+      if (feasible_ && record.stop_measure < options_.gradient_tolerance && !finalStage()) {
+        nextStage(iter);
+        recalc = true;
+        continue;
+      }
       if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
         record.cost = cost_;
         record.gap = gapNorm();
@@ -274,8 +280,14 @@ class DdpSolver {
         return finish(start, SolverStatus::StoppedByCallback,
                       "the callback stopped the solver at iteration %d", iter);
       }
-      if (accepted_alpha > 0.0 && feasible_ &&
-          std::abs(decrease) < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
+      if (!finalStage() &&
+          ((accepted_alpha > 0.0 && feasible_ &&
+            std::abs(decrease) < options_.smoothing_tolerance * std::max(1.0, std::abs(cost_))) ||
+           iter - stage_start_ >= options_.smoothing_stage_iterations)) {
+        nextStage(iter);
+        recalc = true;
+      } else if (accepted_alpha > 0.0 && feasible_ &&
+                 std::abs(decrease) < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
         // A small change alone may be slow progress: test the gradient where the step landed.
         if (!computeDerivatives())
           return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
@@ -346,6 +358,11 @@ class DdpSolver {
   template <class... Args>
   const SolverResult& finish(Clock::time_point start, SolverStatus status, const char* format,
                              Args... args) {
+    // A stop inside a smoothing stage reports the cost of the problem itself.
+    if (!finalStage()) {
+      activateStage(stages_.size() - 1);
+      cost_ = totalCost(traj_);
+    }
     // Never claim success on a non-finite solution.
     if (status == SolverStatus::Converged && (!std::isfinite(cost_) || !allFinite(traj_))) {
       status = SolverStatus::NonFinite;
@@ -431,8 +448,8 @@ class DdpSolver {
                                    tensors_[static_cast<std::size_t>(t)]);
       }
       d.L.setZero();
-      for (std::size_t i = 0; i < problem_.running.size(); ++i) {
-        const auto& term = problem_.running[i];
+      for (std::size_t i = 0; i < running_->size(); ++i) {
+        const auto& term = (*running_)[i];
         if (static_cast<int>(i) == kinked_term_)
           term->addSmoothDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
         else
@@ -592,11 +609,6 @@ class DdpSolver {
     return true;
   }
 
-  // The model of the cost change along the step, m(alpha) = alpha (dg + alpha dq / 2): the
-  // smooth part's quadratic model, and with a kinked loss its exact change phi(u) - phi(u + k)
-  // in dg (by convexity phi(u + alpha k) <= (1 - alpha) phi(u) + alpha phi(u + k), so m is a
-  // lower bound of the decrease the model predicts: the proximal-Newton decrement of Lee, Sun
-  // and Saunders 2014).
   // k from the subproblem with the kinked loss exact (and the box when bounded), K on its
   // free controls with the curvature of their pieces.
   bool kinkedGains(int t, KnotData& d) {
@@ -615,26 +627,97 @@ class DdpSolver {
     return true;
   }
 
+  // The running costs of one stage of the solve: a smoothing stage or the problem itself.
+  struct CostStage {
+    std::vector<typename Problem::TermPtr> running;
+    KinkedLoss<NU> phi;  // the kinked loss minimised exactly, dt-weighted
+    int kinked_term = -1;
+    bool kinked = false;
+  };
+
+  // Smoothing continuation: stages k = 0 .. smoothing_stages - 1 with every running term
+  // smoothed (CostTerm::smoothed) to widths W rho^k, then the problem itself (the last stage).
+  // A stage that smooths nothing is left out, and so are the narrower ones after it.
+  void buildStages() {
+    stages_.clear();
+    Control width = Control::Constant(options_.smoothing_width);
+    const bool bounded =
+        problem_.has_bounds && problem_.lower.allFinite() && problem_.upper.allFinite();
+    if (options_.smoothing_width == 0.0 && bounded)
+      width = (problem_.upper - problem_.lower) / 6.0;  // a sixth of each control's range
+    const bool smoothing = options_.smoothing_stages > 0 && (width.array() > 0.0).all();
+    for (int k = 0; smoothing && k < options_.smoothing_stages; ++k) {
+      CostStage stage;
+      bool changed = false;
+      for (const auto& term : problem_.running) {
+        auto smoothed = term->smoothed(width);
+        changed = changed || smoothed != nullptr;
+        stage.running.push_back(smoothed ? smoothed : term);
+      }
+      if (!changed) break;
+      stages_.push_back(std::move(stage));
+      width *= options_.smoothing_ratio;
+    }
+    stages_.push_back(CostStage{problem_.running, {}, -1, false});
+    for (std::size_t k = 0; k < stages_.size(); ++k)
+      findKinkedTerm(stages_[k], k + 1 == stages_.size() && options_.smoothing_stages > 0);
+  }
+
   // The first running term with a kinked part (CostTerm::kinkedPart) is minimised exactly
-  // under LossModel::Exact, and under Auto when all its kinks are L1 ones (width 0); its
-  // slopes are weighted by dt like every running cost. Further kinked terms keep their
-  // Taylor models.
-  void findKinkedTerm() {
-    kinked_term_ = -1;
-    kinked_ = false;
+  // under LossModel::Exact, and under Auto when all its kinks are L1 ones (width 0) or in the
+  // last stage of a smoothing continuation (loss_model.hpp); its slopes are weighted by dt
+  // like every running cost. Further kinked terms keep their Taylor models.
+  void findKinkedTerm(CostStage& stage, bool after_smoothing) const {
     if (options_.loss_model == LossModel::Taylor) return;
-    for (std::size_t i = 0; i < problem_.running.size(); ++i) {
+    for (std::size_t i = 0; i < stage.running.size(); ++i) {
       KinkedLoss<NU> phi;
-      if (!problem_.running[i]->kinkedPart(phi) || !phi.any()) continue;
-      if (options_.loss_model == LossModel::Auto && (phi.width.array() > 0.0).any()) return;
+      if (!stage.running[i]->kinkedPart(phi) || !phi.any()) continue;
+      if (options_.loss_model == LossModel::Auto && !after_smoothing &&
+          (phi.width.array() > 0.0).any())
+        return;
       phi.slope *= problem_.dt;
-      phi_ = phi;
-      kinked_term_ = static_cast<int>(i);
-      kinked_ = true;
+      stage.phi = phi;
+      stage.kinked_term = static_cast<int>(i);
+      stage.kinked = true;
       return;
     }
   }
 
+  void activateStage(std::size_t k) {
+    stage_ = k;
+    const CostStage& stage = stages_[k];
+    running_ = &stage.running;
+    phi_ = stage.phi;
+    kinked_term_ = stage.kinked_term;
+    kinked_ = stage.kinked;
+  }
+  bool finalStage() const { return stage_ + 1 == stages_.size(); }
+
+  // Moves on to the next stage at the current trajectory: its cost, from the next iteration
+  // its derivatives; the regularisation and the subproblems' warm starts carry over.
+  void nextStage(int iter) {
+    activateStage(stage_ + 1);
+    cost_ = totalCost(traj_);
+    stage_start_ = iter;
+    stationarity_ = NAN;
+  }
+
+  double runningCost(int t, const State& x, const Control& u) const {
+    double sum = 0.0;
+    for (const auto& term : *running_) sum += term->value(t, x, u);
+    return problem_.dt * sum;
+  }
+  double totalCost(const TrajectoryType& traj) const {
+    double total = problem_.terminalCost(traj.X.back());
+    for (int t = 0; t + 1 < problem_.knots; ++t) total += runningCost(t, traj.X[t], traj.U[t]);
+    return total;
+  }
+
+  // The model of the cost change along the step, m(alpha) = alpha (dg + alpha dq / 2): the
+  // smooth part's quadratic model, and with a kinked loss its exact change phi(u) - phi(u + k)
+  // in dg (by convexity phi(u + alpha k) <= (1 - alpha) phi(u) + alpha phi(u + k), so m is a
+  // lower bound of the decrease the model predicts: the proximal-Newton decrement of Lee, Sun
+  // and Saunders 2014).
   void updateExpectedImprovement() {
     dg_ = 0.0;
     dq_ = 0.0;
@@ -673,7 +756,7 @@ class DdpSolver {
       Control u = traj_.U[t] + alpha * d.k + d.K * dx;
       if (clamp()) u = problem_.clamp(u);
       trial_.U[t] = u;
-      cost += problem_.runningCost(t, trial_.X[t], u);
+      cost += runningCost(t, trial_.X[t], u);
       x_next = problem_.model.step(trial_.X[t], u, dt);
       if (!(cost <= reject_above) || !x_next.allFinite()) return INFINITY;
     }
@@ -707,7 +790,11 @@ class DdpSolver {
   MatUX rhsK_;                              // Qux on the free controls (box variants)
   BoxQP<NU> box_qp_;
   KinkedQP<NU> kinked_qp_;
-  KinkedLoss<NU> phi_;  // the kinked loss, dt-weighted (kinked_ only)
+  std::vector<CostStage> stages_;  // smoothing stages, then the problem itself
+  std::size_t stage_ = 0;
+  int stage_start_ = 0;  // the iteration at which the current stage began
+  const std::vector<typename Problem::TermPtr>* running_ = nullptr;  // the stage's terms
+  KinkedLoss<NU> phi_;  // the stage's kinked loss, dt-weighted (kinked_ only)
   int kinked_term_ = -1;
   bool kinked_ = false;
   const Control unbounded_lo_ = Control::Constant(-INFINITY);

@@ -130,8 +130,8 @@ class KinkedQP {
       bool accepted = false;
       for (int b = 0; b < options_.max_backtracks; ++b, t *= 0.5) {
         for (int i = 0; i < N; ++i)
-          trial_[i] = r.free[i] ? std::min(std::max(y_[i] + t * d_[i], piece_lo_[i]), piece_hi_[i])
-                                : y_[i];
+          trial_[i] =
+              r.free[i] ? std::min(std::max(y_[i] + t * d_[i], piece_lo_[i]), piece_hi_[i]) : y_[i];
         const double trial_value = objective(H, phi, trial_);
         if (trial_value <= value + options_.armijo * grad_.dot(trial_ - y_)) {
           y_ = trial_;

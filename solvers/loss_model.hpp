@@ -5,9 +5,13 @@
 //           kink stay exactly 0.0; the step's model is exact across the kink and the wells
 //   taylor  its second-order Taylor model with the Hessian floor (the paper's method)
 //   auto    exact for the L1 kinks (width 0: the Taylor model of |u| is flat, only the floor
-//           holds Q_uu positive definite), taylor for SmoothL1 and Huber (measured: on the
-//           cart-pole swing-up their exact subproblem converges in ~100 iterations, but to a
-//           local minimum 50% above the Taylor model's; docs/sparse_convergence.md)
+//           holds Q_uu positive definite); for SmoothL1 and Huber exact in the last stage of
+//           a smoothing continuation (SolverOptions::smoothing_stages > 0), taylor otherwise
+//           and in the smoothing stages. Measured on the cart-pole swing-up
+//           (docs/sparse_convergence.md): from zero controls their exact subproblem converges
+//           in ~100 iterations but to a local minimum 35-50% above the best known; inside the
+//           smoothing stages it also lands higher (1-5%); in the last stage, started in the
+//           right basin, it converges in fewer iterations than the Taylor model.
 //
 //   jetddp::LossModel m = jetddp::parseLossModel("exact");
 #pragma once

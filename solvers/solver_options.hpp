@@ -53,6 +53,20 @@ struct SolverOptions {
   // backward pass: kept exact in the subproblem (solvers/kinked_qp.hpp), or its Taylor model
   // (loss_model.hpp; auto: exact for L1 only).
   LossModel loss_model = LossModel::Auto;
+  // Smoothing continuation (beyond the paper): before the problem itself, solve up to
+  // smoothing_stages versions of it whose sparsity-inducing losses are smoothed
+  // (CostTerm::smoothed) to widths W rho^k, k = 0, 1, ..., each from where the last ended
+  // and stopped early: its cost changes by less than smoothing_tolerance (relative), its
+  // expected improvement falls below gradient_tolerance, or after
+  // smoothing_stage_iterations. W = smoothing_width, or when 0 a sixth of each control's range
+  // (all controls bounded; otherwise no smoothing). Iterations count towards max_iterations.
+  // Why: the swing-up's sparse optimum is a narrow valley; the smoothed losses lead into its
+  // basin (docs/sparse_convergence.md). 0 stages: off.
+  int smoothing_stages = 0;
+  double smoothing_ratio = 0.3;
+  double smoothing_width = 0.0;
+  double smoothing_tolerance = 1e-3;
+  int smoothing_stage_iterations = 30;
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
@@ -86,11 +100,34 @@ struct SolverOptions {
             "SolverOptions: reg_init must be in [0, reg_max = ", reg_max, "], got ", reg_init);
     require(max_time_s > 0.0, "SolverOptions: max_time_s must be > 0, got ", max_time_s);
     require(reg_factor > 1.0, "SolverOptions: reg_factor must be > 1, got ", reg_factor);
+    require(smoothing_stages >= 0 && smoothing_stages <= 100,
+            "SolverOptions: smoothing_stages must be in [0, 100], got ", smoothing_stages);
+    require(smoothing_ratio > 0.0 && smoothing_ratio < 1.0,
+            "SolverOptions: smoothing_ratio must be in (0, 1), got ", smoothing_ratio);
+    require(std::isfinite(smoothing_width) && smoothing_width >= 0.0,
+            "SolverOptions: smoothing_width must be finite and >= 0, got ", smoothing_width);
+    require(std::isfinite(smoothing_tolerance) && smoothing_tolerance >= 0.0,
+            "SolverOptions: smoothing_tolerance must be finite and >= 0, got ",
+            smoothing_tolerance);
+    require(smoothing_stage_iterations >= 1,
+            "SolverOptions: smoothing_stage_iterations must be >= 1, got ",
+            smoothing_stage_iterations);
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
             line_search_steps);
     require(armijo_fraction > 0.0 && armijo_fraction < 1.0,
             "SolverOptions: armijo_fraction must be in (0, 1), got ", armijo_fraction);
   }
 };
+
+// The options for a solve that starts from a solution of the same or a nearby problem (a
+// warm start, a receding-horizon cycle): no smoothing continuation, which would lead the
+// guess out of its basin again, and the loss model of a cold solve's last stage (auto after
+// smoothing keeps every kinked loss exact there).
+inline SolverOptions warmStartOptions(SolverOptions options) {
+  if (options.loss_model == LossModel::Auto && options.smoothing_stages > 0)
+    options.loss_model = LossModel::Exact;
+  options.smoothing_stages = 0;
+  return options;
+}
 
 }  // namespace jetddp

@@ -39,6 +39,7 @@ jetddp_add_test(test_solvers
   solvers/box_qp_test.cpp
   solvers/kinked_qp_test.cpp
   solvers/exact_l1_solve_test.cpp
+  solvers/smoothing_continuation_test.cpp
   solvers/box_ddp_test.cpp
   solvers/nlopt_shooting_test.cpp
   solvers/satellite_tracking_test.cpp

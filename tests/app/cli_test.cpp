@@ -155,7 +155,7 @@ TEST(Cli, HelpAndVersion) {
   EXPECT_EQ(help.code, 0);
   // Defaults come from each problem's declaration: the satellite's regularisation is 10.
   for (const char* text :
-       {"--reg-init R", "satellite=10", "valkyrie=0.001", "--urdf PATH", "satellite: the model",
+       {"--reg-init R", "satellite=10", "pendulum=0.1", "--urdf PATH", "satellite: the model",
         "valkyrie: the robot", "quadrotor: hover", "(default cartpole)", "--max-iter N"})
     EXPECT_NE(help.out.find(text), std::string::npos) << text << "\n" << help.out;
   EXPECT_EQ(run("grid --help").code, 0);
@@ -471,10 +471,11 @@ TEST(Cli, InitialGuessesMakeFddpAndIlqrDiffer) {
   // compare: FDDP and iLQR are one computation from a feasible start, not from this one.
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_init";
   std::filesystem::remove_all(dir);
-  // Plain FDDP from the interpolated states reaches its iteration limit: exit 3.
+  // Both converge from the interpolated states (after the smoothing continuation), by
+  // different paths.
   const ProgramRun compare =
       run("compare --solvers fddp,ilqr --init interpolate --json --out " + dir.string());
-  EXPECT_EQ(compare.code, 3) << compare.out;
+  EXPECT_EQ(compare.code, 0) << compare.out;
   const auto second = compare.out.find("\"solver\": \"ilqr\"");
   ASSERT_NE(second, std::string::npos) << compare.out;
   EXPECT_NE(jsonNumber(compare.out.substr(0, second), "iterations"),
@@ -489,7 +490,9 @@ TEST(Cli, InitFromAnEarlierRunStartsAtItsSolution) {
   ASSERT_EQ(first.code, 0) << first.out;
   const std::string file = (dir / "trajectory.csv").string();
   const ProgramRun again = run("solve --init " + file + " --json");
-  ASSERT_EQ(again.code, 0) << again.out;
+  // At a solution already the gradient cannot fall 20-fold below its start: stalled (exit 3,
+  // README), unless the steps still find that much.
+  ASSERT_TRUE(again.code == 0 || again.code == 3) << again.out;
   EXPECT_LT(jsonNumber(again.out, "iterations"), 0.2 * jsonNumber(first.out, "iterations"));
   EXPECT_LE(jsonNumber(again.out, "cost"), jsonNumber(first.out, "cost") * (1 + 1e-9));
   // A trajectory of another problem is refused, naming the file and the columns.

@@ -242,8 +242,8 @@ TEST(KinkedQP, NoLossIsNewtonsStep) {
   Eigen::Matrix3d H;
   H << 4, 1, 0, 1, 3, 1, 0, 1, 2;
   const Eigen::Vector3d g(1, -2, 0.5), inf = Eigen::Vector3d::Constant(kInf);
-  const auto& r = qp.solve(H, g, -inf, inf, Eigen::Vector3d(0.3, 0, -1), none,
-                           Eigen::Vector3d::Zero());
+  const auto& r =
+      qp.solve(H, g, -inf, inf, Eigen::Vector3d(0.3, 0, -1), none, Eigen::Vector3d::Zero());
   ASSERT_EQ(r.status, KinkedQPStatus::Converged);
   const Eigen::Vector3d newton = -H.llt().solve(g);
   EXPECT_LE((r.x - newton).norm(), 1e-13);

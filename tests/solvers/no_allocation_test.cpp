@@ -32,9 +32,12 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace jetddp {
 namespace {
 
-long allocationsDuringIterations(SolverKind kind, bool infeasible_start) {
-  const auto problem = makeCartPoleSwingUp();
-  SolverOptions o = tightOptions();
+long allocationsDuringIterations(SolverKind kind, bool infeasible_start,
+                                 SolverOptions o = tightOptions(),
+                                 LossKind loss = LossKind::Huber) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = loss;
+  const auto problem = makeCartPoleSwingUp(s);
   o.kind = kind;
   o.max_iterations = 40;
   o.reg_init = 0.1;
@@ -72,6 +75,16 @@ TEST(NoAllocation, DdpIterationsDoNotAllocate) {
 }
 TEST(NoAllocation, IlqrIterationsDoNotAllocate) {
   EXPECT_EQ(allocationsDuringIterations(SolverKind::Ilqr, false), 0);
+}
+// The recommended cart-pole options: five smoothing stages of 5 iterations each (stage
+// changes included), then the kinked loss exact in the backward pass.
+TEST(NoAllocation, SmoothingStagesAndExactKinksDoNotAllocate) {
+  SolverOptions o = cartPoleSwingUpSolverOptions();
+  o.smoothing_stage_iterations = 5;
+  for (LossKind loss : {LossKind::Huber, LossKind::L1}) {
+    EXPECT_EQ(allocationsDuringIterations(SolverKind::BoxFddp, false, o, loss), 0);
+    EXPECT_EQ(allocationsDuringIterations(SolverKind::Fddp, false, o, loss), 0);
+  }
 }
 
 // Kinematic-tree costs (chunked Jets over chains) and the box QP with 10 controls.

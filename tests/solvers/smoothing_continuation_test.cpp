@@ -1,0 +1,117 @@
+// The smoothing continuation (SolverOptions::smoothing_stages) with the recommended cart-pole
+// options: the seven sparse settings of docs/sparse_convergence.md reach their best known
+// cost (bench/best_known_costs.csv, scripts/best_known.py: the lowest of every solver and
+// setting with 5000 iterations) within 0.5% in at most 200 iterations, converged; the paper's
+// settings do not. Also: the smoothed copies of each loss keep its far-field slope, stages
+// leave no trace in the reported cost, and warm starts skip the continuation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "costs/control_loss_cost.hpp"
+#include "problems/cart_pole_swingup.hpp"
+#include "solvers/ddp_solver.hpp"
+#include "solvers/receding_horizon.hpp"
+
+namespace jetddp {
+namespace {
+
+struct Setting {
+  LossKind loss;
+  double lambda;
+  double best_known;  // bench/best_known_costs.csv
+};
+
+// The best known costs, rounded up in the 4th digit (the table holds them in full).
+const Setting kSettings[] = {
+    {LossKind::Huber, 25.0, 0.32815},      {LossKind::Huber, 7.0, 0.091957},
+    {LossKind::SmoothL1, 0.023, 0.30192},  {LossKind::SmoothL1, 0.01, 0.13134},
+    {LossKind::PseudoHuber, 25.0, 0.32814}, {LossKind::PseudoHuber, 9.0, 0.11820},
+    {LossKind::L1, 0.025, 0.32818},
+};
+
+CartPoleProblem problemOf(const Setting& s) {
+  CartPoleSwingUpSettings c;
+  c.control.loss = s.loss;
+  c.control.lambda = {s.lambda};
+  return makeCartPoleSwingUp(c);
+}
+
+TEST(SmoothingContinuation, EverySparseSettingReachesItsBestKnownCost) {
+  for (const Setting& s : kSettings) {
+    DdpSolver<CartPoleModel> solver(problemOf(s), cartPoleSwingUpSolverOptions());
+    const SolverResult& r = solver.solve();
+    const std::string what = to_string(s.loss) + " " + std::to_string(s.lambda);
+    EXPECT_EQ(r.status, SolverStatus::Converged) << what << ": " << r.message;
+    EXPECT_LE(r.iterations, 200) << what;
+    EXPECT_LE(r.cost, s.best_known * 1.005) << what;
+    const Eigen::Vector4d& x = solver.solution().X.back();
+    EXPECT_NEAR(x[1], M_PI, 1e-2) << what;
+    // The reported cost is the problem's own, not a smoothed stage's.
+    EXPECT_NEAR(r.cost, solver.problem().cost(solver.solution()), 1e-12) << what;
+  }
+}
+
+// The paper's settings stop 3-15% above for Huber 25 (measured 0.3776 after 728 iterations).
+TEST(SmoothingContinuation, ThePaperSettingsStopHigher) {
+  const Setting& huber = kSettings[0];
+  DdpSolver<CartPoleModel> paper(problemOf(huber), paperCartPoleSwingUpSolverOptions());
+  const SolverResult& r = paper.solve();
+  EXPECT_GT(r.cost, huber.best_known * 1.05);
+  EXPECT_GT(r.iterations, 300);
+}
+
+// L1: more than half of the controls exactly 0.0 at a cost below L-BFGS's best (0.4146).
+TEST(SmoothingContinuation, L1HasExactZerosForHalfTheControls) {
+  DdpSolver<CartPoleModel> solver(problemOf(kSettings[6]), cartPoleSwingUpSolverOptions());
+  const SolverResult& r = solver.solve();
+  int exact = 0;
+  for (const auto& u : solver.solution().U) exact += u[0] == 0.0 ? 1 : 0;
+  EXPECT_GE(2 * exact, 199) << exact;
+  EXPECT_LT(r.cost, 0.4146);
+}
+
+// Smoothed copies: wider well, the same slope far from zero; L2 has none.
+TEST(SmoothingContinuation, SmoothedLossesKeepTheirFarSlope) {
+  using Cost = ControlLossCost<4, 4, 1>;
+  const Eigen::Matrix<double, 1, 1> width(10.0), zero(0.0), far(25.0);
+  const Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  for (LossKind kind : {LossKind::L1, LossKind::SmoothL1, LossKind::Huber, LossKind::PseudoHuber}) {
+    const Cost cost(zero, ElementwiseLoss<1>(kind, {1e-3}, {2.0}));
+    const auto smoothed = cost.smoothed(width);
+    ASSERT_NE(smoothed, nullptr) << to_string(kind);
+    CostDerivatives<4, 4, 1> original_d, smoothed_d;
+    original_d.setZero();
+    smoothed_d.setZero();
+    cost.addDerivatives(0, x, far, 1.0, original_d);
+    smoothed->addDerivatives(0, x, far, 1.0, smoothed_d);
+    // PseudoHuber approaches its slope only asymptotically: at 2.5 widths within 8%.
+    const double tolerance = kind == LossKind::PseudoHuber ? 0.08 : 1e-12;
+    EXPECT_NEAR(smoothed_d.Lu[0], original_d.Lu[0], tolerance * std::abs(original_d.Lu[0]))
+        << to_string(kind);
+    // Inside the widened well the smoothed loss is far below the original one.
+    const Eigen::Matrix<double, 1, 1> small(1.0);
+    EXPECT_LT(smoothed->value(0, x, small), 0.2 * cost.value(0, x, small)) << to_string(kind);
+  }
+  const Cost l2(zero, ElementwiseLoss<1>(LossKind::L2, {1e-3}, {2.0}));
+  EXPECT_EQ(l2.smoothed(width), nullptr);
+  const Cost huber(zero, ElementwiseLoss<1>(LossKind::Huber, {1e-3}, {2.0}));
+  EXPECT_EQ(huber.smoothed(Eigen::Matrix<double, 1, 1>(0.0)), nullptr);
+}
+
+// Warm starts skip the continuation and keep the last stage's exact loss model.
+TEST(SmoothingContinuation, WarmStartOptionsSkipIt) {
+  const SolverOptions cold = cartPoleSwingUpSolverOptions();
+  const SolverOptions warm = warmStartOptions(cold);
+  EXPECT_EQ(warm.smoothing_stages, 0);
+  EXPECT_EQ(warm.loss_model, LossModel::Exact);
+  DdpSolver<CartPoleModel> first(problemOf(kSettings[0]), cold);
+  first.solve();
+  DdpSolver<CartPoleModel> again(problemOf(kSettings[0]), warm);
+  const SolverResult& r = again.solve(first.solution(), true);
+  EXPECT_LE(r.iterations, 20);
+  EXPECT_LE(r.cost, kSettings[0].best_known * 1.005);
+}
+
+}  // namespace
+}  // namespace jetddp
