@@ -6,8 +6,8 @@
 // recommended options (as `jetddp solve` runs it). Counters: iterations, cost, gap_percent
 // (100 (cost / best - 1)), zeros (|u| <= beta), exact_zeros (u == 0.0), converged (1/0).
 //
-//   build/bench/bench_sparse_convergence --benchmark_repetitions=5 \
-//       --benchmark_report_aggregates_only
+//   build/bench/bench_sparse_convergence --benchmark_repetitions=5
+//   (add --benchmark_report_aggregates_only for medians only)
 #include <benchmark/benchmark.h>
 
 #include <fstream>

@@ -39,19 +39,22 @@ using CartPoleProblem = ShootingProblem<CartPoleModel>;
 inline Eigen::Vector4d cartPoleGoal() { return Eigen::Vector4d(0.0, M_PI, 0.0, 0.0); }
 
 // The solver settings of the spec's public cart-pole configuration (section 4): BoxFDDP, up
-// to 1000 iterations, gradient tolerance 1e-5, cost tolerance 1e-6 (also the pendulum's and
-// the double integrator's, and SolverOptions' own defaults), and beyond the paper: 5
-// smoothing stages (widths 10, 3, 0.9, 0.27, 0.081 N), each to a relative cost change of
-// 1e-6, and regularisation 1e-3 instead of the spec's 0.1. Measured on the seven sparse
-// settings of docs/sparse_convergence.md: every cost within 0.15% of the best known, in at
-// most 183 iterations; the paper's settings (reg 0.1, no smoothing) stop 4-15% above, after
-// 281-1000 iterations. paperCartPoleSwingUpSolverOptions() gives those.
+// to 1000 iterations, gradient tolerance 1e-5 (also the pendulum's and the double
+// integrator's, and SolverOptions' own defaults), and beyond the paper: 5 smoothing stages
+// (widths 10, 3, 0.9, 0.27, 0.081 N), each to a relative cost change of 1e-6, regularisation
+// 1e-3 instead of the spec's 0.1, and a cost tolerance of 1e-7 instead of 1e-6 (at 1e-6 the
+// last stage stops while the small controls of the off phases are still on their way to zero:
+// Huber 25 ends with 6 zeros instead of 110, 0.1% above its best cost). Measured on the
+// seven sparse settings of docs/sparse_convergence.md: every cost within 0.15% of the best
+// known, in at most 191 iterations; the paper's settings (reg 0.1, no smoothing, Taylor
+// models) stop 1-56% above, after 281-1000 iterations. paperCartPoleSwingUpSolverOptions()
+// gives those.
 inline SolverOptions cartPoleSwingUpSolverOptions() {
   SolverOptions o;
   o.kind = SolverKind::BoxFddp;
   o.max_iterations = 1000;
   o.gradient_tolerance = 1e-5;
-  o.cost_tolerance = 1e-6;
+  o.cost_tolerance = 1e-7;
   o.reg_init = 1e-3;
   o.smoothing_stages = 5;
   o.smoothing_tolerance = 1e-6;
@@ -59,10 +62,11 @@ inline SolverOptions cartPoleSwingUpSolverOptions() {
   return o;
 }
 
-// The spec's settings as the paper ran them: regularisation 0.1, no smoothing continuation,
-// Taylor models of every loss.
+// The spec's settings as the paper ran them: cost tolerance 1e-6, regularisation 0.1, no
+// smoothing continuation, Taylor models of every loss.
 inline SolverOptions paperCartPoleSwingUpSolverOptions() {
   SolverOptions o = cartPoleSwingUpSolverOptions();
+  o.cost_tolerance = 1e-6;
   o.reg_init = 0.1;
   o.smoothing_stages = 0;
   o.loss_model = LossModel::Taylor;

@@ -152,8 +152,9 @@ def cartpole_claims(data):
                                                      verdict(all(b < 1e-4 for _, b in levels)))))
         notes.append("Our tuned cart-pole task costs (%s to %s) lie in the range the spec reports for Crocoddyl's "
                      "BoxFDDP on the same problem (3e-5 to 4e-4), above the paper's 1e-4; the small-lambda ones (%s to "
-                     "%s) sit at the paper's 1e-5 level." % (g(min(b for _, b in levels), 2), g(max(b for _, b in levels), 2),
-                                                            g(min(a for a, _ in levels), 2), g(max(a for a, _ in levels), 2)))
+                     "%s) sit %s the paper's 1e-5 level." % (g(min(b for _, b in levels), 2), g(max(b for _, b in levels), 2),
+                                                            g(min(a for a, _ in levels), 2), g(max(a for a, _ in levels), 2),
+                                                            "below" if max(a for a, _ in levels) < 3e-6 else "at"))
     compare = read_grid(os.path.join(data, "cartpole_compare_huber", "compare.csv"))
     if compare:
         by = {r["solver"]: r for r in compare}

@@ -24,8 +24,8 @@ struct Setting {
 
 // The best known costs, rounded up in the 4th digit (the table holds them in full).
 const Setting kSettings[] = {
-    {LossKind::Huber, 25.0, 0.32815},      {LossKind::Huber, 7.0, 0.091957},
-    {LossKind::SmoothL1, 0.023, 0.30192},  {LossKind::SmoothL1, 0.01, 0.13134},
+    {LossKind::Huber, 25.0, 0.32815},       {LossKind::Huber, 7.0, 0.091957},
+    {LossKind::SmoothL1, 0.023, 0.30192},   {LossKind::SmoothL1, 0.01, 0.13134},
     {LossKind::PseudoHuber, 25.0, 0.32814}, {LossKind::PseudoHuber, 9.0, 0.11820},
     {LossKind::L1, 0.025, 0.32818},
 };
