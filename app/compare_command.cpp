@@ -1,6 +1,7 @@
 #include "app/compare_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -32,7 +33,9 @@ Runs each solver on the identical problem and compares them.
 )" + args.help() +
          R"(
 Writes compare.csv and convergence_<solver>.csv under --out (default jetddp_compare), once
-every solve has finished. Exit code 0 when every solver converged, 3 when one did not (its
+every solve has finished. Two solvers that are the same computation on the problem (fddp and
+ilqr, boxfddp and boxddp from a rollout; a box solver and its plain twin without finite
+bounds) are solved once; compare.csv's same_as column and a note name the twin. Exit code 0 when every solver converged, 3 when one did not (its
 status says why), 2 on bad usage, 1 on other errors.
 )";
 }
@@ -60,19 +63,56 @@ std::string table(const std::vector<SolveSummary>& rows) {
   return out;
 }
 
-std::string compareCsv(const std::vector<SolveSummary>& rows) {
+std::string compareCsv(const std::vector<SolveSummary>& rows,
+                       const std::vector<std::string>& same) {
   std::ostringstream out;
   out.precision(17);
   out << "solver,status,converged,iterations,evaluations,cost,task_cost,control_cost,"
          "final_state_error,zero_controls,zero_controls_tol,num_controls,max_abs_control,"
-         "bounds_violation,solve_time_s\n";
-  for (const auto& s : rows)
+         "bounds_violation,solve_time_s,same_as\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const SolveSummary& s = rows[i];
     out << s.solver << ',' << s.status << ',' << (s.converged ? 1 : 0) << ',' << s.iterations << ','
         << s.evaluations << ',' << s.cost << ',' << s.task_cost << ',' << s.control_cost << ','
         << s.final_state_error << ',' << s.zero_controls << ',' << s.zero_controls_tol << ','
         << s.num_controls << ',' << s.max_abs_control << ',' << s.bounds_violation << ','
-        << s.solve_time_s << '\n';
+        << s.solve_time_s << ',' << same[i] << '\n';
+  }
   return out.str();
+}
+
+bool hasFiniteBound(const RunSettings& s) {
+  for (const auto* bounds : {&s.umin, &s.umax})
+    for (double b : *bounds)
+      if (std::isfinite(b)) return true;
+  return false;
+}
+
+// For each solver, the earlier one it computes identically on this problem (SolverVariant),
+// or "" (NLopt solvers are never the same as a DDP one).
+std::vector<std::string> sameComputations(const std::vector<std::string>& solvers,
+                                          const RunSettings& s) {
+  std::vector<std::string> same(solvers.size());
+  const bool bounded = hasFiniteBound(s), gaps = s.init != "rollout";
+  for (std::size_t i = 0; i < solvers.size(); ++i) {
+    if (!nloptAlgorithmOf(solvers[i]).empty()) continue;
+    const SolverVariant v = effectiveVariant(parseSolverKind(solvers[i]), bounded, gaps);
+    for (std::size_t j = 0; j < i && same[i].empty(); ++j)
+      if (same[j].empty() && nloptAlgorithmOf(solvers[j]).empty() && solvers[j] != solvers[i] &&
+          effectiveVariant(parseSolverKind(solvers[j]), bounded, gaps) == v)
+        same[i] = solvers[j];
+  }
+  return same;
+}
+
+std::string whySame(const std::string& a, const std::string& b, const RunSettings& s) {
+  const SolverKind ka = parseSolverKind(a), kb = parseSolverKind(b);
+  std::string why;
+  if (isMultipleShooting(ka) != isMultipleShooting(kb))
+    why = "a feasible start (--init " + s.init + "): no gaps to close";
+  if (isBoxConstrained(ka) != isBoxConstrained(kb))
+    why += std::string(why.empty() ? "" : "; ") + "no finite control bound";
+  return why;
 }
 
 std::string convergenceCsv(const std::vector<IterationRecord>& history) {
@@ -104,9 +144,18 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
     // previous run's files as they were.
     std::vector<SolveSummary> rows;
     std::vector<std::string> convergence;
+    const std::vector<std::string> same = sameComputations(solvers, settings);
     const PreparedProblem problem = entry.prepare(args, settings);
-    for (const auto& solver : solvers) {
-      const ProblemRun run = problem.solve(solver, {}, nullptr);
+    for (std::size_t i = 0; i < solvers.size(); ++i) {
+      if (!same[i].empty()) {  // its twin's result, under its own name
+        const std::size_t twin = static_cast<std::size_t>(
+            std::find(solvers.begin(), solvers.end(), same[i]) - solvers.begin());
+        rows.push_back(rows[twin]);
+        rows.back().solver = solvers[i];
+        convergence.push_back(convergence[twin]);
+        continue;
+      }
+      const ProblemRun run = problem.solve(solvers[i], {}, nullptr);
       rows.push_back(run.summary);
       convergence.push_back(convergenceCsv(run.result.history));
     }
@@ -114,7 +163,7 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
         makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
     for (std::size_t i = 0; i < solvers.size(); ++i)
       writeFileAtomically(dir / ("convergence_" + fileSafe(solvers[i]) + ".csv"), convergence[i]);
-    writeFileAtomically(dir / "compare.csv", compareCsv(rows));
+    writeFileAtomically(dir / "compare.csv", compareCsv(rows, same));
     if (settings.json) {
       std::cout << "[\n";
       for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -128,6 +177,12 @@ int runCompareCommand(int argc, const char* const* argv, int first) {
                 << to_string(settings.control.loss) << "\n"
                 << table(rows);
     }
+    // With --json the note goes to stderr: stdout stays one JSON document.
+    for (std::size_t i = 0; i < solvers.size(); ++i)
+      if (!same[i].empty())
+        (settings.json ? std::cerr : std::cout)
+            << solvers[i] << " is the same computation as " << same[i] << " on this problem ("
+            << whySame(solvers[i], same[i], settings) << "): solved once\n";
     // The program's exit-code contract: 0 only when every solver converged.
     const bool all_converged =
         std::all_of(rows.begin(), rows.end(), [](const SolveSummary& r) { return r.converged; });

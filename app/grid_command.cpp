@@ -119,6 +119,7 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("cost_tol", shortest(s.options.cost_tolerance));
   c.add("stationarity_tol", shortest(s.options.stationarity_tolerance));
   c.add("reg_init", shortest(s.options.reg_init));
+  c.add("lambda2", joined(s.control.lambda2));
   c.add("hessian_floor", shortest(s.control.hessian_floor));
   c.add("curvature", to_string(s.control.curvature));
   c.add("loss_model", to_string(s.options.loss_model));

@@ -51,8 +51,8 @@ std::string defaultOf(const std::function<std::string(const ProblemDefaults&)>& 
 std::string lambdaHelp() {
   return perProblem([](const ProblemEntry& e) {
     std::string out;
-    for (LossKind loss :
-         {LossKind::Huber, LossKind::PseudoHuber, LossKind::SmoothL1, LossKind::L1, LossKind::L2})
+    for (LossKind loss : {LossKind::Huber, LossKind::PseudoHuber, LossKind::SmoothL1, LossKind::L1,
+                          LossKind::L2, LossKind::L1L2})
       out += (out.empty() ? "" : " ") + to_string(loss) + "=" +
              joined(e.defaults(loss).control.lambdaOrDefault());
     return "(" + out + ")";
@@ -94,7 +94,9 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                   "ddp | ilqr | fddp | boxddp | boxfddp | lbfgs | nlopt:<ALGORITHM> (any "
                   "gradient-based NLopt algorithm, e.g. nlopt:LD_MMA)",
                   defaultOf([](const ProblemDefaults& d) { return to_string(d.options.kind); })});
-  args.declare({"--loss", "L", "control loss: l2 | l1 | smoothl1 | huber | pseudohuber",
+  args.declare({"--loss", "L",
+                "control loss: l2 | l1 | smoothl1 | huber | pseudohuber | l1l2 (the elastic net "
+                "lambda |u| + lambda2 u^2)",
                 perProblem([](const ProblemEntry& e) { return to_string(e.default_loss); })});
   args.declare({"--beta", "B[,B..]", "loss shape, one value or one per control",
                 defaultOf([](const ProblemDefaults& d) { return joined(d.control.beta); })});
@@ -103,6 +105,10 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 "problem and loss: " +
                     lambdaHelp(),
                 ""});
+  args.declare({"--lambda2", "L[,L..]",
+                "the elastic net's quadratic weight (--loss l1l2 only), one value or one per "
+                "control",
+                format(kDefaultLambda2)});
   args.declare(
       {"--hessian-floor", "H", "smallest loss curvature in Q_uu", format(kDefaultHessianFloor)});
   args.declare({"--curvature", "C",
@@ -257,6 +263,10 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
     s.control.beta = args.numbers("--beta", s.control.beta, positive());
     s.control.lambda = args.numbers("--lambda", s.control.lambdaOrDefault(), nonNegative());
   }
+  if (args.has("--lambda2") && loss != LossKind::L1L2 && !loss_from_caller)
+    throw UsageError("--lambda2 applies to --loss l1l2 only, not " + to_string(loss));
+  if (loss == LossKind::L1L2 || loss_from_caller)
+    s.control.lambda2 = args.numbers("--lambda2", {kDefaultLambda2}, nonNegative());
   s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor, nonNegative());
   s.control.curvature = parsed(parseCurvatureModel, args.value("--curvature", "exact"));
   s.options.loss_model = parsed(parseLossModel, args.value("--loss-model", "auto"));

@@ -68,38 +68,44 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
   // are smooth and keep their Taylor model.
   bool kinkedPart(KinkedLoss<NU>& phi) const override {
     const LossKind k = loss_.kind();
-    if (k != LossKind::L1 && k != LossKind::SmoothL1 && k != LossKind::Huber) return false;
+    const bool l1 = k == LossKind::L1 || k == LossKind::L1L2;
+    if (!l1 && k != LossKind::SmoothL1 && k != LossKind::Huber) return false;
     for (int i = 0; i < NU; ++i) {
       const double lambda = loss_.lambda()[i], beta = loss_.beta()[i];
-      phi.width[i] = k == LossKind::L1 ? 0.0 : beta;
+      phi.width[i] = l1 ? 0.0 : beta;
       phi.slope[i] = k == LossKind::Huber ? lambda * beta : lambda;
     }
     phi.center = reference_;
     return true;
   }
-  // L1 becomes SmoothL1 of that width; SmoothL1 widens its well; Huber and PseudoHuber widen
-  // beta and scale lambda by beta / beta' so that their slope lambda beta far from zero stays.
+  // L1 becomes SmoothL1 of that width (the elastic net: SmoothL1 plus lambda2 in R); SmoothL1
+  // widens its well; Huber and PseudoHuber widen beta and scale lambda by beta / beta' so that
+  // their slope lambda beta far from zero stays.
   std::shared_ptr<const Base> smoothed(const Control& width) const override {
     const LossKind k = loss_.kind();
     if (k == LossKind::L2 || (width.array() <= 0.0).all()) return nullptr;
     std::vector<double> beta(NU), lambda(NU);
     for (int i = 0; i < NU; ++i) {
       const double b = loss_.beta()[i], l = loss_.lambda()[i];
-      const double wide = k == LossKind::L1 ? width[i] : std::max(b, width[i]);
+      const bool l1 = k == LossKind::L1 || k == LossKind::L1L2;
+      const double wide = l1 ? width[i] : std::max(b, width[i]);
       beta[i] = wide > 0.0 ? wide : b;
       const bool keeps_slope = k == LossKind::Huber || k == LossKind::PseudoHuber;
       lambda[i] = keeps_slope ? l * b / beta[i] : l;
     }
-    const LossKind kind = k == LossKind::L1 ? LossKind::SmoothL1 : k;
+    const LossKind kind = k == LossKind::L1 || k == LossKind::L1L2 ? LossKind::SmoothL1 : k;
     return std::make_shared<ControlLossCost>(
-        r_, ElementwiseLoss<NU>(kind, beta, lambda, loss_.hessianFloor(), loss_.curvatureModel()),
+        Control(r_ + loss_.lambda2()),
+        ElementwiseLoss<NU>(kind, beta, lambda, loss_.hessianFloor(), loss_.curvatureModel()),
         reference_);
   }
   double addSmoothDerivatives(int, const State&, const Control& u, double weight,
                               Derivatives& out) const override {
+    // The smooth part: e^T R e, and the elastic net's lambda2 e^2.
     const Control e = u - reference_;
-    out.Lu.noalias() += weight * 2.0 * r_.cwiseProduct(e);
-    out.Luu.diagonal().noalias() += weight * 2.0 * r_;
+    const Control r = r_ + loss_.lambda2();
+    out.Lu.noalias() += weight * 2.0 * r.cwiseProduct(e);
+    out.Luu.diagonal().noalias() += weight * 2.0 * r;
     return e.dot(r_.cwiseProduct(e)) + loss_.value(e);
   }
 

@@ -3,6 +3,8 @@
 //   c(u)      = sum_i lambda_i l(u_i; beta_i)                        (NU controls)
 //   dc/du_i   = lambda_i l'(u_i; beta_i)
 //   d2c/du_i2 = max(lambda_i k(u_i; beta_i), hessian_floor)          (diagonal model)
+// The elastic net (L1L2) is L1 plus lambda2_i u_i^2: value + lambda2 u^2, gradient + 2 lambda2 u,
+// curvature + 2 lambda2 (lambda2 >= 0 per control, given only for l1l2; beta is not used).
 //
 // The curvature k of the quadratic model, CurvatureModel:
 //   Exact   k = l''(u): the loss Hessian, as in the paper.
@@ -22,6 +24,8 @@
 // given either once (broadcast) or once per control.
 //
 //   jetddp::ElementwiseLoss<1> loss(jetddp::LossKind::Huber, {1e-3}, {25.0});
+//   jetddp::ElementwiseLoss<1> net(jetddp::LossKind::L1L2, {1e-3}, {0.025}, 1e-6,
+//                                  jetddp::CurvatureModel::Exact, {1e-4});
 //   double c = loss.value(u);  loss.gradient(u);  loss.hessianDiagonal(u);
 #pragma once
 
@@ -61,17 +65,23 @@ class ElementwiseLoss {
 
   ElementwiseLoss(LossKind kind, const std::vector<double>& beta, const std::vector<double>& lambda,
                   double hessian_floor = kDefaultHessianFloor,
-                  CurvatureModel curvature = CurvatureModel::Exact)
+                  CurvatureModel curvature = CurvatureModel::Exact,
+                  const std::vector<double>& lambda2 = {})
       : kind_(kind),
         beta_(expand(beta, "beta")),
         lambda_(expand(lambda, "lambda")),
+        lambda2_(lambda2.empty() ? Control::Zero() : expand(lambda2, "lambda2")),
         floor_(hessian_floor),
         curvature_(curvature) {
+    require(kind == LossKind::L1L2 || lambda2.empty(), "loss ", to_string(kind),
+            ": lambda2 applies to l1l2 only");
     for (int i = 0; i < NU; ++i) {
       require(std::isfinite(beta_[i]) && beta_[i] > 0.0, "loss ", to_string(kind),
               ": beta must be finite and > 0, got ", beta_[i], " for control ", i);
       require(std::isfinite(lambda_[i]) && lambda_[i] >= 0.0, "loss ", to_string(kind),
               ": lambda must be finite and >= 0, got ", lambda_[i], " for control ", i);
+      require(std::isfinite(lambda2_[i]) && lambda2_[i] >= 0.0, "loss ", to_string(kind),
+              ": lambda2 must be finite and >= 0, got ", lambda2_[i], " for control ", i);
     }
     require(std::isfinite(floor_) && floor_ >= 0.0,
             "loss: hessian floor must be finite and >= 0, got ", floor_);
@@ -80,17 +90,20 @@ class ElementwiseLoss {
   LossKind kind() const { return kind_; }
   const Control& beta() const { return beta_; }
   const Control& lambda() const { return lambda_; }
+  const Control& lambda2() const { return lambda2_; }  // the elastic net's quadratic weight
   double hessianFloor() const { return floor_; }
   CurvatureModel curvatureModel() const { return curvature_; }
 
   double value(const Control& u) const {
     double sum = 0.0;
-    for (int i = 0; i < NU; ++i) sum += lambda_[i] * scalarValue(u[i], beta_[i]);
+    for (int i = 0; i < NU; ++i)
+      sum += lambda_[i] * scalarValue(u[i], beta_[i]) + lambda2_[i] * u[i] * u[i];
     return sum;
   }
   Control gradient(const Control& u) const {
     Control g;
-    for (int i = 0; i < NU; ++i) g[i] = lambda_[i] * scalarGradient(u[i], beta_[i]);
+    for (int i = 0; i < NU; ++i)
+      g[i] = lambda_[i] * scalarGradient(u[i], beta_[i]) + 2.0 * lambda2_[i] * u[i];
     return g;
   }
   // The floored curvature of the model (the diagonal of the Hessian model).
@@ -100,7 +113,7 @@ class ElementwiseLoss {
       const double x = u[i], beta = beta_[i];
       const bool chord = curvature_ == CurvatureModel::Secant && (x > beta || x < -beta);
       const double k = chord ? scalarGradient(x, beta) / x : scalarHessian(x, beta);
-      const double curvature = lambda_[i] * k;
+      const double curvature = lambda_[i] * k + 2.0 * lambda2_[i];
       h[i] = curvature < floor_ ? floor_ : curvature;
     }
     return h;
@@ -109,7 +122,8 @@ class ElementwiseLoss {
   double scalarValue(double x, double beta) const {
     switch (kind_) {
       case LossKind::L2: return L2Loss::value(x, beta);
-      case LossKind::L1: return L1Loss::value(x, beta);
+      case LossKind::L1:
+      case LossKind::L1L2: return L1Loss::value(x, beta);
       case LossKind::SmoothL1: return SmoothL1Loss::value(x, beta);
       case LossKind::Huber: return HuberLoss::value(x, beta);
       case LossKind::PseudoHuber: return PseudoHuberLoss::value(x, beta);
@@ -119,7 +133,8 @@ class ElementwiseLoss {
   double scalarGradient(double x, double beta) const {
     switch (kind_) {
       case LossKind::L2: return L2Loss::gradient(x, beta);
-      case LossKind::L1: return L1Loss::gradient(x, beta);
+      case LossKind::L1:
+      case LossKind::L1L2: return L1Loss::gradient(x, beta);
       case LossKind::SmoothL1: return SmoothL1Loss::gradient(x, beta);
       case LossKind::Huber: return HuberLoss::gradient(x, beta);
       case LossKind::PseudoHuber: return PseudoHuberLoss::gradient(x, beta);
@@ -129,7 +144,8 @@ class ElementwiseLoss {
   double scalarHessian(double x, double beta) const {
     switch (kind_) {
       case LossKind::L2: return L2Loss::hessian(x, beta);
-      case LossKind::L1: return L1Loss::hessian(x, beta);
+      case LossKind::L1:
+      case LossKind::L1L2: return L1Loss::hessian(x, beta);
       case LossKind::SmoothL1: return SmoothL1Loss::hessian(x, beta);
       case LossKind::Huber: return HuberLoss::hessian(x, beta);
       case LossKind::PseudoHuber: return PseudoHuberLoss::hessian(x, beta);
@@ -149,6 +165,7 @@ class ElementwiseLoss {
   LossKind kind_;
   Control beta_;
   Control lambda_;
+  Control lambda2_;
   double floor_;
   CurvatureModel curvature_;
 };

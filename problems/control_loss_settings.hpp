@@ -2,7 +2,8 @@
 //
 // Defaults per loss when only the loss is chosen (spec section 4, beta = 1e-3):
 //   huber 25, pseudohuber 25, smoothl1 0.023, l1 0.025 (the same effective L1 weight),
-//   l2 1e-3 (lambda u^2, i.e. R = lambda I).
+//   l2 1e-3 (lambda u^2, i.e. R = lambda I), l1l2 0.025 with lambda2 1e-3 (the elastic net:
+//   the L1 weight of l1 plus the quadratic weight of l2).
 //
 //   jetddp::ControlLossSettings s;  s.loss = jetddp::LossKind::PseudoHuber;
 //   double lambda = s.lambdaOrDefault()[0];   // 25
@@ -22,24 +23,34 @@ inline double defaultLambda(LossKind loss) {
     case LossKind::SmoothL1: return 0.023;
     case LossKind::L1: return 0.025;
     case LossKind::L2: return 1e-3;
+    case LossKind::L1L2: return 0.025;
   }
   return 0.0;
 }
 
+inline constexpr double kDefaultLambda2 = 1e-3;
+
 struct ControlLossSettings {
   LossKind loss = LossKind::Huber;
   std::vector<double> beta = {1e-3};
-  std::vector<double> lambda;  // empty: defaultLambda(loss)
+  std::vector<double> lambda;   // empty: defaultLambda(loss)
+  std::vector<double> lambda2;  // l1l2 only; empty: kDefaultLambda2
   double hessian_floor = kDefaultHessianFloor;
   CurvatureModel curvature = CurvatureModel::Exact;
 
   std::vector<double> lambdaOrDefault() const {
     return lambda.empty() ? std::vector<double>{defaultLambda(loss)} : lambda;
   }
+  // The elastic net's weight; empty (none) for every other loss.
+  std::vector<double> lambda2OrDefault() const {
+    if (loss != LossKind::L1L2) return {};
+    return lambda2.empty() ? std::vector<double>{kDefaultLambda2} : lambda2;
+  }
 
   template <int NU>
   ElementwiseLoss<NU> makeLoss() const {
-    return ElementwiseLoss<NU>(loss, beta, lambdaOrDefault(), hessian_floor, curvature);
+    return ElementwiseLoss<NU>(loss, beta, lambdaOrDefault(), hessian_floor, curvature,
+                               lambda2OrDefault());
   }
 };
 

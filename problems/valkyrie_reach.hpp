@@ -71,15 +71,16 @@ inline std::vector<double> valkyrieStartPosture() {
 }
 
 // The control weight of each loss in the Valkyrie runs: the spec's L2 (1e-3 x 1000) and
-// PseudoHuber (1000) values; Huber the same as PseudoHuber, SmoothL1 and L1 the same
-// effective L1 weight (lambda beta).
+// PseudoHuber (1000) values; Huber the same as PseudoHuber, SmoothL1, L1 and the elastic net
+// the same effective L1 weight (lambda beta).
 inline double valkyrieDefaultLambda(LossKind loss) {
   switch (loss) {
     case LossKind::L2: return 1.0;
     case LossKind::PseudoHuber:
     case LossKind::Huber: return 1000.0;
     case LossKind::SmoothL1:
-    case LossKind::L1: return 1.0;
+    case LossKind::L1:
+    case LossKind::L1L2: return 1.0;
   }
   return 1.0;
 }

@@ -43,6 +43,24 @@ inline SolverKind parseSolverKind(const std::string& name) {
       concat("unknown solver '", name, "': expected one of ddp, ilqr, fddp, boxddp, boxfddp"));
 }
 
+// What a preset computes on a given problem, as independent parts: the second-order
+// dynamics terms (ddp), the box subproblem (boxddp, boxfddp: only where some control has a
+// finite bound) and multiple shooting (fddp, boxfddp: only from a guess whose states leave
+// gaps; from a rollout FDDP takes iLQR's steps and BoxFDDP BoxDDP's, one for one). Two
+// presets with equal variants are the same computation on that problem (`jetddp compare`
+// says so and solves once).
+struct SolverVariant {
+  bool second_order = false;
+  bool box_subproblem = false;
+  bool multiple_shooting = false;
+  bool operator==(const SolverVariant& o) const {
+    return second_order == o.second_order && box_subproblem == o.box_subproblem &&
+           multiple_shooting == o.multiple_shooting;
+  }
+};
+
+inline SolverVariant effectiveVariant(SolverKind kind, bool finite_bounds, bool starts_with_gaps);
+
 // Multiple shooting: keeps the states of a guess and closes the gaps (FDDP, BoxFDDP).
 inline bool isMultipleShooting(SolverKind k) {
   return k == SolverKind::Fddp || k == SolverKind::BoxFddp;
@@ -50,6 +68,14 @@ inline bool isMultipleShooting(SolverKind k) {
 // Solves a box QP in the backward pass and projects the rollout onto the bounds.
 inline bool isBoxConstrained(SolverKind k) {
   return k == SolverKind::BoxDdp || k == SolverKind::BoxFddp;
+}
+
+inline SolverVariant effectiveVariant(SolverKind kind, bool finite_bounds, bool starts_with_gaps) {
+  SolverVariant v;
+  v.second_order = kind == SolverKind::Ddp;
+  v.box_subproblem = isBoxConstrained(kind) && finite_bounds;
+  v.multiple_shooting = isMultipleShooting(kind) && starts_with_gaps;
+  return v;
 }
 
 }  // namespace jetddp

@@ -169,6 +169,47 @@ TEST(Cli, HelpAndVersion) {
 
 namespace {
 
+// Presets that are one computation on the problem are solved once and named: from a rollout
+// FDDP takes iLQR's steps and BoxFDDP BoxDDP's; without finite bounds BoxFDDP is FDDP.
+TEST(Cli, CompareSaysWhenTwoSolversAreTheSameComputation) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_compare_same";
+  std::filesystem::remove_all(dir);
+  const ProgramRun r =
+      run("compare --solvers fddp,ilqr,boxfddp,boxddp --loss l2 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("ilqr is the same computation as fddp on this problem (a feasible start "
+                       "(--init rollout): no gaps to close): solved once"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("boxddp is the same computation as boxfddp"), std::string::npos) << r.out;
+  std::ifstream csv(dir / "compare.csv");
+  std::string header, fddp, ilqr, boxfddp, boxddp;
+  std::getline(csv, header);
+  std::getline(csv, fddp);
+  std::getline(csv, ilqr);
+  std::getline(csv, boxfddp);
+  std::getline(csv, boxddp);
+  EXPECT_EQ(header.substr(header.size() - 8), ",same_as");
+  EXPECT_EQ(ilqr.substr(ilqr.size() - 5), ",fddp");
+  EXPECT_EQ(boxddp.substr(boxddp.size() - 8), ",boxfddp");
+  EXPECT_EQ(fddp.back(), ',');  // solved itself
+  // The twin's row is its result under its own name.
+  EXPECT_EQ(ilqr.substr(5), fddp.substr(5) + "fddp");
+  std::filesystem::remove_all(dir);
+  // From interpolated states the multiple-shooting solvers are their own computation; without
+  // bounds the box solvers are not.
+  const ProgramRun states =
+      run("compare --solvers fddp,ilqr,boxfddp --loss l2 --umin -inf --umax inf --init interpolate "
+          "--out " +
+          dir.string());
+  EXPECT_EQ(states.out.find("ilqr is the same"), std::string::npos) << states.out;
+  EXPECT_NE(states.out.find("boxfddp is the same computation as fddp on this problem (no finite "
+                            "control bound)"),
+            std::string::npos)
+      << states.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, CompareRunsEverySolverOnTheSameProblem) {
   const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_compare";
   std::filesystem::remove_all(dir);

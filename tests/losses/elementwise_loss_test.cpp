@@ -65,7 +65,37 @@ TEST(ElementwiseLoss, RejectsBadParametersNamingThem) {
             "loss: hessian floor must be finite and >= 0, got -1");
 }
 
+// The elastic net: lambda |u| + lambda2 u^2, gradient and curvature against central
+// differences on both sides of the kink and away from it; lambda2 only for l1l2.
+TEST(ElementwiseLoss, ElasticNetIsL1PlusAQuadratic) {
+  const ElementwiseLoss<3> net(LossKind::L1L2, {1e-3}, {0.5, 1.0, 2.0}, 1e-6, CurvatureModel::Exact,
+                               {0.25, 0.0, 3.0});
+  EXPECT_DOUBLE_EQ(net.value(Vec3(-2.0, 0.5, 0.0)), 0.5 * 2.0 + 0.25 * 4.0 + 1.0 * 0.5);
+  const double h = 1e-6;  // below the distance 1e-3 of the nearest point to the kink
+  for (double x : {-1.3, -1e-3, 1e-3, 0.7, 4.0}) {
+    const Vec3 u = Vec3::Constant(x);
+    const Vec3 g = net.gradient(u), k = net.hessianDiagonal(u);
+    for (int i = 0; i < 3; ++i) {
+      Vec3 up = u, down = u;
+      up[i] += h;
+      down[i] -= h;
+      EXPECT_NEAR(g[i], (net.value(up) - net.value(down)) / (2.0 * h),
+                  1e-8 * (1.0 + std::abs(g[i])))
+          << x << " " << i;
+      const double curvature = (net.gradient(up)[i] - net.gradient(down)[i]) / (2.0 * h);
+      EXPECT_NEAR(k[i], std::max(curvature, 1e-6), 1e-6) << x << " " << i;
+    }
+  }
+  EXPECT_DOUBLE_EQ(net.gradient(Vec3::Zero())[2], 0.0);  // the least-norm subgradient at 0
+  EXPECT_THROW(ElementwiseLoss<3>(LossKind::L1, {1.0}, {1.0}, 1e-6, CurvatureModel::Exact, {1.0}),
+               InvalidInput);
+  EXPECT_THROW(
+      ElementwiseLoss<3>(LossKind::L1L2, {1.0}, {1.0}, 1e-6, CurvatureModel::Exact, {-1.0}),
+      InvalidInput);
+}
+
 TEST(LossKind, ParsesNamesAndRejectsUnknown) {
+  EXPECT_EQ(parseLossKind("l1l2"), LossKind::L1L2);
   EXPECT_EQ(parseLossKind("pseudohuber"), LossKind::PseudoHuber);
   EXPECT_EQ(parseLossKind("smoothl1"), LossKind::SmoothL1);
   EXPECT_THROW(parseLossKind("huber2"), InvalidInput);

@@ -70,6 +70,18 @@ TEST(ExactL1, UnboundedSolversKeepExactZeros) {
   }
 }
 
+// The elastic net lambda |u| + lambda2 u^2 (lambda 0.025, lambda2 1e-3): its kink exact, its
+// quadratic in Q_uu. Exact zeros, and a cost between L1's and the same solve's L2 part.
+TEST(ExactL1, ElasticNetKeepsExactZeros) {
+  const Outcome net = solveL1(SolverKind::BoxFddp, LossModel::Auto, LossKind::L1L2);
+  expectSwungUp(net);
+  EXPECT_EQ(net.result.status, SolverStatus::Converged) << net.result.message;
+  EXPECT_GE(net.exact_zeros, 60u);
+  EXPECT_EQ(net.near_zeros, 0u);
+  const Outcome l1 = solveL1(SolverKind::BoxFddp, LossModel::Auto, LossKind::L1);
+  EXPECT_GT(net.result.cost, 0.9 * l1.result.cost);  // the quadratic adds to the L1 cost
+}
+
 // The exact model of SmoothL1 and Huber: controls inside the quadratic well are not exact
 // zeros, but the solve converges and keeps the cost value of the loss (the Taylor and exact
 // solves evaluate the same objective at their solutions).
