@@ -24,6 +24,13 @@
 //       expected decrease = alpha (d1 + alpha d2 / 2), d1 = -sum Qu.k - sum V_x.fbar (+ dv),
 //       d2 = -sum k.Quu k + sum fbar.V_xx fbar (- 2 dv),  dv = sum fbar.V_xx (x^ - x).
 //  4. regularisation schedule and stopping rules of solver_options.hpp.
+// solve() reads as these steps: derivatives(), direction() (backward pass and expected
+// improvement), the stopping test on the model's decrease, lineSearch(),
+// updateRegularization(), the stopping test on the cost change. The parts of the algorithm
+// (second-order terms, box subproblem, multiple shooting) are SolverOptions::resolvedVariant():
+// a preset's or a free combination. With smoothing stages (SolverOptions::smoothing_stages)
+// the running costs are those of the current stage, and a stopping test of a smoothing stage
+// moves on to the next one.
 // All buffers are fixed-size Eigen objects allocated once in the constructor; an iteration
 // allocates nothing (tests/solvers/no_allocation_test.cpp checks it).
 //
@@ -86,7 +93,8 @@ class DdpSolver {
     Vx_.resize(n);
     Vxx_.resize(n);
     gaps_.assign(n, Tangent::Zero());
-    if (options_.kind == SolverKind::Ddp) {
+    variant_ = options_.resolvedVariant();
+    if (variant_.second_order) {
       require(kSecondOrderAvailable,
               "DdpSolver: full DDP differentiates the step twice with "
               "nested Jets of ",
@@ -94,7 +102,7 @@ class DdpSolver {
               " (use ilqr, fddp, boxddp or boxfddp)");
       tensors_.resize(n - 1);
     }
-    box_ = isBoxConstrained(options_.kind) && problem_.has_bounds;
+    box_ = variant_.box_subproblem && problem_.has_bounds;
     // Histories grow with the iterations done; the first few thousand need no reallocation.
     const std::size_t reserve =
         static_cast<std::size_t>(std::min(options_.max_iterations, 4096)) + 1;
@@ -145,172 +153,59 @@ class DdpSolver {
   // the next solve.
   const SolverResult& solve(const TrajectoryType& guess, bool use_states = false) {
     problem_.validateTrajectory(guess, "DdpSolver::solve");
-    const auto start = Clock::now();
+    start_ = Clock::now();
     history_.clear();
-    traj_.U = guess.U;
-    if (clamp())
-      for (auto& u : traj_.U) u = problem_.clamp(u);
-    start_controls_ = traj_.U;             // same size: no allocation
-    for (auto& d : knots_) d.k.setZero();  // the box QP warm-starts from k
-    if (use_states && isMultipleShooting(options_.kind)) {
-      traj_.X = guess.X;
-      feasible_ = false;
-    } else {
-      problem_.rollout(traj_);
-      feasible_ = true;
-    }
-    activateStage(0);
-    cost_ = totalCost(traj_);
-    evaluations_ = 1;
-    mu_ = std::max(options_.reg_init, options_.reg_min);
-    if (!std::isfinite(cost_) || !allFinite(traj_)) {
-      return finish(start, SolverStatus::NonFinite,
+    if (!initialize(guess, use_states))
+      return finish(SolverStatus::NonFinite,
                     "the initial guess gives a non-finite cost or rollout");
-    }
-
-    stationarity_ = gradient_norm_ = initial_gradient_norm_ = NAN;
     bool recalc = true;
     for (int iter = 1; iter <= options_.max_iterations; ++iter) {
-      if (recalc && !computeDerivatives())
-        return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
-                      iter);
-      if (recalc && feasible_ && finalStage()) {
-        // At iteration 1 of a feasible start the trajectory is the initial controls' rollout.
-        if (iter == 1) initial_gradient_norm_ = projectedGradientNorm();
-        stationarity_ = relativeStationarity(false);
-      } else if (recalc) {
-        stationarity_ = NAN;
-      }
+      // 1. Derivatives along the trajectory, after an accepted step or a new stage.
+      if (recalc && !derivatives(iter))
+        return finish(SolverStatus::NonFinite, "non-finite derivatives at iteration %d", iter);
       recalc = false;
-      while (!backwardPass()) {
-        if (mu_ >= options_.reg_max) {
-          return finish(start, SolverStatus::RegularizationLimit,
-                        "Q_uu is not positive definite even with regularisation %g (iteration %d)",
-                        mu_, iter);
-        }
-        increaseRegularization();
-      }
-      updateExpectedImprovement();
-
-      IterationRecord record;
-      record.iteration = iter;
-      record.regularization = mu_;
-      record.expected_improvement = dg_ + 0.5 * dq_;
-      record.stop_measure = std::abs(dg_ + 0.5 * dq_);
-      record.stationarity = stationarity_;
-      if (feasible_ && record.stop_measure < options_.gradient_tolerance && !finalStage()) {
+      // 2. Direction: the backward pass, with the regularisation raised until it succeeds.
+      if (!direction())
+        return finish(SolverStatus::RegularizationLimit,
+                      "Q_uu is not positive definite even with regularisation %g (iteration %d)",
+                      mu_, iter);
+      IterationRecord record = startRecord(iter);
+      // 3. Stopping test on the model's decrease (in a smoothing stage: the next stage).
+      if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
+        if (finalStage()) return stopOnModelDecrease(record);
         nextStage(iter);
         recalc = true;
         continue;
       }
-      if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
+      // 4. Line search.
+      const Step step = lineSearch(record);
+      recalc = step.alpha > 0.0;
+      // 5. Regularisation update.
+      if (!updateRegularization(step.alpha)) {
         record.cost = cost_;
-        record.gap = gapNorm();
-        record.time_s = seconds(start);
+        record.time_s = seconds();
         history_.push_back(record);
-        // A tiny model decrease is convergence only where the gradient is small too: a huge
-        // regularisation or curvature floor shrinks every step, and with it the decrease.
-        if (std::isnan(stationarity_)) stationarity_ = relativeStationarity(true);
-        if (stationarity_ <= options_.stationarity_tolerance)
-          return finish(start, SolverStatus::Converged,
-                        "expected improvement %g below gradient tolerance %g, stationarity %.3g "
-                        "<= %g (projected gradient %.3g)",
-                        record.stop_measure, options_.gradient_tolerance, stationarity_,
-                        options_.stationarity_tolerance, gradient_norm_);
-        return finish(start, SolverStatus::Stalled,
-                      "expected improvement %g below gradient tolerance %g but stationarity %.3g "
-                      "> %g (projected gradient %.3g): the steps are frozen (regularisation %g)",
-                      record.stop_measure, options_.gradient_tolerance, stationarity_,
-                      options_.stationarity_tolerance, gradient_norm_, mu_);
+        return finish(SolverStatus::LineSearchFailed,
+                      "no step length decreased the cost with regularisation at its maximum %g "
+                      "(iteration %d)",
+                      mu_, iter);
       }
-
-      // Line search.
-      double accepted_alpha = 0.0, decrease = 0.0;
-      double alpha = 1.0;
-      for (int i = 0; i < options_.line_search_steps; ++i, alpha *= 0.5) {
-        // On a feasible trajectory the expected decrease is known before the rollout, and
-        // with a non-negative cost a partial sum above the acceptance bound rejects the step.
-        const double model_decrease = alpha * (dg_ + 0.5 * alpha * dq_);
-        const double reject_above = feasible_ && nonnegative_cost_ && model_decrease > 0.0
-                                        ? cost_ - options_.armijo_fraction * model_decrease
-                                        : INFINITY;
-        const double trial_cost = forwardPass(alpha, reject_above);
-        if (!std::isfinite(trial_cost)) continue;
-        const double d1 = dg_ + dv_, d2 = dq_ - 2.0 * dv_;
-        const double expected = alpha * (d1 + 0.5 * alpha * d2);
-        const double actual = cost_ - trial_cost;
-        if (acceptable(expected, actual, d1)) {
-          std::swap(traj_.X, trial_.X);
-          std::swap(traj_.U, trial_.U);
-          decrease = actual;
-          cost_ = trial_cost;
-          accepted_alpha = alpha;
-          record.step_expected = expected;
-          record.step_actual = actual;
-          // A full step closes every gap: the rollout is then the true nonlinear one.
-          if (alpha == 1.0) feasible_ = true;
-          recalc = true;
-          break;
-        }
-      }
-
-      const bool smallest = accepted_alpha == 0.0 || isSmallestStep(accepted_alpha);
-      if (accepted_alpha > options_.step_decrease_threshold) decreaseRegularization();
-      if (smallest) {
-        if (accepted_alpha == 0.0 && mu_ >= options_.reg_max) {
-          record.cost = cost_;
-          record.time_s = seconds(start);
-          history_.push_back(record);
-          return finish(start, SolverStatus::LineSearchFailed,
-                        "no step length decreased the cost with regularisation at its maximum %g "
-                        "(iteration %d)",
-                        mu_, iter);
-        }
-        increaseRegularization();
-      }
-
-      record.cost = cost_;
-      record.step_length = accepted_alpha;
-      // A step of length alpha leaves (1 - alpha) of every gap open.
-      record.gap = feasible_ ? 0.0 : (1.0 - accepted_alpha) * gapNorm();
-      record.time_s = seconds(start);
-      history_.push_back(record);
-      log(record);
-      if (callback_ && !callback_(record)) {
-        return finish(start, SolverStatus::StoppedByCallback,
+      endRecord(record, step.alpha);
+      if (callback_ && !callback_(record))
+        return finish(SolverStatus::StoppedByCallback,
                       "the callback stopped the solver at iteration %d", iter);
-      }
-      if (!finalStage() &&
-          ((accepted_alpha > 0.0 && feasible_ &&
-            std::abs(decrease) < options_.smoothing_tolerance * std::max(1.0, std::abs(cost_))) ||
-           iter - stage_start_ >= options_.smoothing_stage_iterations)) {
+      // 6. Stopping test on the cost change (in a smoothing stage: the next stage), budget.
+      if (!finalStage() && endsStage(step, iter)) {
         nextStage(iter);
         recalc = true;
-      } else if (accepted_alpha > 0.0 && feasible_ &&
-                 std::abs(decrease) < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
-        // A small change alone may be slow progress: test the gradient where the step landed.
-        if (!computeDerivatives())
-          return finish(start, SolverStatus::NonFinite, "non-finite derivatives at iteration %d",
-                        iter);
-        stationarity_ = relativeStationarity(true);
-        if (stationarity_ <= options_.stationarity_tolerance)
-          return finish(start, SolverStatus::Converged,
-                        "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
-                        "%g (projected gradient %.3g)",
-                        std::abs(decrease), options_.cost_tolerance, stationarity_,
-                        options_.stationarity_tolerance, gradient_norm_);
-        return finish(start, SolverStatus::Stalled,
-                      "cost change %g below cost tolerance %g (relative) but stationarity %.3g > "
-                      "%g (projected gradient %.3g)",
-                      std::abs(decrease), options_.cost_tolerance, stationarity_,
-                      options_.stationarity_tolerance, gradient_norm_);
+      } else if (smallCostChange(step, options_.cost_tolerance)) {
+        return stopOnCostChange(step.decrease, iter);
       }
-      if (record.time_s >= options_.max_time_s) {
-        return finish(start, SolverStatus::TimeLimit,
-                      "reached the time limit %g s after %d iterations", options_.max_time_s, iter);
-      }
+      if (record.time_s >= options_.max_time_s)
+        return finish(SolverStatus::TimeLimit, "reached the time limit %g s after %d iterations",
+                      options_.max_time_s, iter);
     }
-    return finish(start, SolverStatus::MaxIterations, "reached the iteration limit %d",
+    return finish(SolverStatus::MaxIterations, "reached the iteration limit %d",
                   options_.max_iterations);
   }
 
@@ -321,6 +216,176 @@ class DdpSolver {
   // nor pay off, so full DDP is compiled only for small models.
   static constexpr int kMaxSecondOrderVariables = 16;
   static constexpr bool kSecondOrderAvailable = NDX + NU <= kMaxSecondOrderVariables;
+
+  // An accepted step of the line search (alpha 0: none) and the cost decrease it made.
+  struct Step {
+    double alpha = 0.0;
+    double decrease = 0.0;
+  };
+
+  // The start of a solve: the guess's controls (projected onto the bounds where the solver
+  // clamps), its states (multiple shooting) or their rollout, the first stage, its cost and
+  // the initial regularisation. False when the cost or rollout is not finite.
+  bool initialize(const TrajectoryType& guess, bool use_states) {
+    traj_.U = guess.U;
+    if (clamp())
+      for (auto& u : traj_.U) u = problem_.clamp(u);
+    start_controls_ = traj_.U;             // same size: no allocation
+    for (auto& d : knots_) d.k.setZero();  // the box QP warm-starts from k
+    if (use_states && variant_.multiple_shooting) {
+      traj_.X = guess.X;
+      feasible_ = false;
+    } else {
+      problem_.rollout(traj_);
+      feasible_ = true;
+    }
+    activateStage(0);
+    cost_ = totalCost(traj_);
+    evaluations_ = 1;
+    mu_ = std::max(options_.reg_init, options_.reg_min);
+    stationarity_ = gradient_norm_ = initial_gradient_norm_ = NAN;
+    return std::isfinite(cost_) && allFinite(traj_);
+  }
+
+  // Step 1: derivatives and gaps, and the stationarity measure where it is defined (a
+  // feasible trajectory of the problem itself). False on a non-finite value.
+  bool derivatives(int iter) {
+    if (!computeDerivatives()) return false;
+    if (feasible_ && finalStage()) {
+      // At iteration 1 of a feasible start the trajectory is the initial controls' rollout.
+      if (iter == 1) initial_gradient_norm_ = projectedGradientNorm();
+      stationarity_ = relativeStationarity(false);
+    } else {
+      stationarity_ = NAN;
+    }
+    return true;
+  }
+
+  // Step 2: gains and value function by the backward pass, raising the regularisation until
+  // Q_uu is positive definite; then the model's expected decrease. False at reg_max.
+  bool direction() {
+    while (!backwardPass()) {
+      if (mu_ >= options_.reg_max) return false;
+      increaseRegularization();
+    }
+    updateExpectedImprovement();
+    return true;
+  }
+
+  IterationRecord startRecord(int iter) const {
+    IterationRecord record;
+    record.iteration = iter;
+    record.regularization = mu_;
+    record.expected_improvement = dg_ + 0.5 * dq_;
+    record.stop_measure = std::abs(dg_ + 0.5 * dq_);
+    record.stationarity = stationarity_;
+    return record;
+  }
+
+  void endRecord(IterationRecord& record, double alpha) {
+    record.cost = cost_;
+    record.step_length = alpha;
+    // A step of length alpha leaves (1 - alpha) of every gap open.
+    record.gap = feasible_ ? 0.0 : (1.0 - alpha) * gapNorm();
+    record.time_s = seconds();
+    history_.push_back(record);
+    log(record);
+  }
+
+  // Step 3: the model predicts (almost) no decrease. Convergence only where the gradient is
+  // small too: a huge regularisation or curvature floor shrinks every step, and with it the
+  // decrease.
+  const SolverResult& stopOnModelDecrease(IterationRecord& record) {
+    record.cost = cost_;
+    record.gap = gapNorm();
+    record.time_s = seconds();
+    history_.push_back(record);
+    if (std::isnan(stationarity_)) stationarity_ = relativeStationarity(true);
+    if (stationarity_ <= options_.stationarity_tolerance)
+      return finish(SolverStatus::Converged,
+                    "expected improvement %g below gradient tolerance %g, stationarity %.3g "
+                    "<= %g (projected gradient %.3g)",
+                    record.stop_measure, options_.gradient_tolerance, stationarity_,
+                    options_.stationarity_tolerance, gradient_norm_);
+    return finish(SolverStatus::Stalled,
+                  "expected improvement %g below gradient tolerance %g but stationarity %.3g "
+                  "> %g (projected gradient %.3g): the steps are frozen (regularisation %g)",
+                  record.stop_measure, options_.gradient_tolerance, stationarity_,
+                  options_.stationarity_tolerance, gradient_norm_, mu_);
+  }
+
+  // Step 4: backtracking alpha = 1, 1/2, ... with the acceptance rule of acceptable(); an
+  // accepted trial becomes the trajectory.
+  Step lineSearch(IterationRecord& record) {
+    Step step;
+    double alpha = 1.0;
+    for (int i = 0; i < options_.line_search_steps; ++i, alpha *= 0.5) {
+      // On a feasible trajectory the expected decrease is known before the rollout, and
+      // with a non-negative cost a partial sum above the acceptance bound rejects the step.
+      const double model_decrease = alpha * (dg_ + 0.5 * alpha * dq_);
+      const double reject_above = feasible_ && nonnegative_cost_ && model_decrease > 0.0
+                                      ? cost_ - options_.armijo_fraction * model_decrease
+                                      : INFINITY;
+      const double trial_cost = forwardPass(alpha, reject_above);
+      if (!std::isfinite(trial_cost)) continue;
+      const double d1 = dg_ + dv_, d2 = dq_ - 2.0 * dv_;
+      const double expected = alpha * (d1 + 0.5 * alpha * d2);
+      const double actual = cost_ - trial_cost;
+      if (acceptable(expected, actual, d1)) {
+        std::swap(traj_.X, trial_.X);
+        std::swap(traj_.U, trial_.U);
+        step.decrease = actual;
+        step.alpha = alpha;
+        cost_ = trial_cost;
+        record.step_expected = expected;
+        record.step_actual = actual;
+        // A full step closes every gap: the rollout is then the true nonlinear one.
+        if (alpha == 1.0) feasible_ = true;
+        return step;
+      }
+    }
+    return step;
+  }
+
+  // Step 5: a long step lowers the regularisation, the shortest or none raises it. False when
+  // no step was accepted with the regularisation at its maximum.
+  bool updateRegularization(double alpha) {
+    const bool smallest = alpha == 0.0 || isSmallestStep(alpha);
+    if (alpha > options_.step_decrease_threshold) decreaseRegularization();
+    if (!smallest) return true;
+    if (alpha == 0.0 && mu_ >= options_.reg_max) return false;
+    increaseRegularization();
+    return true;
+  }
+
+  // Step 6: an accepted step that changed the (feasible) cost by less than `tolerance`
+  // relative.
+  bool smallCostChange(const Step& step, double tolerance) const {
+    return step.alpha > 0.0 && feasible_ &&
+           std::abs(step.decrease) < tolerance * std::max(1.0, std::abs(cost_));
+  }
+  bool endsStage(const Step& step, int iter) const {
+    return smallCostChange(step, options_.smoothing_tolerance) ||
+           iter - stage_start_ >= options_.smoothing_stage_iterations;
+  }
+
+  // A small cost change alone may be slow progress: the gradient where the step landed decides.
+  const SolverResult& stopOnCostChange(double decrease, int iter) {
+    if (!computeDerivatives())
+      return finish(SolverStatus::NonFinite, "non-finite derivatives at iteration %d", iter);
+    stationarity_ = relativeStationarity(true);
+    if (stationarity_ <= options_.stationarity_tolerance)
+      return finish(SolverStatus::Converged,
+                    "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
+                    "%g (projected gradient %.3g)",
+                    std::abs(decrease), options_.cost_tolerance, stationarity_,
+                    options_.stationarity_tolerance, gradient_norm_);
+    return finish(SolverStatus::Stalled,
+                  "cost change %g below cost tolerance %g (relative) but stationarity %.3g > "
+                  "%g (projected gradient %.3g)",
+                  std::abs(decrease), options_.cost_tolerance, stationarity_,
+                  options_.stationarity_tolerance, gradient_norm_);
+  }
 
   // Per-knot buffers, allocated once.
   struct KnotData {
@@ -341,9 +406,7 @@ class DdpSolver {
     return alpha <= std::pow(0.5, options_.line_search_steps - 1) * (1.0 + 1e-12);
   }
 
-  static double seconds(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-  }
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   static bool allFinite(const TrajectoryType& traj) {
     for (const auto& x : traj.X)
@@ -356,8 +419,7 @@ class DdpSolver {
   // Records the outcome in result_. The message is formatted into a fixed buffer and copied
   // into a string reserved in the constructor: finishing a solve allocates nothing.
   template <class... Args>
-  const SolverResult& finish(Clock::time_point start, SolverStatus status, const char* format,
-                             Args... args) {
+  const SolverResult& finish(SolverStatus status, const char* format, Args... args) {
     // A stop inside a smoothing stage reports the cost of the problem itself.
     if (!finalStage()) {
       activateStage(stages_.size() - 1);
@@ -382,7 +444,7 @@ class DdpSolver {
     result_.stationarity = stationarity_;
     result_.gradient_norm = gradient_norm_;
     result_.history.assign(history_.begin(), history_.end());
-    result_.wall_time_s = seconds(start);
+    result_.wall_time_s = seconds();
     return result_;
   }
 
@@ -809,10 +871,12 @@ class DdpSolver {
   std::vector<Control> start_controls_;  // the solve's initial controls
   bool feasible_ = true;
   bool nonnegative_cost_ = false;
+  SolverVariant variant_;  // the parts of the algorithm (SolverOptions::resolvedVariant)
   bool box_ = false;
   int evaluations_ = 0;
   SolverResult result_;
   TrajectoryType zero_guess_;
+  Clock::time_point start_;  // of the current solve
   char message_[256] = {};
 };
 

@@ -70,6 +70,9 @@ inline bool isBoxConstrained(SolverKind k) {
   return k == SolverKind::BoxDdp || k == SolverKind::BoxFddp;
 }
 
+// The parts a preset asks for (what it runs where the problem has bounds and the guess gaps).
+inline SolverVariant presetVariant(SolverKind kind) { return effectiveVariant(kind, true, true); }
+
 inline SolverVariant effectiveVariant(SolverKind kind, bool finite_bounds, bool starts_with_gaps) {
   SolverVariant v;
   v.second_order = kind == SolverKind::Ddp;

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <ostream>
 
 #include "core/error.hpp"
@@ -31,7 +32,12 @@ namespace jetddp {
 // The defaults are the program's (`jetddp solve`, the cart-pole of the spec's section 4);
 // each built-in problem recommends its own (problems/*: satelliteTrackingSolverOptions(), ...).
 struct SolverOptions {
+  // A preset of the algorithm's parts (solver_kind.hpp); `variant`, when set, combines them
+  // freely instead, e.g. the box subproblem with the second-order terms:
+  //   o.variant = jetddp::SolverVariant{true, true, false};
   SolverKind kind = SolverKind::BoxFddp;
+  std::optional<SolverVariant> variant;
+  SolverVariant resolvedVariant() const { return variant ? *variant : presetVariant(kind); }
   int max_iterations = 1000;
   double gradient_tolerance = 1e-5;
   double cost_tolerance = 1e-6;

@@ -119,3 +119,41 @@ TEST(BoxFddp, InfeasibleStartClosesGapsInsideBounds) {
 
 }  // namespace
 }  // namespace jetddp
+
+namespace jetddp {
+namespace {
+
+// The algorithm's parts as free options: a preset's variant gives the preset's solve step for
+// step, and the box subproblem combines with the second-order terms (no preset has both).
+TEST(SolverVariant, PresetsAndFreeCombinations) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::Huber;
+  const auto problem = makeCartPoleSwingUp(s);
+  SolverOptions preset = cartPoleOptions(SolverKind::BoxFddp);
+  SolverOptions free = cartPoleOptions(SolverKind::Ilqr);  // the kind is overridden
+  free.variant = presetVariant(SolverKind::BoxFddp);
+  DdpSolver<CartPoleModel> a(problem, preset), b(problem, free);
+  const SolverResult ra = a.solve(), rb = b.solve();
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_EQ(ra.cost, rb.cost);
+
+  SolverOptions box_ddp = cartPoleOptions(SolverKind::BoxDdp);
+  box_ddp.variant = SolverVariant{true, true, false};  // second order + box subproblem
+  DdpSolver<CartPoleModel> c(problem, box_ddp);
+  const SolverResult rc = c.solve();
+  EXPECT_NE(rc.status, SolverStatus::NonFinite);
+  EXPECT_NEAR(c.solution().X.back()[1], M_PI, 1e-2);
+  for (const auto& u : c.solution().U) EXPECT_LE(std::abs(u[0]), 30.0);
+  // Not the same computation as BoxDDP without the second-order terms.
+  DdpSolver<CartPoleModel> d(problem, cartPoleOptions(SolverKind::BoxDdp));
+  EXPECT_NE(d.solve().cost, rc.cost);
+  EXPECT_TRUE(effectiveVariant(SolverKind::Fddp, true, false) ==
+              effectiveVariant(SolverKind::Ilqr, true, false));
+  EXPECT_FALSE(effectiveVariant(SolverKind::Fddp, true, true) ==
+               effectiveVariant(SolverKind::Ilqr, true, true));
+  EXPECT_TRUE(effectiveVariant(SolverKind::BoxFddp, false, false) ==
+              effectiveVariant(SolverKind::Fddp, false, false));
+}
+
+}  // namespace
+}  // namespace jetddp
