@@ -9,7 +9,7 @@ that found it to bench/best_known_costs.csv, which the benchmark reads.
 
   scripts/best_known.py [--jetddp build/jetddp] [--jobs 2] [--out bench/best_known_costs.csv]
 
-Takes about 10 minutes on 2 cores (the satellite runs dominate).
+Takes about 25 minutes on 2 cores with --jobs 1 (the satellite runs dominate).
 """
 import argparse
 import concurrent.futures
