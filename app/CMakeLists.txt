@@ -17,6 +17,8 @@ add_executable(jetddp_cli
   solve_command.cpp
   compare_command.cpp
   grid_command.cpp
+  lambda_cells.cpp
+  path_command.cpp
   mpc_command.cpp
   problems/cartpole.cpp
   problems/pendulum.cpp

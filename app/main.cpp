@@ -3,6 +3,7 @@
 //   jetddp solve [flags]     solve a reference problem (jetddp solve --help)
 //   jetddp compare [flags]   several solvers on one problem (jetddp compare --help)
 //   jetddp grid [flags]      a (loss, beta, lambda) grid of solves (jetddp grid --help)
+//   jetddp path [flags]      a warm-started lambda path (jetddp path --help)
 //   jetddp data [FILE]       where the shipped data is looked for / found
 //   jetddp --help | --version
 #include <exception>
@@ -12,6 +13,7 @@
 #include "app/compare_command.hpp"
 #include "app/grid_command.hpp"
 #include "app/mpc_command.hpp"
+#include "app/path_command.hpp"
 #include "app/solve_command.hpp"
 #include "core/data_files.hpp"
 #include "core/error.hpp"
@@ -27,6 +29,7 @@ commands:
              satellite, valkyrie, quadrotor)
   compare    run several solvers (DDP family, NLopt L-BFGS) on the identical problem
   grid       solve a (loss, beta, lambda) grid in parallel, one CSV row per cell
+  path       solve along a lambda path, each solve warm-started from the previous one
   mpc        closed-loop simulation: re-solve from the measured state every control step
              (cartpole, pendulum, satellite), with model error, noise and a push
   data       the folders searched for the shipped data ($JETDDP_DATA_DIR, the install
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     if (command == "solve") return jetddp::runSolveCommand(argc, argv, 2);
     if (command == "compare") return jetddp::runCompareCommand(argc, argv, 2);
     if (command == "grid") return jetddp::runGridCommand(argc, argv, 2);
+    if (command == "path") return jetddp::runPathCommand(argc, argv, 2);
     if (command == "mpc") return jetddp::runMpcCommand(argc, argv, 2);
     if (command == "data") {
       if (argc > 3) {

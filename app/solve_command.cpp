@@ -2,16 +2,68 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 
+#include "app/lambda_cells.hpp"
 #include "app/run_settings.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
+#include "solvers/lambda_search.hpp"
 
 namespace jetddp {
 
 namespace {
-void declareSolveFlags(ArgParser& args) { declareRunFlags(args, "solve"); }
+void declareSolveFlags(ArgParser& args) {
+  args.declare({"--target-zeros", "F",
+                "find the smallest lambda (one for every control) whose converged solution has "
+                "at least the fraction F of its controls zero (|u - u_ref| <= beta), within "
+                "0.01 of F or the nearest count achievable; a warm-started search in log lambda "
+                "from --lambda",
+                ""});
+  args.declare({"--exact", "", "--target-zeros counts exact zeros (u - u_ref == 0.0)", ""});
+  args.declare({"--max-task-cost", "C",
+                "find the largest lambda whose converged solution has task cost <= C (within "
+                "1%)",
+                ""});
+  args.declare({"--max-solves", "N", "solve budget of --target-zeros / --max-task-cost", "40"});
+  declareRunFlags(args, "solve");
+}
+
+// --target-zeros / --max-task-cost: the target, validated (UsageError naming the flag).
+LambdaTarget targetOf(const ArgParser& args) {
+  if (args.has("--target-zeros") && args.has("--max-task-cost"))
+    throw UsageError("--target-zeros and --max-task-cost exclude each other");
+  LambdaTarget t;
+  if (args.has("--target-zeros")) {
+    t.kind = LambdaTarget::ZeroFraction;
+    t.value = args.number("--target-zeros", 0.6, {0.0, 1.0});
+  } else {
+    t.kind = LambdaTarget::MaxTaskCost;
+    t.value = args.number("--max-task-cost", 0.0, nonNegative());
+  }
+  if (args.has("--exact") && t.kind != LambdaTarget::ZeroFraction)
+    throw UsageError("--exact applies to --target-zeros only");
+  t.exact = args.has("--exact");
+  t.max_solves = args.integer("--max-solves", 40, 1, 1000);
+  return t;
+}
+
+std::string searchText(const LambdaTarget& t, const LambdaSearch& s) {
+  std::ostringstream out;
+  out << "  target         ";
+  if (t.kind == LambdaTarget::ZeroFraction)
+    out << "zero fraction >= " << t.value
+        << (t.exact ? " (exact zeros)" : " (|u - u_ref| <= beta)");
+  else
+    out << "task cost <= " << t.value;
+  out << "\n  search         "
+      << (s.met ? (s.close ? "met" : "met (nearest achievable)") : "not met") << ": " << s.message
+      << "; " << s.solves << " solves in " << s.time_s << " s";
+  if (s.met) out << "; lambda " << s.lambda << ", measure " << t.measure(s.best);
+  out << "\n";
+  return out.str();
+}
 }  // namespace
 
 std::string solveUsage() {
@@ -27,9 +79,62 @@ BoxFDDP, Huber loss beta 1e-3, lambda 25.
          R"(
 With --out DIR: summary.json, trajectory.csv (t, states, controls, named by the model; the
 last knot's controls are nan), iterations.csv; scripts/plot_run.py DIR draws them.
-Exit code: 0 converged, 3 stopped without converging, 2 bad usage, 1 other errors.
+With --target-zeros or --max-task-cost: the summary of the lambda found, the search's lines
+(lambda, solves, time), and with --out DIR also DIR/search.csv (every solve, as path.csv).
+Exit code: 0 converged (and the target met), 3 stopped without converging or the target not
+met, 2 bad usage, 1 other errors.
 )";
 }
+
+namespace {
+// The lambda search; prints the found cell's summary with the search's lines (or, JSON: the
+// summary with target fields), writes its run folder, and every solve to DIR/search.csv.
+int solveForTarget(const ArgParser& args, const ProblemEntry& entry, const RunSettings& settings) {
+  const LambdaTarget target = targetOf(args);
+  if (settings.control.lambda.size() != 1)
+    throw UsageError(
+        concat("--target-zeros and --max-task-cost search one lambda for every control: "
+               "--lambda needs one starting value, got ",
+               settings.control.lambda.size()));
+  const double lambda0 = settings.control.lambda[0] > 0.0 ? settings.control.lambda[0] : 1.0;
+  entry.prepare(args, settings);  // bad values fail before any solve
+  const LambdaSearch search =
+      searchLambda(programPathCells(args, entry, settings), target, lambda0);
+  const PathCell& shown = search.met ? search.best : search.cells.back();
+  if (!settings.out.empty()) {
+    const std::string json = summaryJson(shown.summary);
+    const std::string trajectory = shown.trajectory_csv ? shown.trajectory_csv() : std::string();
+    const std::string iterations = iterationsCsv(shown.history);
+    std::ostringstream cells;
+    cells << kPathHeader << '\n';
+    for (const PathCell& c : search.cells) cells << pathCsvRow(c);
+    const std::filesystem::path dir = makeOutputDirectory(settings.out);
+    writeFileAtomically(dir / "trajectory.csv", trajectory);
+    writeFileAtomically(dir / "iterations.csv", iterations);
+    writeFileAtomically(dir / "search.csv", cells.str());
+    writeFileAtomically(dir / "summary.json", json);
+  }
+  if (settings.json) {
+    // The summary with the search's fields added before its closing brace.
+    std::string json = summaryJson(shown.summary);
+    const std::size_t close = json.rfind('}');
+    std::ostringstream extra;
+    extra.precision(17);
+    extra << ",\n  \"target_met\": " << (search.met ? "true" : "false")
+          << ",\n  \"target_close\": " << (search.close ? "true" : "false")
+          << ",\n  \"target_lambda\": " << (search.met ? search.lambda : 0.0)
+          << ",\n  \"target_measure\": " << target.measure(shown)
+          << ",\n  \"target_solves\": " << search.solves
+          << ",\n  \"target_time_s\": " << search.time_s << "\n";
+    const std::size_t last = json.find_last_not_of(" \n", close - 1);
+    json = json.substr(0, last + 1) + extra.str() + json.substr(close);
+    std::cout << json;
+  } else {
+    std::cout << summaryText(shown.summary) << searchText(target, search);
+  }
+  return search.met && shown.summary.converged ? 0 : 3;
+}
+}  // namespace
 
 int runSolveCommand(int argc, const char* const* argv, int first) {
   return reportingErrors("solve", [&] {
@@ -43,6 +148,8 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
     const ProblemEntry& entry = chosenProblem(args);
     const RunSettings settings = readRunSettings(args, entry);
     checkSolverName(settings.solver);
+    if (args.has("--target-zeros") || args.has("--max-task-cost"))
+      return solveForTarget(args, entry, settings);
     const PreparedProblem problem = entry.prepare(args, settings);
     const ProblemRun run = problem.solve(settings.solver, {}, nullptr);
     if (!settings.out.empty()) {

@@ -81,6 +81,14 @@ class CostTerm {
     (void)width;
     return nullptr;
   }
+  // The zero criterion of a sparsity-inducing control loss: a control counts as zero when
+  // |u_i - center_i| <= beta_i (the paper's). Fills both and returns true for such a term;
+  // the DDP solvers log the support with it (solvers/support_tracker.hpp).
+  virtual bool zeroCriterion(Control& beta, Control& center) const {
+    (void)beta;
+    (void)center;
+    return false;
+  }
   // The derivatives of the cost without its kinkedPart(); returns the full unweighted value.
   virtual double addSmoothDerivatives(int knot, const State& x, const Control& u, double weight,
                                       Derivatives& out) const {

@@ -49,6 +49,13 @@ struct IterationRecord {
   double step_expected = 0.0;  // model decrease of the accepted step (0: none taken)
   double step_actual = 0.0;    // actual cost decrease of the accepted step
   double time_s = 0.0;         // wall time since the solve started
+  // The support after the iteration (solvers/support_tracker.hpp): controls exactly at the
+  // sparse loss's zero, within its beta (exact zeros included), at a bound (not within beta),
+  // and how many changed state during the iteration.
+  int zeros_exact = 0;
+  int zeros_within_beta = 0;
+  int at_bound = 0;
+  int support_changes = 0;
 };
 
 struct SolverResult {

@@ -78,6 +78,12 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
     phi.center = reference_;
     return true;
   }
+  bool zeroCriterion(Control& beta, Control& center) const override {
+    if (loss_.kind() == LossKind::L2) return false;
+    beta = loss_.beta();
+    center = reference_;
+    return true;
+  }
   // L1 becomes SmoothL1 of that width (the elastic net: SmoothL1 plus lambda2 in R); SmoothL1
   // widens its well; Huber and PseudoHuber widen beta and scale lambda by beta / beta' so that
   // their slope lambda beta far from zero stays.

@@ -3,7 +3,8 @@
 //   DIR/summary.json     the summary (io/run_summary.hpp)
 //   DIR/trajectory.csv   t, states, controls per knot (io/trajectory_csv.hpp)
 //   DIR/iterations.csv   one row per solver iteration (cost, gap, regularisation, step,
-//                        expected improvement, stopping measure, time)
+//                        expected improvement, stopping measure, time, stationarity, support:
+//                        zeros within beta and exact, at a bound, changes)
 // Each file is written to a temporary file and renamed into place when complete, so an
 // interrupted run leaves the previous files intact. `scripts/plot_run.py DIR` draws it.
 //

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Draws one run folder (jetddp solve --out DIR, or io/run_folder.hpp for any model; or
-jetddp mpc --out DIR) to PNG.
+jetddp mpc --out DIR; or jetddp path --out DIR) to PNG.
 
-    scripts/plot_run.py DIR [-o FILE.png]      (default DIR/run.png)
+    scripts/plot_run.py DIR [-o FILE.png]      (default DIR/run.png; a path: DIR/pareto.png)
+
+A path folder (path.csv) gets its Pareto figure: task cost against zero controls, lambda as colour.
 
 Three panels: the states over time (named by the model; with many coordinates, the ones that
 move most are labelled), the controls as held steps with their bounds (dashed) and the zero
@@ -89,11 +91,52 @@ def plot_lines(ax, t, values, names, step):
     ax.grid(alpha=0.3)
 
 
+def plot_path(directory, output):
+    """The Pareto figure of a lambda path (jetddp path --out DIR): task cost against zero
+    controls, one point per lambda coloured by log10 lambda, the cold-start cells ringed."""
+    with open(os.path.join(directory, "path.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        fail(directory + "/path.csv has no rows")
+    lam = np.array([float(r["lambda"]) for r in rows])
+    zeros = np.array([int(r["zero_controls"]) for r in rows])
+    task = np.array([float(r["task_cost"]) for r in rows])
+    converged = np.array([r["converged"] == "1" for r in rows])
+    fig, ax = plt.subplots(figsize=(8, 6))
+    colour = np.log10(np.maximum(lam, 1e-300))
+    points = ax.scatter(zeros[converged], task[converged], c=colour[converged], cmap="viridis",
+                        s=40, label="converged")
+    if (~converged).any():
+        ax.scatter(zeros[~converged], task[~converged], c=colour[~converged], cmap="viridis",
+                   marker="x", s=40, label="not converged")
+    order = np.argsort(lam)
+    ax.plot(zeros[order], task[order], color="0.7", linewidth=0.8, zorder=0)
+    ax.set_yscale("log")
+    ax.set_xlabel("zero controls (|u - u_ref| <= beta) of %s" % rows[0]["num_controls"])
+    ax.set_ylabel("task cost")
+    fig.colorbar(points, ax=ax, label="log10 lambda")
+    solves = sum(int(r["solves"]) for r in rows)
+    ax.set_title("lambda path: %d lambdas, %d solves, %d converged" % (len(rows), solves, converged.sum()))
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    output = output or os.path.join(directory, "pareto.png")
+    tmp = output + ".tmp.png"
+    fig.savefig(tmp, dpi=100)
+    os.replace(tmp, output)
+    print("plot_run.py: wrote " + output)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("run", help="run folder (summary.json, trajectory.csv, iterations.csv)")
-    parser.add_argument("-o", "--output", help="PNG file (default RUN/run.png)")
+    parser.add_argument("run", help="run folder (summary.json, trajectory.csv, iterations.csv), "
+                        "or a jetddp path folder (path.csv)")
+    parser.add_argument("-o", "--output", help="PNG file (default RUN/run.png; a path: RUN/pareto.png)")
     args = parser.parse_args()
+    if os.path.isfile(os.path.join(args.run, "path.csv")) and not os.path.isfile(
+            os.path.join(args.run, "summary.json")):
+        plot_path(args.run, args.output)
+        return
     closed_loop = os.path.isfile(os.path.join(args.run, "closed_loop.csv"))
     if closed_loop:
         summary, header, data, nx, nu, cycles = read_closed_loop(args.run)

@@ -59,6 +59,7 @@
 #include "solvers/cholesky_solve.hpp"
 #include "solvers/kinked_qp.hpp"
 #include "solvers/solver_options.hpp"
+#include "solvers/support_tracker.hpp"
 
 namespace jetddp {
 
@@ -111,8 +112,12 @@ class DdpSolver {
     result_.message.reserve(sizeof message_);
     zero_guess_ = TrajectoryType(problem_.knots);
     start_controls_.resize(n - 1);
+    zero_controls_.assign(n - 1, Control::Zero());
+    if (problem_.has_bounds)
+      for (auto& u : zero_controls_) u = problem_.clamp(u);
     nonnegative_cost_ = problem_.costIsNonNegative();
     buildStages();
+    buildSupportTracker();
   }
 
   void setCallback(Callback callback) { callback_ = std::move(callback); }
@@ -155,6 +160,7 @@ class DdpSolver {
     problem_.validateTrajectory(guess, "DdpSolver::solve");
     start_ = Clock::now();
     history_.clear();
+    logHeader();
     if (!initialize(guess, use_states))
       return finish(SolverStatus::NonFinite,
                     "the initial guess gives a non-finite cost or rollout");
@@ -184,6 +190,7 @@ class DdpSolver {
       if (!updateRegularization(step.alpha)) {
         record.cost = cost_;
         record.time_s = seconds();
+        recordSupport(record);
         history_.push_back(record);
         return finish(SolverStatus::LineSearchFailed,
                       "no step length decreased the cost with regularisation at its maximum %g "
@@ -198,13 +205,19 @@ class DdpSolver {
       if (!finalStage() && endsStage(step, iter)) {
         nextStage(iter);
         recalc = true;
-      } else if (smallCostChange(step, options_.cost_tolerance)) {
+      } else if (smallCostChange(step, options_.cost_tolerance) && supportSettled()) {
         return stopOnCostChange(step.decrease, iter);
       }
       if (record.time_s >= options_.max_time_s)
         return finish(SolverStatus::TimeLimit, "reached the time limit %g s after %d iterations",
                       options_.max_time_s, iter);
     }
+    const int changes = support_.counts().structural_changes;
+    if (changes > 0 && options_.settle_support)
+      return finish(SolverStatus::MaxIterations,
+                    "reached the iteration limit %d with the support still changing (%d "
+                    "controls entered or left a zero or a bound in the last iteration)",
+                    options_.max_iterations, changes);
     return finish(SolverStatus::MaxIterations, "reached the iteration limit %d",
                   options_.max_iterations);
   }
@@ -232,6 +245,7 @@ class DdpSolver {
       for (auto& u : traj_.U) u = problem_.clamp(u);
     start_controls_ = traj_.U;             // same size: no allocation
     for (auto& d : knots_) d.k.setZero();  // the box QP warm-starts from k
+    support_.reset(traj_.U);
     if (use_states && variant_.multiple_shooting) {
       traj_.X = guess.X;
       feasible_ = false;
@@ -250,10 +264,15 @@ class DdpSolver {
   // Step 1: derivatives and gaps, and the stationarity measure where it is defined (a
   // feasible trajectory of the problem itself). False on a non-finite value.
   bool derivatives(int iter) {
+    // The measure's reference at zero controls: taken before the trajectory's derivatives,
+    // whose buffers it borrows.
+    if (iter == 1 && options_.stationarity_from_zero_controls && finalStage())
+      initial_gradient_norm_ = gradientAtReferenceControls();
     if (!computeDerivatives()) return false;
     if (feasible_ && finalStage()) {
       // At iteration 1 of a feasible start the trajectory is the initial controls' rollout.
-      if (iter == 1) initial_gradient_norm_ = projectedGradientNorm();
+      if (iter == 1 && !options_.stationarity_from_zero_controls)
+        initial_gradient_norm_ = projectedGradientNorm();
       stationarity_ = relativeStationarity(false);
     } else {
       stationarity_ = NAN;
@@ -288,8 +307,23 @@ class DdpSolver {
     // A step of length alpha leaves (1 - alpha) of every gap open.
     record.gap = feasible_ ? 0.0 : (1.0 - alpha) * gapNorm();
     record.time_s = seconds();
+    recordSupport(record);
     history_.push_back(record);
     log(record);
+  }
+
+  // The support after the iteration (its counts and changes: support_tracker.hpp).
+  void recordSupport(IterationRecord& record) {
+    const SupportCounts& c = support_.update(traj_.U);
+    record.zeros_exact = c.exact_zero;
+    record.zeros_within_beta = c.within_beta;
+    record.at_bound = c.at_bound;
+    record.support_changes = c.changed;
+  }
+  // Whether the cost-change rule may stop here: the iteration left the structural support
+  // (exact zeros, bounds) as it was (SolverOptions::settle_support).
+  bool supportSettled() const {
+    return !options_.settle_support || support_.counts().structural_changes == 0;
   }
 
   // Step 3: the model predicts (almost) no decrease. Convergence only where the gradient is
@@ -299,7 +333,9 @@ class DdpSolver {
     record.cost = cost_;
     record.gap = gapNorm();
     record.time_s = seconds();
+    recordSupport(record);
     history_.push_back(record);
+    log(record);
     if (std::isnan(stationarity_)) stationarity_ = relativeStationarity(true);
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
@@ -550,7 +586,7 @@ class DdpSolver {
     if (gradient_norm_ <= options_.stationarity_absolute) return 0.0;
     if (std::isnan(initial_gradient_norm_)) {
       if (!at_stop) return NAN;  // mid-solve the derivative buffers are still needed
-      initial_gradient_norm_ = gradientAtInitialControls();
+      initial_gradient_norm_ = gradientAtReferenceControls();
     }
     return gradient_norm_ / initial_gradient_norm_;
   }
@@ -586,12 +622,19 @@ class DdpSolver {
     return norm;
   }
 
-  // projectedGradientNorm() at the initial controls rolled out; the solution stays in traj_
-  // (swapped aside into trial_ meanwhile), the derivative buffers are overwritten.
-  double gradientAtInitialControls() {
+  // projectedGradientNorm() at the measure's reference controls (the initial ones, or zero:
+  // SolverOptions::stationarity_from_zero_controls) rolled out.
+  double gradientAtReferenceControls() {
+    return options_.stationarity_from_zero_controls ? gradientAtControls(zero_controls_)
+                                                    : gradientAtControls(start_controls_);
+  }
+
+  // projectedGradientNorm() at `controls` rolled out; the solution stays in traj_ (swapped
+  // aside into trial_ meanwhile), the derivative buffers are overwritten.
+  double gradientAtControls(const std::vector<Control>& controls) {
     std::swap(traj_.X, trial_.X);
     std::swap(traj_.U, trial_.U);
-    traj_.U = start_controls_;
+    traj_.U = controls;
     const bool was_feasible = feasible_;
     feasible_ = true;
     problem_.rollout(traj_);
@@ -762,6 +805,11 @@ class DdpSolver {
     cost_ = totalCost(traj_);
     stage_start_ = iter;
     stationarity_ = NAN;
+    // The measure's reference, the problem's gradient at the initial controls, is taken now,
+    // while the derivative buffers are free (they are recomputed next iteration): the
+    // measure is then logged through the last stage, not only at its stop.
+    if (finalStage() && std::isnan(initial_gradient_norm_) && feasible_)
+      initial_gradient_norm_ = gradientAtReferenceControls();
   }
 
   double runningCost(int t, const State& x, const Control& u) const {
@@ -826,13 +874,30 @@ class DdpSolver {
     return cost <= reject_above ? cost : INFINITY;
   }
 
+  // The zero criterion of the first running term with one (CostTerm::zeroCriterion; none:
+  // exact zeros of u), and the bounds where the solver keeps the controls within them.
+  void buildSupportTracker() {
+    Control beta = Control::Zero(), center = Control::Zero();
+    for (const auto& term : problem_.running)
+      if (term->zeroCriterion(beta, center)) break;
+    support_ = SupportTracker<NU>(problem_.knots - 1, beta, center, problem_.lower, problem_.upper,
+                                  clamp());
+  }
+
+  // --verbose: a header, then one row per iteration (log()); "grad" is the stationarity
+  // measure, the last four columns the support (IterationRecord).
+  void logHeader() const {
+    if (options_.log == nullptr) return;
+    *options_.log << " iter  cost            gap       reg      step    dV_exp     grad       "
+                     "zeros  exact  bound  changed\n";
+  }
   void log(const IterationRecord& r) const {
     if (options_.log == nullptr) return;
     char line[192];
-    std::snprintf(line, sizeof line,
-                  "%5d  cost %.8e  gap %.2e  reg %.1e  step %.4f  dV_exp %.3e  grad %.3e\n",
-                  r.iteration, r.cost, r.gap, r.regularization, r.step_length,
-                  r.expected_improvement, r.stationarity);
+    std::snprintf(
+        line, sizeof line, "%5d  %.8e  %.2e  %.1e  %.4f  %.3e  %.3e  %5d  %5d  %5d  %7d\n",
+        r.iteration, r.cost, r.gap, r.regularization, r.step_length, r.expected_improvement,
+        r.stationarity, r.zeros_within_beta, r.zeros_exact, r.at_bound, r.support_changes);
     *options_.log << line;
   }
 
@@ -852,6 +917,7 @@ class DdpSolver {
   MatUX rhsK_;                              // Qux on the free controls (box variants)
   BoxQP<NU> box_qp_;
   KinkedQP<NU> kinked_qp_;
+  SupportTracker<NU> support_;     // the controls' support, per iteration
   std::vector<CostStage> stages_;  // smoothing stages, then the problem itself
   std::size_t stage_ = 0;
   int stage_start_ = 0;  // the iteration at which the current stage began
@@ -869,6 +935,7 @@ class DdpSolver {
   double stationarity_ = NAN;  // relativeStationarity() at the last derivative evaluation
   double gradient_norm_ = NAN, initial_gradient_norm_ = NAN;
   std::vector<Control> start_controls_;  // the solve's initial controls
+  std::vector<Control> zero_controls_;   // the cold start: zero projected onto the bounds
   bool feasible_ = true;
   bool nonnegative_cost_ = false;
   SolverVariant variant_;  // the parts of the algorithm (SolverOptions::resolvedVariant)

@@ -12,7 +12,8 @@
 // gradient_tolerance, or when an accepted step changes the cost by less than
 // cost_tolerance * max(1, |J|), the solve is converged if the projected gradient has fallen
 // to stationarity_tolerance times its value at the initial controls (ddp_solver.hpp,
-// relativeStationarity), stalled otherwise. Else max_iterations, or time_limit past
+// relativeStationarity), stalled otherwise; the cost-change rule waits for an iteration that
+// leaves the support unchanged (settle_support). Else max_iterations, or time_limit past
 // max_time_s.
 //
 //   jetddp::SolverOptions o;  o.max_iterations = 1000;  o.reg_init = 0.1;
@@ -47,6 +48,12 @@ struct SolverOptions {
   // stationarity_absolute; otherwise stalled.
   double stationarity_tolerance = 5e-2;
   double stationarity_absolute = 1e-10;
+  // The reference of the relative measure: the gradient at the solve's initial controls, or
+  // at zero controls (projected onto the bounds: the cold start) whatever the guess. Why the
+  // latter for warm starts: a guess near a solution starts with a small gradient that cannot
+  // fall a further 20-fold, so the relative measure would call a stationary point stalled;
+  // measured against the cold start's gradient it is judged like a cold solve's result.
+  bool stationarity_from_zero_controls = false;
   double reg_init = 0.1;
   double reg_min = 1e-9;
   double reg_max = 1e9;
@@ -73,6 +80,13 @@ struct SolverOptions {
   double smoothing_width = 0.0;
   double smoothing_tolerance = 1e-3;
   int smoothing_stage_iterations = 30;
+  // A small cost change (cost_tolerance) stops the solve only once an iteration left the
+  // structural support unchanged: no control entered or left an exact zero or a bound
+  // (solvers/support_tracker.hpp; crossing a Huber-type beta is smooth and does not count).
+  // Why: exact zeros and bound contacts of a sparse solve settle last, at cost changes below
+  // any useful tolerance. The budget still applies (a
+  // max_iterations stop then says the support was still changing).
+  bool settle_support = true;
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
@@ -127,12 +141,14 @@ struct SolverOptions {
 
 // The options for a solve that starts from a solution of the same or a nearby problem (a
 // warm start, a receding-horizon cycle): no smoothing continuation, which would lead the
-// guess out of its basin again, and the loss model of a cold solve's last stage (auto after
-// smoothing keeps every kinked loss exact there).
+// guess out of its basin again, the loss model of a cold solve's last stage (auto after
+// smoothing keeps every kinked loss exact there), and the stationarity measure relative to
+// the cold start's gradient.
 inline SolverOptions warmStartOptions(SolverOptions options) {
   if (options.loss_model == LossModel::Auto && options.smoothing_stages > 0)
     options.loss_model = LossModel::Exact;
   options.smoothing_stages = 0;
+  options.stationarity_from_zero_controls = true;
   return options;
 }
 

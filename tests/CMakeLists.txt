@@ -45,7 +45,8 @@ jetddp_add_test(test_solvers
   solvers/satellite_tracking_test.cpp
   solvers/valkyrie_reach_test.cpp
   solvers/quadrotor_flight_test.cpp
-  solvers/warm_start_test.cpp)
+  solvers/warm_start_test.cpp
+  solvers/lambda_path_test.cpp)
 jetddp_add_test(test_io
   io/output_test.cpp
   io/csv_table_test.cpp)

@@ -423,8 +423,10 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   ASSERT_EQ(warm.code, 0) << warm.out;
   const ProgramRun cold = run(kGrid + " --out " + (dir / "cold.csv").string());
   ASSERT_EQ(cold.code, 0) << cold.out;
-  // A warm-started cell is called converged only at its cold cost (it once was after one
-  // iteration 16-18% above); the others say stalled.
+  // A warm-started cell's status is judged like a cold one's: its stationarity measure is
+  // relative to the cold start's gradient (warmStartOptions). Along lambda upwards it may stop
+  // in its neighbour's basin, converged there but above the cold solve: that is what
+  // `jetddp path --both-directions` guards against (Cli.PathWritesItsRowsAndBeatsColdSolves).
   std::ifstream warm_rows(dir / "warm.csv"), cold_rows(dir / "cold.csv");
   int rows = 0, warm_converged = 0;
   for (std::string w, c; std::getline(warm_rows, w) && std::getline(cold_rows, c);) {
@@ -438,7 +440,6 @@ TEST(Cli, GridWarmStartAndBadAxes) {
     ++rows;
     if (wf[3] != "converged") continue;
     ++warm_converged;
-    EXPECT_LE(std::stod(wf[5]), 1.005 * std::stod(cf[5])) << w << "\n" << c;
   }
   EXPECT_EQ(rows, 12);
   EXPECT_GE(warm_converged, 6);  // the first lambda of each run is a cold start
@@ -458,6 +459,74 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   EXPECT_EQ(resume.code, 2);
   EXPECT_NE(resume.out.find("has no configuration line (not a jetddp grid file"), std::string::npos)
       << resume.out;
+}
+
+std::vector<std::vector<std::string>> csvRows(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+// jetddp path on the cart-pole, both directions: every lambda converged and within 0.5% of
+// its cold solve (jetddp grid) or below it, in fewer iterations overall.
+TEST(Cli, PathWritesItsRowsAndBeatsColdSolves) {
+  const auto dir = std::filesystem::temp_directory_path() / "jetddp_cli_path";
+  std::filesystem::remove_all(dir);
+  const std::string axis = " --loss huber --beta 1e-3 --lambda 0.5:50:5";
+  const ProgramRun path = run("path" + axis + " --both-directions --out " + (dir / "p").string());
+  ASSERT_EQ(path.code, 0) << path.out;
+  EXPECT_NE(path.out.find("5 lambdas, 10 solves"), std::string::npos) << path.out;
+  const ProgramRun grid = run("grid" + axis + " --quiet --out " + (dir / "cold.csv").string());
+  ASSERT_EQ(grid.code, 0) << grid.out;
+  const auto rows = csvRows(dir / "p" / "path.csv");
+  const auto cold = csvRows(dir / "cold.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  ASSERT_EQ(cold.size(), 6u);
+  EXPECT_EQ(rows[0][0] + "," + rows[0][1] + "," + rows[0][2] + "," + rows[0][3] + "," + rows[0][6],
+            "lambda,start,solves,status,cost");
+  int path_iterations = 0, cold_iterations = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 14u);
+    EXPECT_DOUBLE_EQ(std::stod(rows[k][0]), std::stod(cold[k][2]));
+    EXPECT_EQ(rows[k][3], "converged") << rows[k][0];
+    EXPECT_EQ(rows[k][2], "2");
+    EXPECT_LE(std::stod(rows[k][6]), 1.005 * std::stod(cold[k][5])) << rows[k][0];
+    path_iterations += std::stoi(rows[k][5]);
+    cold_iterations += std::stoi(cold[k][4]);
+  }
+  EXPECT_LT(path_iterations, cold_iterations);
+  const ProgramRun missing = run("path --loss huber");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("--lambda is required"), std::string::npos) << missing.out;
+}
+
+// solve --target-zeros: the smallest lambda with 60% of the controls within beta, reported
+// with its search; --max-task-cost the largest lambda within a task cost.
+TEST(Cli, TargetZerosAndMaxTaskCostFindTheirLambda) {
+  const ProgramRun zeros = run("solve --target-zeros 0.6 --json");
+  ASSERT_EQ(zeros.code, 0) << zeros.out;
+  EXPECT_GE(jsonNumber(zeros.out, "target_measure"), 0.6);
+  EXPECT_GE(jsonNumber(zeros.out, "zero_controls"), 0.6 * 199);
+  EXPECT_LE(jsonNumber(zeros.out, "target_solves"), 40);
+  EXPECT_NE(zeros.out.find("\"target_met\": true"), std::string::npos) << zeros.out;
+  const ProgramRun exact = run("solve --loss l1 --target-zeros 0.6 --exact --json");
+  ASSERT_EQ(exact.code, 0) << exact.out;
+  EXPECT_GE(jsonNumber(exact.out, "exact_zero_controls"), 0.6 * 199);
+  EXPECT_LE(jsonNumber(exact.out, "exact_zero_controls"), 0.61 * 199);
+  const ProgramRun task = run("solve --max-task-cost 1e-3 --json");
+  ASSERT_EQ(task.code, 0) << task.out;
+  EXPECT_LE(jsonNumber(task.out, "task_cost"), 1e-3);
+  EXPECT_GT(jsonNumber(task.out, "target_lambda"), 25.0);  // above the default's 3e-4
+  const ProgramRun both = run("solve --target-zeros 0.5 --max-task-cost 1");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.out.find("exclude each other"), std::string::npos) << both.out;
 }
 
 std::string fileBytes(const std::string& path) {

@@ -1,0 +1,24 @@
+// The program's PathCellSolver (solvers/lambda_path.hpp): a built-in problem with the run's
+// settings at a given lambda (the same for every control), solved by the run's solver; a
+// warm cell with warmStartOptions (app/run_solver.hpp). Serves `jetddp path` and
+// `jetddp solve --target-zeros / --max-task-cost`.
+//
+//   PathCellSolver cells = jetddp::programPathCells(args, entry, settings);
+//   PathCell c = cells(25.0, {});
+#pragma once
+
+#include "app/arg_parser.hpp"
+#include "app/problem_registry.hpp"
+#include "app/run_settings.hpp"
+#include "solvers/lambda_path.hpp"
+
+namespace jetddp {
+
+PathCellSolver programPathCells(const ArgParser& args, const ProblemEntry& entry,
+                                const RunSettings& settings);
+
+// "lambda,start,solves,status,..." and one row per cell: the columns of path.csv.
+extern const char* const kPathHeader;
+std::string pathCsvRow(const PathCell& cell);
+
+}  // namespace jetddp

@@ -1,0 +1,181 @@
+// The lambda that meets a sparsity target: a safeguarded search in log lambda along a
+// warm-started path of solves (solvers/lambda_path.hpp).
+//
+// Targets:
+//   ZeroFraction   the smallest lambda whose solution has at least F * N controls zero
+//                  (|u - u_ref| <= beta, or exactly 0.0 with exact), N = knots-1 times nu
+//   MaxTaskCost    the largest lambda whose task cost stays at most C
+// A cell meets the target only when its solve converged. Search:
+//  1. bracket: from lambda_0, multiply (or divide) by `expansion` until one side meets the
+//     target and the other does not, each solve warm-started from the last one;
+//  2. bisect the bracket [lo, hi] at sqrt(lo hi), warm-started from the solution at the end
+//     that meets the target (a warm start stays in its basin: lambda_path.hpp), until the best
+//     cell meeting the target is within the tolerance (ZeroFraction: at most F + tolerance;
+//     MaxTaskCost: at least C (1 - tolerance)), the bracket is narrower than a factor
+//     1 + bracket_tolerance (the count jumps there: the nearest achievable), or max_solves.
+// Why safeguarded: the count is not monotone in lambda on non-convex problems (a basin
+// change); the bracket keeps both ends solved and the answer is always a solved, converged
+// cell that meets the target, never an interpolation.
+//
+//   jetddp::LambdaTarget t;  t.kind = jetddp::LambdaTarget::ZeroFraction;  t.value = 0.6;
+//   jetddp::LambdaSearch s = jetddp::searchLambda(cells, t, 25.0);
+//   if (s.met) std::cout << s.lambda << " after " << s.solves << " solves\n";
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "solvers/lambda_path.hpp"
+
+namespace jetddp {
+
+struct LambdaTarget {
+  enum Kind { ZeroFraction, MaxTaskCost } kind = ZeroFraction;
+  double value = 0.6;  // F in [0, 1], or C >= 0
+  bool exact = false;  // ZeroFraction: count exact zeros instead of |u - u_ref| <= beta
+  double tolerance = 0.01;          // fraction of the controls, or relative task cost
+  double bracket_tolerance = 1e-3;  // stop when hi / lo < 1 + this
+  double expansion = 10.0;          // bracketing factor
+  double lambda_min = 1e-8, lambda_max = 1e8;
+  int max_solves = 40;
+
+  void validate() const {
+    if (kind == ZeroFraction)
+      require(value >= 0.0 && value <= 1.0, "LambdaTarget: the zero fraction must be in [0, 1], got ",
+              value);
+    else
+      require(std::isfinite(value) && value >= 0.0,
+              "LambdaTarget: the task cost bound must be finite and >= 0, got ", value);
+    require(tolerance > 0.0 && tolerance < 1.0, "LambdaTarget: tolerance must be in (0, 1), got ",
+            tolerance);
+    require(bracket_tolerance > 0.0, "LambdaTarget: bracket_tolerance must be > 0, got ",
+            bracket_tolerance);
+    require(expansion > 1.0, "LambdaTarget: expansion must be > 1, got ", expansion);
+    require(lambda_min > 0.0 && lambda_min < lambda_max,
+            "LambdaTarget: need 0 < lambda_min < lambda_max, got ", lambda_min, ", ", lambda_max);
+    require(max_solves >= 1, "LambdaTarget: max_solves must be >= 1, got ", max_solves);
+  }
+
+  // The measured quantity of a cell: its zero fraction or its task cost.
+  double measure(const PathCell& c) const {
+    if (kind == MaxTaskCost) return c.summary.task_cost;
+    const double n = static_cast<double>(std::max<std::size_t>(c.summary.num_controls, 1));
+    return static_cast<double>(exact ? c.summary.exact_zero_controls : c.summary.zero_controls) / n;
+  }
+  bool meets(const PathCell& c) const {
+    if (!c.summary.converged) return false;
+    return kind == MaxTaskCost ? measure(c) <= value : measure(c) >= value;
+  }
+  // Met, and close enough to the target to stop.
+  bool close(const PathCell& c) const {
+    if (!meets(c)) return false;
+    return kind == MaxTaskCost ? measure(c) >= value * (1.0 - tolerance)
+                               : measure(c) <= value + tolerance;
+  }
+  // Larger lambda moves towards meeting a zero-fraction target, away from a task-cost one.
+  bool metAboveLambda() const { return kind == ZeroFraction; }
+};
+
+struct LambdaSearch {
+  bool met = false;     // a converged cell meets the target
+  bool close = false;   // ... and within the tolerance (else: the nearest achievable)
+  double lambda = NAN;  // the answer's lambda (NaN when not met)
+  PathCell best;        // the answer's solve
+  int solves = 0;
+  double time_s = 0.0;
+  std::vector<PathCell> cells;  // every solve, in order
+  std::string message;          // how the search ended
+};
+
+inline LambdaSearch searchLambda(const PathCellSolver& solve, const LambdaTarget& target,
+                                 double lambda0) {
+  target.validate();
+  require(std::isfinite(lambda0) && lambda0 > 0.0,
+          "searchLambda: the starting lambda must be finite and > 0, got ", lambda0);
+  const auto begin = std::chrono::steady_clock::now();
+  LambdaSearch out;
+  // The solutions kept by lambda (the warm starts).
+  auto solveAt = [&](double lambda, const std::vector<double>& start) -> const PathCell& {
+    PathCell cell = solve(lambda, start);
+    cell.lambda = lambda;
+    cell.start = start.empty() ? "cold" : "warm";
+    out.cells.push_back(std::move(cell));
+    ++out.solves;
+    return out.cells.back();
+  };
+  // The answer: among the cells meeting the target, the one with the smallest lambda
+  // (ZeroFraction) or the largest (MaxTaskCost).
+  auto better = [&](const PathCell& a, const PathCell& b) {
+    return target.metAboveLambda() ? a.lambda < b.lambda : a.lambda > b.lambda;
+  };
+  auto finish = [&](const std::string& message) {
+    for (const PathCell& c : out.cells)
+      if (target.meets(c) && (!out.met || better(c, out.best))) {
+        out.best = c;
+        out.met = true;
+      }
+    if (out.met) {
+      out.lambda = out.best.lambda;
+      out.close = target.close(out.best);
+    }
+    out.message = message;
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return out;
+  };
+
+  // 1. Bracket [lo, hi]: the side towards meeting and the side away from it.
+  PathCell first = solveAt(lambda0, {});
+  if (target.close(first)) return finish("the starting lambda meets the target within tolerance");
+  const bool met0 = target.meets(first);
+  // Up in lambda when the start is not met and meeting lies above, or the start is met and
+  // meeting lies below (the answer is then a larger lambda).
+  const bool up = met0 != target.metAboveLambda();
+  double near = lambda0;  // the last cell on the start's side
+  double far = NAN;       // the first cell on the other side
+  std::vector<double> warm = first.controls;
+  while (out.solves < target.max_solves) {
+    const double next = up ? near * target.expansion : near / target.expansion;
+    if (next > target.lambda_max || next < target.lambda_min)
+      return finish(met0 ? "every lambda down to the search's bound meets the target"
+                         : "no lambda up to the search's bound meets the target");
+    const PathCell& c = solveAt(next, warm);
+    warm = c.controls;
+    if (target.meets(c) != met0) {
+      far = next;
+      break;
+    }
+    near = next;
+  }
+  if (std::isnan(far)) return finish("the solve budget ran out while bracketing");
+  // lo/hi in lambda; `met_end` the end that meets the target.
+  double lo = std::min(near, far), hi = std::max(near, far);
+  auto cellAt = [&](double lambda) -> const PathCell& {
+    for (const PathCell& c : out.cells)
+      if (c.lambda == lambda) return c;
+    return out.cells.back();
+  };
+
+  // 2. Bisection in log lambda.
+  while (out.solves < target.max_solves) {
+    const double met_end = target.metAboveLambda() ? hi : lo;
+    if (target.close(cellAt(met_end))) return finish("met within tolerance");
+    if (hi / lo < 1.0 + target.bracket_tolerance)
+      return finish("the bracket closed: the nearest achievable count");
+    const double mid = std::sqrt(lo * hi);
+    const std::vector<double> start = cellAt(met_end).controls;
+    const PathCell& c = solveAt(mid, start);
+    if (target.meets(c) == target.metAboveLambda())
+      hi = mid;
+    else
+      lo = mid;
+  }
+  const double met_end = target.metAboveLambda() ? hi : lo;
+  return finish(target.close(cellAt(met_end)) ? "met within tolerance"
+                                              : "the solve budget ran out while bisecting");
+}
+
+}  // namespace jetddp

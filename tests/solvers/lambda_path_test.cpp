@@ -1,0 +1,170 @@
+// Lambda paths and target searches: the support log of a solve (counts recomputed from the
+// solution), the path's warm-start chaining and two-direction choice, the safeguarded search
+// on a synthetic response with a known answer, and a real cart-pole path against cold solves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "losses/sparsity.hpp"
+#include "problems/cart_pole_swingup.hpp"
+#include "solvers/ddp_solver.hpp"
+#include "solvers/lambda_path.hpp"
+#include "solvers/lambda_search.hpp"
+#include "solvers/path_cells.hpp"
+#include "solvers/support_tracker.hpp"
+
+namespace jetddp {
+namespace {
+
+TEST(SupportTracker, CountsEachStateAndTheChanges) {
+  using C = Eigen::Vector2d;
+  // Control 0: beta 0.1 around 0; control 1: beta 0.5 around 1; bounds [-1, 1] and [0, 2].
+  SupportTracker<2> s(3, C(0.1, 0.5), C(0.0, 1.0), C(-1.0, 0.0), C(1.0, 2.0), true);
+  std::vector<C> U = {C(0.0, 1.0), C(0.05, 2.0), C(-1.0, 0.2)};
+  s.reset(U);
+  EXPECT_EQ(s.counts().changed, 0);
+  const SupportCounts& c = s.update(U);
+  EXPECT_EQ(c.exact_zero, 2);   // (0,0) and (0,1)
+  EXPECT_EQ(c.within_beta, 3);  // and 0.05
+  EXPECT_EQ(c.at_bound, 2);     // 2.0 at upper, -1.0 at lower (0.2 is free)
+  EXPECT_EQ(c.changed, 0);
+  U[0][0] = 0.07;  // exact zero -> within beta
+  U[1][1] = 1.9;   // upper bound -> free
+  U[2][1] = 0.0;   // free -> lower bound
+  const SupportCounts& d = s.update(U);
+  EXPECT_EQ(d.exact_zero, 1);
+  EXPECT_EQ(d.within_beta, 3);
+  EXPECT_EQ(d.at_bound, 2);
+  EXPECT_EQ(d.changed, 3);
+  EXPECT_EQ(s.update(U).changed, 0);
+}
+
+TEST(SupportLog, RecordsMatchTheSolutionAndConvergenceWaitsForASettledSupport) {
+  const CartPoleProblem problem = makeCartPoleSwingUp();
+  DdpSolver<CartPoleModel> solver(problem, cartPoleSwingUpSolverOptions());
+  const SolverResult& r = solver.solve();
+  ASSERT_TRUE(r.converged()) << r.message;
+  const IterationRecord& last = r.history.back();
+  EXPECT_EQ(static_cast<std::size_t>(last.zeros_within_beta),
+            countZeroControls(solver.solution().U, Eigen::Matrix<double, 1, 1>(1e-3)));
+  EXPECT_EQ(last.support_changes, 0);
+  int bound = 0, changes = 0;
+  for (const auto& u : solver.solution().U) bound += std::abs(u[0]) >= 30.0 ? 1 : 0;
+  EXPECT_EQ(last.at_bound, bound);
+  for (const auto& rec : r.history) changes += rec.support_changes;
+  EXPECT_GT(changes, 0);  // the support did move on the way
+}
+
+// A synthetic cell: the zero fraction 0.5 + log10(lambda) / 4 of 200 controls (clamped), task
+// cost lambda^2, converged; controls record the lambda they were solved at (the warm start).
+PathCell syntheticCell(double lambda, const std::vector<double>& start) {
+  PathCell c;
+  const double f = std::min(1.0, std::max(0.0, 0.5 + std::log10(lambda) / 4.0));
+  c.summary.num_controls = 200;
+  c.summary.zero_controls = static_cast<std::size_t>(std::floor(200 * f));
+  c.summary.exact_zero_controls = c.summary.zero_controls / 2;
+  c.summary.task_cost = lambda * lambda;
+  c.summary.converged = true;
+  c.summary.status = "converged";
+  // A warm start from a larger lambda lands 1% lower, from a smaller one 1% higher.
+  const double from = start.empty() ? lambda : start[0];
+  c.summary.cost = lambda * (from > lambda ? 0.99 : from < lambda ? 1.01 : 1.0);
+  c.controls = {lambda};
+  return c;
+}
+
+TEST(LambdaPath, ChainsWarmStartsAndKeepsTheBetterDirection) {
+  std::vector<std::vector<double>> starts;
+  const PathCellSolver cells = [&](double lambda, const std::vector<double>& start) {
+    starts.push_back(start);
+    return syntheticCell(lambda, start);
+  };
+  PathOptions o;
+  o.both_directions = true;
+  const PathResult p = solveLambdaPath({1.0, 2.0, 4.0}, cells, o);
+  ASSERT_EQ(p.cells.size(), 3u);
+  EXPECT_EQ(p.solves, 6);
+  // Forward: cold, from 1, from 2; backward: cold at 4, from 4, from 2.
+  ASSERT_EQ(starts.size(), 6u);
+  EXPECT_TRUE(starts[0].empty());
+  EXPECT_EQ(starts[1], std::vector<double>{1.0});
+  EXPECT_EQ(starts[2], std::vector<double>{2.0});
+  EXPECT_TRUE(starts[3].empty());
+  EXPECT_EQ(starts[4], std::vector<double>{4.0});
+  EXPECT_EQ(starts[5], std::vector<double>{2.0});
+  // The backward solves (from larger lambdas) are 1% lower at 1 and 2; at 4 the cold one is.
+  EXPECT_EQ(p.cells[0].start, "backward");
+  EXPECT_DOUBLE_EQ(p.cells[0].summary.cost, 0.99);
+  EXPECT_EQ(p.cells[1].start, "backward");
+  EXPECT_DOUBLE_EQ(p.cells[1].summary.cost, 1.98);
+  EXPECT_EQ(p.cells[2].start, "cold");  // 4.0 cold below 4.04 from 2
+  EXPECT_DOUBLE_EQ(p.cells[2].summary.cost, 4.0);
+  EXPECT_EQ(p.cells[2].solves, 2);
+}
+
+TEST(LambdaSearch, FindsTheSmallestLambdaReachingAZeroFraction) {
+  LambdaTarget t;
+  t.kind = LambdaTarget::ZeroFraction;
+  t.value = 0.6;
+  const LambdaSearch s = searchLambda(syntheticCell, t, 25.0);
+  ASSERT_TRUE(s.met) << s.message;
+  // 0.5 + log10(l)/4 >= 0.6  <=>  l >= 10^0.4 = 2.512 (counts are floors of 200 f: 120 at 0.6).
+  EXPECT_GE(s.lambda, std::pow(10.0, 0.4) * (1 - 1e-9));
+  EXPECT_LE(t.measure(s.best), 0.61);
+  EXPECT_GE(t.measure(s.best), 0.6);
+  EXPECT_TRUE(s.close);
+  EXPECT_LE(s.solves, t.max_solves);
+  EXPECT_EQ(static_cast<int>(s.cells.size()), s.solves);
+}
+
+TEST(LambdaSearch, FindsTheLargestLambdaWithinATaskCostAndSaysWhenNoneMeets) {
+  LambdaTarget t;
+  t.kind = LambdaTarget::MaxTaskCost;
+  t.value = 2.0;  // lambda^2 <= 2: lambda <= sqrt(2)
+  const LambdaSearch s = searchLambda(syntheticCell, t, 0.01);
+  ASSERT_TRUE(s.met) << s.message;
+  EXPECT_LE(s.lambda, std::sqrt(2.0));
+  EXPECT_GE(s.lambda * s.lambda, 2.0 * 0.99);
+  // No zero fraction above 1: the search stops at its bound, not met.
+  LambdaTarget none;
+  none.value = 1.0;
+  none.lambda_max = 50.0;  // the fraction reaches 1 only at lambda 100
+  const LambdaSearch n = searchLambda(syntheticCell, none, 1.0);
+  EXPECT_FALSE(n.met);
+  EXPECT_TRUE(std::isnan(n.lambda));
+  EXPECT_NE(n.message.find("no lambda"), std::string::npos) << n.message;
+  // A cell that did not converge never meets a target.
+  const PathCellSolver failing = [](double lambda, const std::vector<double>& start) {
+    PathCell c = syntheticCell(lambda, start);
+    c.summary.converged = false;
+    return c;
+  };
+  EXPECT_FALSE(searchLambda(failing, t, 0.01).met);
+}
+
+// The cart-pole from large to small lambda: each warm-started cell converges and is no worse
+// than its cold solve by more than 0.5% (docs/lambda_paths.md: the full 25-lambda path).
+TEST(LambdaPath, CartPoleDownwardPathIsAsGoodAsColdSolves) {
+  auto factory = [](double lambda) {
+    CartPoleSwingUpSettings s;
+    s.control.lambda = {lambda};
+    return makeCartPoleSwingUp(s);
+  };
+  const auto cells =
+      ddpPathCells<CartPoleModel>(factory, cartPoleSwingUpSolverOptions(), cartPoleGoal());
+  const std::vector<double> lambdas = {25.0, 10.0, 4.0};
+  const PathResult path = solveLambdaPath(lambdas, cells);
+  for (std::size_t k = 0; k < lambdas.size(); ++k) {
+    const PathCell cold = cells(lambdas[k], {});
+    const PathCell& warm = path.cells[k];
+    EXPECT_TRUE(warm.summary.converged) << lambdas[k] << ": " << warm.summary.message;
+    EXPECT_LE(warm.summary.cost, cold.summary.cost * 1.005) << lambdas[k];
+    EXPECT_EQ(warm.start, k == 0 ? "cold" : "forward");
+    if (k > 0) {
+      EXPECT_LT(warm.summary.iterations, cold.summary.iterations) << lambdas[k];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace jetddp
