@@ -42,8 +42,8 @@ std::string pathCsvRow(const PathCell& c) {
   out << number(c.lambda) << ',' << c.start << ',' << c.solves << ',' << s.status << ','
       << (s.converged ? 1 : 0) << ',' << s.iterations << ',' << number(s.cost) << ','
       << number(s.task_cost) << ',' << number(s.control_cost) << ',' << s.zero_controls << ','
-      << s.exact_zero_controls << ',' << s.num_controls << ',' << number(s.final_state_error)
-      << ',' << number(s.solve_time_s) << '\n';
+      << s.exact_zero_controls << ',' << s.num_controls << ',' << number(s.final_state_error) << ','
+      << number(s.solve_time_s) << '\n';
   return out.str();
 }
 

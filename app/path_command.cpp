@@ -1,5 +1,6 @@
 #include "app/path_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,13 +18,14 @@ namespace jetddp {
 namespace {
 
 void declarePathFlags(ArgParser& args) {
-  args.declare({"--lambda", "AXIS",
-                "the path: list L1,L2,.. or log range FIRST:LAST:COUNT, solved in this order "
-                "(from large to small lambda works best: the sparse solutions warm-start the "
-                "denser ones)",
+  args.declare(
+      {"--lambda", "AXIS", "the path's lambdas: list L1,L2,.. or log range FIRST:LAST:COUNT", ""});
+  args.declare({"--upwards", "",
+                "sweep from the smallest lambda up (default: from the largest down, where the "
+                "sparse solutions warm-start the denser problems well)",
                 ""});
   args.declare({"--both-directions", "",
-                "sweep back too (the last lambda cold, each from the next one's solution) and "
+                "sweep back too (its first lambda cold, each from the next one's solution) and "
                 "keep each lambda's lower-cost solve",
                 ""});
   args.declare({"--out", "DIR", "writes DIR/path.csv", "path"});
@@ -36,9 +38,10 @@ std::string pathUsage() {
   declarePathFlags(args);
   return std::string(R"(usage: jetddp path --lambda AXIS [flags]
 
-Solves one problem along a path of loss weights lambda (one loss, one beta): the first cold
-(with the problem's smoothing continuation), each next one warm-started from the solution
-kept at the previous lambda. Writes DIR/path.csv, one row per lambda:
+Solves one problem along a path of loss weights lambda (one loss, one beta), from the largest
+lambda down (--upwards: from the smallest up): the first cold (with the problem's smoothing
+continuation), each next one warm-started from the solution kept at the previous lambda.
+Writes DIR/path.csv, one row per lambda in the sweep's order:
   )") + kPathHeader +
          R"(
 (start: cold, forward or backward - the sweep whose solve is kept; solves: solves spent on the
@@ -87,7 +90,13 @@ int runPathCommand(int argc, const char* const* argv, int first) {
     const ProblemDefaults defaults = entry.defaults(loss);
     settings.control.loss = loss;
     settings.control.beta = args.numbers("--beta", defaults.control.beta, positive());
-    const std::vector<double> lambdas = parseGridAxis(args.value("--lambda", ""), "--lambda");
+    // The sweep's order; why downwards by default: a warm start stays in its neighbour's
+    // basin, and the sparse basins found at large lambda stay good as lambda falls, while the
+    // dense ones of small lambda do not as it rises (docs/lambda_paths.md).
+    std::vector<double> lambdas = parseGridAxis(args.value("--lambda", ""), "--lambda");
+    std::sort(lambdas.begin(), lambdas.end());
+    lambdas.erase(std::unique(lambdas.begin(), lambdas.end()), lambdas.end());
+    if (!args.has("--upwards")) std::reverse(lambdas.begin(), lambdas.end());
     const std::string out = settings.out.empty() ? "path" : settings.out;
     const bool quiet = args.has("--quiet");
 
@@ -106,7 +115,8 @@ int runPathCommand(int argc, const char* const* argv, int first) {
                   << " iterations, cost " << shortNumber(c.summary.cost) << ", "
                   << c.summary.zero_controls << " zeros\n";
       };
-    const PathResult path = solveLambdaPath(lambdas, programPathCells(args, entry, settings), options);
+    const PathResult path =
+        solveLambdaPath(lambdas, programPathCells(args, entry, settings), options);
 
     std::ostringstream csv;
     csv << kPathHeader << '\n';

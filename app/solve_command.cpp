@@ -150,6 +150,9 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
     checkSolverName(settings.solver);
     if (args.has("--target-zeros") || args.has("--max-task-cost"))
       return solveForTarget(args, entry, settings);
+    for (const char* flag : {"--exact", "--max-solves"})
+      if (args.has(flag))
+        throw UsageError(std::string(flag) + " applies to --target-zeros or --max-task-cost only");
     const PreparedProblem problem = entry.prepare(args, settings);
     const ProblemRun run = problem.solve(settings.solver, {}, nullptr);
     if (!settings.out.empty()) {

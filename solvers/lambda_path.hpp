@@ -86,9 +86,9 @@ inline PathResult solveLambdaPath(const std::vector<double>& lambdas, const Path
   if (options.both_directions && n > 1) {
     for (int k = n - 1; k >= 0; --k) {
       PathCell& kept = out.cells[static_cast<std::size_t>(k)];
-      PathCell back = k == n - 1 ? run(k, {}, "cold")
-                                 : run(k, out.cells[static_cast<std::size_t>(k) + 1].controls,
-                                       "backward");
+      PathCell back = k == n - 1
+                          ? run(k, {}, "cold")
+                          : run(k, out.cells[static_cast<std::size_t>(k) + 1].controls, "backward");
       back.solves = kept.solves + 1;
       kept.solves += 1;
       if (detail::betterCell(back, kept)) kept = std::move(back);

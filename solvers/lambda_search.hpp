@@ -35,9 +35,9 @@ namespace jetddp {
 
 struct LambdaTarget {
   enum Kind { ZeroFraction, MaxTaskCost } kind = ZeroFraction;
-  double value = 0.6;  // F in [0, 1], or C >= 0
-  bool exact = false;  // ZeroFraction: count exact zeros instead of |u - u_ref| <= beta
-  double tolerance = 0.01;          // fraction of the controls, or relative task cost
+  double value = 0.6;       // F in [0, 1], or C >= 0
+  bool exact = false;       // ZeroFraction: count exact zeros instead of |u - u_ref| <= beta
+  double tolerance = 0.01;  // fraction of the controls, or relative task cost
   double bracket_tolerance = 1e-3;  // stop when hi / lo < 1 + this
   double expansion = 10.0;          // bracketing factor
   double lambda_min = 1e-8, lambda_max = 1e8;
@@ -45,8 +45,8 @@ struct LambdaTarget {
 
   void validate() const {
     if (kind == ZeroFraction)
-      require(value >= 0.0 && value <= 1.0, "LambdaTarget: the zero fraction must be in [0, 1], got ",
-              value);
+      require(value >= 0.0 && value <= 1.0,
+              "LambdaTarget: the zero fraction must be in [0, 1], got ", value);
     else
       require(std::isfinite(value) && value >= 0.0,
               "LambdaTarget: the task cost bound must be finite and >= 0, got ", value);

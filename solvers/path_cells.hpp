@@ -31,8 +31,8 @@ PathCellSolver ddpPathCells(std::function<ShootingProblem<Model>(double lambda)>
   using Problem = ShootingProblem<Model>;
   constexpr int NU = Problem::NU;
   labels.solver = to_string(options.kind);
-  return [factory = std::move(factory), options, goal, labels](
-             double lambda, const std::vector<double>& initial) {
+  return [factory = std::move(factory), options, goal, labels](double lambda,
+                                                               const std::vector<double>& initial) {
     const Problem problem = factory(lambda);
     Trajectory<Problem::NX, NU> guess(problem.knots);
     const std::size_t controls = guess.U.size();

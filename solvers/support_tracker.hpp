@@ -9,7 +9,8 @@
 // (a control both at a bound and within beta counts as within beta). update(U) counts each
 // state and how many controls changed state since the last update; the DDP solvers log these
 // per iteration (IterationRecord) and do not stop on a small cost change while the structural
-// support (exact zeros, bounds) is still changing. Buffers are allocated once; update() allocates nothing.
+// support (exact zeros, bounds) is still changing. Buffers are allocated once; update() allocates
+// nothing.
 //
 //   jetddp::SupportTracker<1> s(199, beta, center, lower, upper, true);
 //   s.reset(traj.U);  ...  const jetddp::SupportCounts& c = s.update(traj.U);
@@ -22,10 +23,10 @@
 namespace jetddp {
 
 struct SupportCounts {
-  int exact_zero = 0;    // e == 0.0
-  int within_beta = 0;   // |e| <= beta, exact zeros included
-  int at_bound = 0;      // at a bound and not within beta
-  int changed = 0;       // controls whose state changed since the last update
+  int exact_zero = 0;   // e == 0.0
+  int within_beta = 0;  // |e| <= beta, exact zeros included
+  int at_bound = 0;     // at a bound and not within beta
+  int changed = 0;      // controls whose state changed since the last update
   // Of those, the ones that entered or left an exact zero or a bound: the structural part of
   // the support (crossing |e| = beta alone is a smooth change of a Huber-type loss).
   int structural_changes = 0;
@@ -39,8 +40,13 @@ class SupportTracker {
   SupportTracker() = default;
   SupportTracker(int intervals, const Control& beta, const Control& center, const Control& lower,
                  const Control& upper, bool bounded)
-      : beta_(beta), center_(center), lower_(lower), upper_(upper), bounded_(bounded),
-        state_(static_cast<std::size_t>(intervals) * static_cast<std::size_t>(beta.size()), kFree) {}
+      : beta_(beta),
+        center_(center),
+        lower_(lower),
+        upper_(upper),
+        bounded_(bounded),
+        state_(static_cast<std::size_t>(intervals) * static_cast<std::size_t>(beta.size()), kFree) {
+  }
 
   // The support of U becomes the reference of the next update (no change counted).
   void reset(const std::vector<Control>& U) {

@@ -492,14 +492,16 @@ TEST(Cli, PathWritesItsRowsAndBeatsColdSolves) {
   EXPECT_EQ(rows[0][0] + "," + rows[0][1] + "," + rows[0][2] + "," + rows[0][3] + "," + rows[0][6],
             "lambda,start,solves,status,cost");
   int path_iterations = 0, cold_iterations = 0;
+  // The path runs from the largest lambda down; the grid's rows go up.
   for (std::size_t k = 1; k < rows.size(); ++k) {
+    const auto& c = cold[rows.size() - k];
     ASSERT_EQ(rows[k].size(), 14u);
-    EXPECT_DOUBLE_EQ(std::stod(rows[k][0]), std::stod(cold[k][2]));
+    EXPECT_DOUBLE_EQ(std::stod(rows[k][0]), std::stod(c[2]));
     EXPECT_EQ(rows[k][3], "converged") << rows[k][0];
     EXPECT_EQ(rows[k][2], "2");
-    EXPECT_LE(std::stod(rows[k][6]), 1.005 * std::stod(cold[k][5])) << rows[k][0];
+    EXPECT_LE(std::stod(rows[k][6]), 1.005 * std::stod(c[5])) << rows[k][0];
     path_iterations += std::stoi(rows[k][5]);
-    cold_iterations += std::stoi(cold[k][4]);
+    cold_iterations += std::stoi(c[4]);
   }
   EXPECT_LT(path_iterations, cold_iterations);
   const ProgramRun missing = run("path --loss huber");

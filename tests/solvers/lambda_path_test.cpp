@@ -1,6 +1,8 @@
 // Lambda paths and target searches: the support log of a solve (counts recomputed from the
 // solution), the path's warm-start chaining and two-direction choice, the safeguarded search
 // on a synthetic response with a known answer, and a real cart-pole path against cold solves.
+#include "solvers/lambda_path.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
-#include "solvers/lambda_path.hpp"
 #include "solvers/lambda_search.hpp"
 #include "solvers/path_cells.hpp"
 #include "solvers/support_tracker.hpp"
