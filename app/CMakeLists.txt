@@ -19,6 +19,7 @@ add_executable(jetddp_cli
   grid_command.cpp
   lambda_cells.cpp
   path_command.cpp
+  selection_run.cpp
   mpc_command.cpp
   problems/cartpole.cpp
   problems/pendulum.cpp

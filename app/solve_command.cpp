@@ -7,6 +7,7 @@
 
 #include "app/lambda_cells.hpp"
 #include "app/run_settings.hpp"
+#include "app/selection_run.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
 #include "solvers/lambda_search.hpp"
@@ -27,6 +28,12 @@ void declareSolveFlags(ArgParser& args) {
                 "1%)",
                 ""});
   args.declare({"--max-solves", "N", "solve budget of --target-zeros / --max-task-cost", "40"});
+  args.declare({"--select-joints", "",
+                "(alias --select-controls) the controls the task needs at all: reweighted L1 "
+                "across warm-started solves (needs --loss l1), then a refit on the selected ones",
+                ""});
+  args.declare({"--select-controls", "", "same as --select-joints", ""});
+  args.declare({"--select-rounds", "N", "reweighting rounds of --select-joints at most", "8"});
   declareRunFlags(args, "solve");
 }
 
@@ -148,6 +155,12 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
     const ProblemEntry& entry = chosenProblem(args);
     const RunSettings settings = readRunSettings(args, entry);
     checkSolverName(settings.solver);
+    const bool select = args.has("--select-joints") || args.has("--select-controls");
+    if (select && (args.has("--target-zeros") || args.has("--max-task-cost")))
+      throw UsageError("--select-joints and a lambda target exclude each other");
+    if (select) return solveWithSelection(args, entry, settings);
+    if (args.has("--select-rounds"))
+      throw UsageError("--select-rounds applies to --select-joints only");
     if (args.has("--target-zeros") || args.has("--max-task-cost"))
       return solveForTarget(args, entry, settings);
     for (const char* flag : {"--exact", "--max-solves"})

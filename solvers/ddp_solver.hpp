@@ -117,7 +117,7 @@ class DdpSolver {
       for (auto& u : zero_controls_) u = problem_.clamp(u);
     nonnegative_cost_ = problem_.costIsNonNegative();
     buildStages();
-    buildSupportTracker();
+    support_ = supportTrackerFor(problem_, clamp());
   }
 
   void setCallback(Callback callback) { callback_ = std::move(callback); }
@@ -872,16 +872,6 @@ class DdpSolver {
     }
     cost += problem_.terminalCost(trial_.X[last]);
     return cost <= reject_above ? cost : INFINITY;
-  }
-
-  // The zero criterion of the first running term with one (CostTerm::zeroCriterion; none:
-  // exact zeros of u), and the bounds where the solver keeps the controls within them.
-  void buildSupportTracker() {
-    Control beta = Control::Zero(), center = Control::Zero();
-    for (const auto& term : problem_.running)
-      if (term->zeroCriterion(beta, center)) break;
-    support_ = SupportTracker<NU>(problem_.knots - 1, beta, center, problem_.lower, problem_.upper,
-                                  clamp());
   }
 
   // --verbose: a header, then one row per iteration (log()); "grad" is the stationarity

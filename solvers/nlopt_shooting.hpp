@@ -31,6 +31,7 @@
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
 #include "solvers/nlopt_options.hpp"
+#include "solvers/support_tracker.hpp"
 
 namespace jetddp {
 
@@ -51,6 +52,7 @@ class NloptShootingSolver {
     problem_.validate();
     options_.validate();
     traj_ = TrajectoryType(problem_.knots);
+    support_ = supportTrackerFor(problem_, problem_.has_bounds);
     const std::size_t n = static_cast<std::size_t>(problem_.knots - 1);
     Fx_.resize(n);
     Fu_.resize(n);
@@ -114,6 +116,7 @@ class NloptShootingSolver {
     // (reserving the allowed maximum would take gigabytes for a large --max-iter).
     history_.reserve(static_cast<std::size_t>(std::min(options_.max_evaluations, 4096)) + 8);
     error_.clear();
+    support_.reset(guess.U);
     start_ = Clock::now();
     double final_cost = HUGE_VAL;
     const nlopt_result code = nlopt_optimize(opt, u.data(), &final_cost);
@@ -247,6 +250,11 @@ class NloptShootingSolver {
     record.iteration = static_cast<int>(history_.size()) + 1;
     record.cost = cost;
     record.time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    const SupportCounts& support = support_.update(traj_.U);
+    record.zeros_exact = support.exact_zero;
+    record.zeros_within_beta = support.within_beta;
+    record.at_bound = support.at_bound;
+    record.support_changes = support.changed;
     history_.push_back(record);
     if (!finite) {
       error_ = concat("non-finite cost or gradient at evaluation ", record.iteration);
@@ -263,6 +271,7 @@ class NloptShootingSolver {
   std::vector<typename Traits::MatXX> Fx_;
   std::vector<typename Traits::MatXU> Fu_;
   std::vector<IterationRecord> history_;
+  SupportTracker<Traits::NU> support_;  // the support per evaluation
   std::string error_;
   double projected_gradient_ = NAN;
   nlopt_opt opt_ = nullptr;  // the optimiser of the running solve(), for force_stop

@@ -102,4 +102,17 @@ class SupportTracker {
   SupportCounts counts_;
 };
 
+// The tracker of a ShootingProblem: the zero criterion of its first running term with one
+// (CostTerm::zeroCriterion; none: exact zeros of u), its bounds where the solver keeps the
+// controls within them (`bounded`).
+template <class Problem>
+SupportTracker<Problem::NU> supportTrackerFor(const Problem& problem, bool bounded) {
+  using Control = typename Problem::Control;
+  Control beta = Control::Zero(), center = Control::Zero();
+  for (const auto& term : problem.running)
+    if (term->zeroCriterion(beta, center)) break;
+  return SupportTracker<Problem::NU>(problem.knots - 1, beta, center, problem.lower, problem.upper,
+                                     bounded);
+}
+
 }  // namespace jetddp

@@ -531,6 +531,20 @@ TEST(Cli, TargetZerosAndMaxTaskCostFindTheirLambda) {
   EXPECT_NE(both.out.find("exclude each other"), std::string::npos) << both.out;
 }
 
+// --select-joints on the Valkyrie reach: fewer moving coordinates than PseudoHuber's 6, the
+// selected controls named, the refit converged near the target.
+TEST(Cli, SelectJointsUsesFewerJointsOnValkyrie) {
+  const ProgramRun r = run("solve --problem valkyrie --loss l1 --select-joints --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_LE(jsonNumber(r.out, "active_joints"), 5);
+  EXPECT_LT(jsonNumber(r.out, "palm_error"), 5e-3);
+  EXPECT_NE(r.out.find("\"selected_controls\": [\"qdd_"), std::string::npos) << r.out;
+  EXPECT_GE(jsonNumber(r.out, "selection_rounds"), 2);
+  const ProgramRun huber = run("solve --problem valkyrie --loss huber --select-joints");
+  EXPECT_EQ(huber.code, 2);
+  EXPECT_NE(huber.out.find("--select-joints needs --loss l1"), std::string::npos) << huber.out;
+}
+
 std::string fileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;

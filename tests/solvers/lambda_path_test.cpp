@@ -9,6 +9,7 @@
 
 #include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
+#include "solvers/control_selection.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/lambda_search.hpp"
 #include "solvers/path_cells.hpp"
@@ -165,6 +166,46 @@ TEST(LambdaPath, CartPoleDownwardPathIsAsGoodAsColdSolves) {
       EXPECT_LT(warm.summary.iterations, cold.summary.iterations) << lambdas[k];
     }
   }
+}
+
+// A synthetic weighted solve: control j is a_j - lambda_j at each of 10 knots while positive,
+// else exactly 0 (soft thresholding); the warm start is recorded.
+struct SoftThreshold {
+  std::vector<double> a = {5.0, 4.0, 1.2, 1.1, 0.5};
+  std::vector<std::vector<double>> lambdas_seen;
+  PathCell operator()(const std::vector<double>& lambdas, const std::vector<double>&) {
+    lambdas_seen.push_back(lambdas);
+    PathCell c;
+    c.summary.knots = 11;
+    c.summary.converged = true;
+    for (int t = 0; t < 10; ++t)
+      for (std::size_t j = 0; j < a.size(); ++j) {
+        const double l = lambdas.size() == 1 ? lambdas[0] : lambdas[j];
+        c.controls.push_back(std::max(0.0, a[j] - l));
+      }
+    return c;
+  }
+};
+
+TEST(ControlSelection, ReweightingKeepsTheControlsTheTaskUsesMost) {
+  SoftThreshold solver;
+  SelectionOptions o;
+  o.lambda = 1.0;
+  const ControlSelection s = selectControls(std::ref(solver), 0, o);
+  // Round 1 (lambda 1): a - 1 = 4, 3, 0.2, 0.1, 0 -> 4 used; the reweighting then prices the
+  // small ones out: their weights grow by median / (n + eps median).
+  ASSERT_EQ(s.selected.size(), 5u);
+  EXPECT_EQ(s.rounds.front().selected, 4);
+  EXPECT_EQ(s.selected, (std::vector<bool>{true, true, false, false, false}));
+  EXPECT_EQ(s.rounds.back().selected, 2);
+  EXPECT_NE(s.message.find("2 of 5 controls selected"), std::string::npos) << s.message;
+  // Weights: capped at cap_factor * lambda; the refit gives refit_factor * lambda to the kept.
+  for (const auto& r : s.rounds)
+    for (double w : r.lambdas) EXPECT_LE(w, o.cap_factor * o.lambda);
+  const std::vector<double>& refit = solver.lambdas_seen.back();
+  EXPECT_EQ(refit, (std::vector<double>{0.3, 0.3, 1e3, 1e3, 1e3}));
+  EXPECT_EQ(s.solves, static_cast<int>(s.rounds.size()) + 1);
+  EXPECT_DOUBLE_EQ(s.final.controls[0], 5.0 - 0.3);
 }
 
 }  // namespace

@@ -1,0 +1,95 @@
+#include "app/selection_run.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/output_files.hpp"
+#include "io/run_summary.hpp"
+#include "solvers/control_selection.hpp"
+
+namespace jetddp {
+
+namespace {
+
+std::string quotedList(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", \"" : "\"") + names[i] + "\"";
+  return out + "]";
+}
+
+}  // namespace
+
+int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
+                       const RunSettings& settings) {
+  if (settings.control.loss != LossKind::L1)
+    throw UsageError("--select-joints needs --loss l1 (its exact zeros decide the selection), got " +
+                     to_string(settings.control.loss));
+  if (settings.control.lambda.size() != 1)
+    throw UsageError(concat("--select-joints starts from one lambda for every control: --lambda "
+                            "needs one value, got ",
+                            settings.control.lambda.size()));
+  SelectionOptions options;
+  options.lambda = settings.control.lambda[0];
+  if (!(options.lambda > 0.0)) throw UsageError("--select-joints needs --lambda > 0");
+  options.max_rounds = args.integer("--select-rounds", options.max_rounds, 1, 100);
+  RunSettings first = settings;
+  const PreparedProblem check = entry.prepare(args, first);  // bad values fail before any solve
+  (void)check;
+  const ArgParser* parsed = &args;
+  const WeightedCellSolver cells = [parsed, &entry, settings](const std::vector<double>& lambdas,
+                                                              const std::vector<double>& start) {
+    RunSettings cell = settings;
+    cell.control.lambda = lambdas;
+    ProblemRun run = entry.prepare(*parsed, cell).solve(cell.solver, start, nullptr);
+    PathCell out;
+    out.summary = std::move(run.summary);
+    out.controls = std::move(run.controls);
+    out.history = std::move(run.result.history);
+    out.trajectory_csv = std::move(run.trajectory_csv);
+    return out;
+  };
+  const ControlSelection selection = selectControls(cells, 0, options);
+  const int nu = static_cast<int>(selection.selected.size());
+  const SolveSummary& s = selection.final.summary;
+  std::vector<std::string> names;
+  for (int j = 0; j < nu; ++j)
+    if (selection.selected[static_cast<std::size_t>(j)])
+      names.push_back(j < static_cast<int>(s.control_names.size()) ? s.control_names[j]
+                                                                    : "u" + std::to_string(j));
+  if (!settings.out.empty()) {
+    const std::string json = summaryJson(s);
+    const std::string trajectory =
+        selection.final.trajectory_csv ? selection.final.trajectory_csv() : std::string();
+    const std::string iterations = iterationsCsv(selection.final.history);
+    const std::filesystem::path dir = makeOutputDirectory(settings.out);
+    writeFileAtomically(dir / "trajectory.csv", trajectory);
+    writeFileAtomically(dir / "iterations.csv", iterations);
+    writeFileAtomically(dir / "summary.json", json);
+  }
+  if (settings.json) {
+    std::string json = summaryJson(s);
+    const std::size_t close = json.rfind('}');
+    const std::size_t last = json.find_last_not_of(" \n", close - 1);
+    std::ostringstream extra;
+    extra << ",\n  \"selected_controls\": " << quotedList(names)
+          << ",\n  \"selection_rounds\": " << selection.rounds.size()
+          << ",\n  \"selection_solves\": " << selection.solves
+          << ",\n  \"selection_time_s\": " << selection.time_s << "\n";
+    std::cout << json.substr(0, last + 1) + extra.str() + json.substr(close);
+  } else {
+    std::cout << summaryText(s) << "  selection      " << selection.message << "; "
+              << selection.solves << " solves in " << selection.time_s << " s\n"
+              << "  selected       ";
+    for (std::size_t i = 0; i < names.size(); ++i) std::cout << (i ? ", " : "") << names[i];
+    std::cout << "\n  per round      ";
+    for (std::size_t r = 0; r < selection.rounds.size(); ++r)
+      std::cout << (r ? ", " : "") << selection.rounds[r].selected;
+    std::cout << " controls used\n";
+  }
+  return s.converged ? 0 : 3;
+}
+
+}  // namespace jetddp

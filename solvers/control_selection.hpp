@@ -1,0 +1,155 @@
+// Horizon-level control selection: which controls (joints, thrusters) a task needs at all,
+// by iteratively reweighted L1 across warm-started solves.
+//
+// The problem's exact L1 loss sum_t sum_j lambda_j |u_tj - c_j| gets per-control weights
+// from the last solution's horizon norms n_j = ||u_.j - c_j||_2 (over the knots):
+//   lambda_j <- lambda * s / (n_j + epsilon * s),   s = median of the non-zero n_j,
+// capped at cap_factor * lambda: a control used little pays more next round, one used a lot
+// less, so the solves concentrate on few controls; those with n_j == 0 (exactly zero at every
+// knot, which the exact L1 subproblem gives) are not selected. This is the reweighted L1 of
+// Candes, Wakin and Boyd (2008), "Enhancing sparsity by reweighted l1 minimization", J.
+// Fourier Anal. Appl. 14, applied to the horizon norms, i.e. a majorise-minimise scheme for the
+// log penalty sum_j log(n_j + epsilon s) of group lasso over the horizon. Rounds stop when the
+// selected set has not changed for two rounds, or after max_rounds. A refit then solves with
+// lambda * refit_factor on the selected controls and the cap on the others (they stay at 0),
+// warm-started: the selection's weights bias the kept controls towards 0, the refit lets
+// them do the task.
+//
+//   jetddp::SelectionOptions o;  o.lambda = 1.0;
+//   jetddp::ControlSelection s = jetddp::selectControls(cells, 38, o);   // 0: nu from a solve
+//   for (int j = 0; j < 38; ++j) if (s.selected[j]) ...
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "solvers/lambda_path.hpp"
+
+namespace jetddp {
+
+// Solves the problem with one L1 weight per control from initial controls (empty: cold).
+using WeightedCellSolver = std::function<PathCell(const std::vector<double>& lambda_per_control,
+                                                  const std::vector<double>& initial_controls)>;
+
+struct SelectionOptions {
+  double lambda = 1.0;
+  double epsilon = 0.01;      // relative to the median horizon norm
+  double cap_factor = 1e3;    // largest weight, relative to lambda
+  int max_rounds = 8;
+  bool refit = true;
+  double refit_factor = 0.3;  // the refit's weight on the selected controls, relative to lambda
+
+  void validate() const {
+    require(std::isfinite(lambda) && lambda > 0.0, "SelectionOptions: lambda must be > 0, got ",
+            lambda);
+    require(std::isfinite(epsilon) && epsilon > 0.0,
+            "SelectionOptions: epsilon must be > 0, got ", epsilon);
+    require(cap_factor >= 1.0, "SelectionOptions: cap_factor must be >= 1, got ", cap_factor);
+    require(max_rounds >= 1, "SelectionOptions: max_rounds must be >= 1, got ", max_rounds);
+    require(refit_factor > 0.0, "SelectionOptions: refit_factor must be > 0, got ", refit_factor);
+  }
+};
+
+struct SelectionRound {
+  std::vector<double> lambdas;   // the weights the round solved with
+  std::vector<double> norms;     // n_j of its solution
+  int selected = 0;              // controls with n_j > 0
+  PathCell cell;
+};
+
+struct ControlSelection {
+  std::vector<bool> selected;  // per control
+  std::vector<SelectionRound> rounds;
+  PathCell final;  // the refit (or the last round without refit)
+  int solves = 0;
+  double time_s = 0.0;
+  std::string message;
+};
+
+namespace detail {
+// n_j = ||u_.j - c_j||_2 over the knots of knot-major controls.
+inline std::vector<double> horizonNorms(const std::vector<double>& controls, int nu,
+                                        const std::vector<double>& reference) {
+  std::vector<double> n(static_cast<std::size_t>(nu), 0.0);
+  for (std::size_t k = 0; k < controls.size(); ++k) {
+    const std::size_t j = k % static_cast<std::size_t>(nu);
+    const double c = reference.empty() ? 0.0 : reference[std::min(j, reference.size() - 1)];
+    n[j] += (controls[k] - c) * (controls[k] - c);
+  }
+  for (double& v : n) v = std::sqrt(v);
+  return n;
+}
+}  // namespace detail
+
+inline ControlSelection selectControls(const WeightedCellSolver& solve, int nu,
+                                       const SelectionOptions& options) {
+  options.validate();
+  const auto begin = std::chrono::steady_clock::now();
+  ControlSelection out;
+  // nu <= 0: taken from the first solve (its knots and controls); it then gets one weight
+  // for every control.
+  std::vector<double> lambdas(static_cast<std::size_t>(std::max(nu, 1)), options.lambda);
+  std::vector<double> start;
+  std::vector<bool> previous;
+  int unchanged = 0;
+  for (int round = 0; round < options.max_rounds; ++round) {
+    SelectionRound r;
+    r.lambdas = lambdas;
+    r.cell = solve(lambdas, start);
+    ++out.solves;
+    if (nu <= 0) {
+      const int intervals = std::max(r.cell.summary.knots - 1, 1);
+      nu = static_cast<int>(r.cell.controls.size()) / intervals;
+      require(nu >= 1, "selectControls: the first solve returned no controls");
+      r.lambdas.assign(static_cast<std::size_t>(nu), options.lambda);
+      lambdas = r.lambdas;
+    }
+    require(r.cell.controls.size() % static_cast<std::size_t>(nu) == 0,
+            "selectControls: a solve returned ", r.cell.controls.size(),
+            " controls, not a multiple of ", nu);
+    r.norms = detail::horizonNorms(r.cell.controls, nu, r.cell.summary.control_reference);
+    std::vector<bool> selected(static_cast<std::size_t>(nu));
+    std::vector<double> used;
+    for (int j = 0; j < nu; ++j) {
+      selected[static_cast<std::size_t>(j)] = r.norms[static_cast<std::size_t>(j)] > 0.0;
+      if (selected[static_cast<std::size_t>(j)]) used.push_back(r.norms[static_cast<std::size_t>(j)]);
+    }
+    r.selected = static_cast<int>(used.size());
+    unchanged = selected == previous ? unchanged + 1 : 0;
+    previous = selected;
+    start = r.cell.controls;
+    out.rounds.push_back(r);
+    if (unchanged >= 1 || used.empty()) break;  // the same set two rounds running, or none
+    std::nth_element(used.begin(), used.begin() + static_cast<long>(used.size() / 2), used.end());
+    const double scale = used[used.size() / 2];
+    for (int j = 0; j < nu; ++j) {
+      const double w = options.lambda * scale /
+                       (r.norms[static_cast<std::size_t>(j)] + options.epsilon * scale);
+      lambdas[static_cast<std::size_t>(j)] = std::min(w, options.cap_factor * options.lambda);
+    }
+  }
+  out.selected = previous;
+  const int kept = static_cast<int>(std::count(previous.begin(), previous.end(), true));
+  out.message = concat(kept, " of ", nu, " controls selected after ", out.rounds.size(),
+                       unchanged >= 1 ? " rounds (the set settled)"
+                                      : " rounds (the round limit; the set may still change)");
+  if (options.refit) {
+    for (int j = 0; j < nu; ++j)
+      lambdas[static_cast<std::size_t>(j)] = previous[static_cast<std::size_t>(j)]
+                                                 ? options.refit_factor * options.lambda
+                                                 : options.cap_factor * options.lambda;
+    out.final = solve(lambdas, start);
+    ++out.solves;
+  } else {
+    out.final = out.rounds.back().cell;
+  }
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return out;
+}
+
+}  // namespace jetddp
