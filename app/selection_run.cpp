@@ -1,5 +1,6 @@
 #include "app/selection_run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -20,24 +21,60 @@ std::string quotedList(const std::vector<std::string>& names) {
   return out + "]";
 }
 
+// "a+b,c+d": groups of control names joined by '+', separated by ','; UsageError naming an
+// unknown name (with the known ones) or a control in two groups.
+std::vector<std::vector<int>> parseGroups(const std::string& text,
+                                          const std::vector<std::string>& names) {
+  std::vector<std::vector<int>> groups;
+  std::vector<bool> used(names.size(), false);
+  for (const std::string& group : splitList(text)) {
+    std::vector<int> members;
+    std::stringstream ss(group);
+    for (std::string name; std::getline(ss, name, '+');) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) {
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw UsageError("--select-groups: no control named '" + name + "' (controls: " + known +
+                         ")");
+      }
+      const std::size_t j = static_cast<std::size_t>(it - names.begin());
+      if (used[j]) throw UsageError("--select-groups: control '" + name + "' is in two groups");
+      used[j] = true;
+      members.push_back(static_cast<int>(j));
+    }
+    if (members.empty()) throw UsageError("--select-groups: an empty group in '" + text + "'");
+    groups.push_back(members);
+  }
+  if (groups.empty()) throw UsageError("--select-groups needs at least one group (a+b,c+d)");
+  return groups;
+}
+
 }  // namespace
 
 int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
                        const RunSettings& settings) {
   if (settings.control.loss != LossKind::L1)
-    throw UsageError("--select-joints needs --loss l1 (its exact zeros decide the selection), got " +
-                     to_string(settings.control.loss));
+    throw UsageError(
+        "--select-joints needs --loss l1 (its exact zeros decide the selection), got " +
+        to_string(settings.control.loss));
   if (settings.control.lambda.size() != 1)
-    throw UsageError(concat("--select-joints starts from one lambda for every control: --lambda "
-                            "needs one value, got ",
-                            settings.control.lambda.size()));
+    throw UsageError(
+        concat("--select-joints starts from one lambda for every control: --lambda "
+               "needs one value, got ",
+               settings.control.lambda.size()));
   SelectionOptions options;
   options.lambda = settings.control.lambda[0];
   if (!(options.lambda > 0.0)) throw UsageError("--select-joints needs --lambda > 0");
   options.max_rounds = args.integer("--select-rounds", options.max_rounds, 1, 100);
-  RunSettings first = settings;
-  const PreparedProblem check = entry.prepare(args, first);  // bad values fail before any solve
-  (void)check;
+  // Bad values fail before any solve; one iteration names the controls for --select-groups.
+  RunSettings probe = settings;
+  probe.options.max_iterations = 1;
+  probe.options.smoothing_stages = 0;
+  const std::vector<std::string> control_names =
+      entry.prepare(args, probe).solve(probe.solver, {}, nullptr).summary.control_names;
+  if (args.has("--select-groups"))
+    options.groups = parseGroups(args.value("--select-groups", ""), control_names);
   const ArgParser* parsed = &args;
   const WeightedCellSolver cells = [parsed, &entry, settings](const std::vector<double>& lambdas,
                                                               const std::vector<double>& start) {
@@ -58,7 +95,7 @@ int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
   for (int j = 0; j < nu; ++j)
     if (selection.selected[static_cast<std::size_t>(j)])
       names.push_back(j < static_cast<int>(s.control_names.size()) ? s.control_names[j]
-                                                                    : "u" + std::to_string(j));
+                                                                   : "u" + std::to_string(j));
   if (!settings.out.empty()) {
     const std::string json = summaryJson(s);
     const std::string trajectory =

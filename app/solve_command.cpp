@@ -34,6 +34,10 @@ void declareSolveFlags(ArgParser& args) {
                 ""});
   args.declare({"--select-controls", "", "same as --select-joints", ""});
   args.declare({"--select-rounds", "N", "reweighting rounds of --select-joints at most", "8"});
+  args.declare({"--select-groups", "A+B,C+D",
+                "--select-joints selects these groups of controls (named, '+' within a group) "
+                "as units; the others alone",
+                ""});
   declareRunFlags(args, "solve");
 }
 
@@ -159,8 +163,8 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
     if (select && (args.has("--target-zeros") || args.has("--max-task-cost")))
       throw UsageError("--select-joints and a lambda target exclude each other");
     if (select) return solveWithSelection(args, entry, settings);
-    if (args.has("--select-rounds"))
-      throw UsageError("--select-rounds applies to --select-joints only");
+    for (const char* flag : {"--select-rounds", "--select-groups"})
+      if (args.has(flag)) throw UsageError(std::string(flag) + " applies to --select-joints only");
     if (args.has("--target-zeros") || args.has("--max-task-cost"))
       return solveForTarget(args, entry, settings);
     for (const char* flag : {"--exact", "--max-solves"})

@@ -6,13 +6,14 @@
 //   lambda_j <- lambda * s / (n_j + epsilon * s),   s = median of the non-zero n_j,
 // capped at cap_factor * lambda: a control used little pays more next round, one used a lot
 // less, so the solves concentrate on few controls; those with n_j == 0 (exactly zero at every
-// knot, which the exact L1 subproblem gives) are not selected. This is the reweighted L1 of
-// Candes, Wakin and Boyd (2008), "Enhancing sparsity by reweighted l1 minimization", J.
-// Fourier Anal. Appl. 14, applied to the horizon norms, i.e. a majorise-minimise scheme for the
-// log penalty sum_j log(n_j + epsilon s) of group lasso over the horizon. Rounds stop when the
-// selected set has not changed for two rounds, or after max_rounds. A refit then solves with
-// lambda * refit_factor on the selected controls and the cap on the others (they stay at 0),
-// warm-started: the selection's weights bias the kept controls towards 0, the refit lets
+// knot, which the exact L1 subproblem gives) are not selected. Groups (SelectionOptions::groups)
+// are selected as units: n_g = ||(n_j)_{j in g}||, one weight for all members. This is the
+// reweighted L1 of Candes, Wakin and Boyd (2008), "Enhancing sparsity by reweighted l1
+// minimization", J. Fourier Anal. Appl. 14, applied to the horizon norms, i.e. a majorise-minimise
+// scheme for the log penalty sum_j log(n_j + epsilon s) of group lasso over the horizon. Rounds
+// stop when the selected set has not changed for two rounds, or after max_rounds. A refit then
+// solves with lambda * refit_factor on the selected controls and the cap on the others (they stay
+// at 0), warm-started: the selection's weights bias the kept controls towards 0, the refit lets
 // them do the task.
 //
 //   jetddp::SelectionOptions o;  o.lambda = 1.0;
@@ -38,27 +39,32 @@ using WeightedCellSolver = std::function<PathCell(const std::vector<double>& lam
 
 struct SelectionOptions {
   double lambda = 1.0;
-  double epsilon = 0.01;      // relative to the median horizon norm
-  double cap_factor = 1e3;    // largest weight, relative to lambda
+  double epsilon = 0.01;    // relative to the median horizon norm
+  double cap_factor = 1e3;  // largest weight, relative to lambda
   int max_rounds = 8;
   bool refit = true;
   double refit_factor = 0.3;  // the refit's weight on the selected controls, relative to lambda
+  // Groups of controls selected as units (thrusters that fire together, the joints of a limb):
+  // a group's horizon norm is that of all its controls, its members share one weight. Controls
+  // in no group are their own groups; empty: every control alone.
+  std::vector<std::vector<int>> groups;
 
   void validate() const {
     require(std::isfinite(lambda) && lambda > 0.0, "SelectionOptions: lambda must be > 0, got ",
             lambda);
-    require(std::isfinite(epsilon) && epsilon > 0.0,
-            "SelectionOptions: epsilon must be > 0, got ", epsilon);
+    require(std::isfinite(epsilon) && epsilon > 0.0, "SelectionOptions: epsilon must be > 0, got ",
+            epsilon);
     require(cap_factor >= 1.0, "SelectionOptions: cap_factor must be >= 1, got ", cap_factor);
     require(max_rounds >= 1, "SelectionOptions: max_rounds must be >= 1, got ", max_rounds);
     require(refit_factor > 0.0, "SelectionOptions: refit_factor must be > 0, got ", refit_factor);
+    for (const auto& g : groups) require(!g.empty(), "SelectionOptions: a group is empty");
   }
 };
 
 struct SelectionRound {
-  std::vector<double> lambdas;   // the weights the round solved with
-  std::vector<double> norms;     // n_j of its solution
-  int selected = 0;              // controls with n_j > 0
+  std::vector<double> lambdas;  // the weights the round solved with
+  std::vector<double> norms;    // n_j of its solution
+  int selected = 0;             // controls in groups with a non-zero norm
   PathCell cell;
 };
 
@@ -84,6 +90,27 @@ inline std::vector<double> horizonNorms(const std::vector<double>& controls, int
   for (double& v : n) v = std::sqrt(v);
   return n;
 }
+
+// Each control's group (an index into the returned list of groups), singletons for the
+// controls in none; throws on an index out of range or a control in two groups.
+inline std::vector<std::vector<int>> selectionGroups(const std::vector<std::vector<int>>& given,
+                                                     int nu) {
+  std::vector<int> owner(static_cast<std::size_t>(nu), -1);
+  std::vector<std::vector<int>> groups;
+  for (const auto& g : given) {
+    for (int j : g) {
+      require(j >= 0 && j < nu, "selectControls: group member ", j, " is not a control (", nu,
+              " controls)");
+      require(owner[static_cast<std::size_t>(j)] < 0, "selectControls: control ", j,
+              " is in two groups");
+      owner[static_cast<std::size_t>(j)] = static_cast<int>(groups.size());
+    }
+    groups.push_back(g);
+  }
+  for (int j = 0; j < nu; ++j)
+    if (owner[static_cast<std::size_t>(j)] < 0) groups.push_back({j});
+  return groups;
+}
 }  // namespace detail
 
 inline ControlSelection selectControls(const WeightedCellSolver& solve, int nu,
@@ -96,6 +123,7 @@ inline ControlSelection selectControls(const WeightedCellSolver& solve, int nu,
   std::vector<double> lambdas(static_cast<std::size_t>(std::max(nu, 1)), options.lambda);
   std::vector<double> start;
   std::vector<bool> previous;
+  std::vector<std::vector<int>> groups;  // once nu is known
   int unchanged = 0;
   for (int round = 0; round < options.max_rounds; ++round) {
     SelectionRound r;
@@ -113,30 +141,36 @@ inline ControlSelection selectControls(const WeightedCellSolver& solve, int nu,
             "selectControls: a solve returned ", r.cell.controls.size(),
             " controls, not a multiple of ", nu);
     r.norms = detail::horizonNorms(r.cell.controls, nu, r.cell.summary.control_reference);
-    std::vector<bool> selected(static_cast<std::size_t>(nu));
-    std::vector<double> used;
-    for (int j = 0; j < nu; ++j) {
-      selected[static_cast<std::size_t>(j)] = r.norms[static_cast<std::size_t>(j)] > 0.0;
-      if (selected[static_cast<std::size_t>(j)]) used.push_back(r.norms[static_cast<std::size_t>(j)]);
+    if (groups.empty()) groups = detail::selectionGroups(options.groups, nu);
+    // Group norms; a group is selected when any member moves.
+    std::vector<double> norm_of_group(groups.size(), 0.0), used;
+    std::vector<bool> selected(static_cast<std::size_t>(nu), false);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      for (int j : groups[g])
+        norm_of_group[g] +=
+            r.norms[static_cast<std::size_t>(j)] * r.norms[static_cast<std::size_t>(j)];
+      norm_of_group[g] = std::sqrt(norm_of_group[g]);
+      for (int j : groups[g]) selected[static_cast<std::size_t>(j)] = norm_of_group[g] > 0.0;
+      if (norm_of_group[g] > 0.0) used.push_back(norm_of_group[g]);
     }
-    r.selected = static_cast<int>(used.size());
+    r.selected = static_cast<int>(std::count(selected.begin(), selected.end(), true));
     unchanged = selected == previous ? unchanged + 1 : 0;
     previous = selected;
     start = r.cell.controls;
     out.rounds.push_back(r);
-    if (unchanged >= 1 || used.empty()) break;  // the same set two rounds running, or none
+    if (unchanged >= 2 || used.empty()) break;  // the same set three rounds running, or none
     std::nth_element(used.begin(), used.begin() + static_cast<long>(used.size() / 2), used.end());
     const double scale = used[used.size() / 2];
-    for (int j = 0; j < nu; ++j) {
-      const double w = options.lambda * scale /
-                       (r.norms[static_cast<std::size_t>(j)] + options.epsilon * scale);
-      lambdas[static_cast<std::size_t>(j)] = std::min(w, options.cap_factor * options.lambda);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const double w = options.lambda * scale / (norm_of_group[g] + options.epsilon * scale);
+      for (int j : groups[g])
+        lambdas[static_cast<std::size_t>(j)] = std::min(w, options.cap_factor * options.lambda);
     }
   }
   out.selected = previous;
   const int kept = static_cast<int>(std::count(previous.begin(), previous.end(), true));
   out.message = concat(kept, " of ", nu, " controls selected after ", out.rounds.size(),
-                       unchanged >= 1 ? " rounds (the set settled)"
+                       unchanged >= 2 ? " rounds (the set settled)"
                                       : " rounds (the round limit; the set may still change)");
   if (options.refit) {
     for (int j = 0; j < nu; ++j)

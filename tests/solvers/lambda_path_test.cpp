@@ -206,6 +206,14 @@ TEST(ControlSelection, ReweightingKeepsTheControlsTheTaskUsesMost) {
   EXPECT_EQ(refit, (std::vector<double>{0.3, 0.3, 1e3, 1e3, 1e3}));
   EXPECT_EQ(s.solves, static_cast<int>(s.rounds.size()) + 1);
   EXPECT_DOUBLE_EQ(s.final.controls[0], 5.0 - 0.3);
+  // A group is selected as a unit: control 4 (never used) rides with control 0, one weight.
+  SoftThreshold grouped;
+  o.groups = {{0, 4}};
+  const ControlSelection g = selectControls(std::ref(grouped), 5, o);
+  EXPECT_EQ(g.selected, (std::vector<bool>{true, true, false, false, true}));
+  for (const auto& r : g.rounds) EXPECT_EQ(r.lambdas[0], r.lambdas[4]);
+  o.groups = {{0, 7}};
+  EXPECT_THROW(selectControls(std::ref(grouped), 5, o), InvalidInput);
 }
 
 }  // namespace
