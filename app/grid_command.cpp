@@ -133,6 +133,10 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("nlopt_ftol", shortest(s.nlopt.ftol_rel));
   c.add("lbfgs_memory", std::to_string(s.nlopt.lbfgs_memory));
   c.add("warm_start", warm ? "1" : "0");
+  if (!s.groups.empty()) {  // only then: earlier grid files stay resumable
+    c.add("groups", s.groups);
+    c.add("group_lambda", joined(s.group_lambda));
+  }
   for (const FlagSpec& f : entry.flags) c.add(f.name.substr(2), args.value(f.name, f.fallback));
   return c;
 }

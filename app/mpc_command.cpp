@@ -90,6 +90,8 @@ int runMpcCommand(int argc, const char* const* argv, int first) {
       throw UsageError("mpc: --problem " + entry.name + " has no closed loop (choose one of " +
                        problemsWithMpc() + ")");
     RunSettings settings = readRunSettings(args, entry);
+    if (!settings.groups.empty())
+      throw UsageError("--groups does not apply to mpc (its problems are built per cycle)");
     checkSolverName(settings.solver);
     if (!nloptAlgorithmOf(settings.solver).empty())
       throw UsageError("mpc: --solver " + settings.solver + " is not a DDP-family solver");

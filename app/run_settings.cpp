@@ -180,6 +180,13 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 "trajectory.csv of an earlier --out); fddp and boxfddp keep the guess's states "
                 "and close the gaps, the single-shooting solvers roll out its controls",
                 "rollout"});
+  args.declare({"--groups", "A+B,C+D",
+                "add a group lasso sum_g lambda_g ||u_g|| over these named groups of controls "
+                "('+' within a group), kept exact by the DDP family: whole groups switch off at "
+                "a knot",
+                ""});
+  args.declare(
+      {"--group-lambda", "W[,W..]", "the group lasso's weights, one or one per group", "1"});
   args.declare({"--clamp", "", "clamp controls to their limits in the forward pass", ""});
   args.declare({"--zero-tol", "TOL", "tolerance of zero_controls_tol", "0.01"});
   args.declare({"--out", "DIR", "output directory", ""});
@@ -277,6 +284,12 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
                      " (it integrates with " + d.integrator + ")");
   s.integrator = to_string(parsed(parseIntegrator, args.value("--integrator", d.integrator)));
   s.zero_tol = args.number("--zero-tol", 1e-2, nonNegative());
+  s.groups = args.value("--groups", "");
+  if (args.has("--groups") && s.groups.empty())
+    throw UsageError("--groups needs at least one group");
+  if (args.has("--group-lambda") && s.groups.empty())
+    throw UsageError("--group-lambda applies with --groups only");
+  s.group_lambda = args.numbers("--group-lambda", {1.0}, nonNegative());
   s.json = args.has("--json");
   s.out = args.value("--out", "");
   s.init = args.value("--init", "rollout");

@@ -41,6 +41,10 @@ struct RunSettings {
   std::vector<double> umin, umax;  // the problem's bounds unless given
   std::string init = "rollout";    // rollout | hold | interpolate | a trajectory.csv
   double zero_tol = 1e-2;
+  // --groups / --group-lambda: a group lasso over named controls added to the running costs
+  // ("a+b,c+d"; empty: none), one weight per group or one for all.
+  std::string groups;
+  std::vector<double> group_lambda;
   bool json = false;
   std::string out;
 };

@@ -6,7 +6,9 @@
 //   return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), settings);
 #pragma once
 
+#include <algorithm>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -14,6 +16,7 @@
 
 #include "app/problem_registry.hpp"
 #include "app/run_settings.hpp"
+#include "costs/group_lasso_cost.hpp"
 #include "io/summarize.hpp"
 #include "io/trajectory_csv.hpp"
 #include "models/integrators.hpp"
@@ -90,6 +93,39 @@ void applyBounds(Problem& problem, const RunSettings& s) {
   problem.setControlBounds(lo, hi);
 }
 
+// --groups: the group lasso over named controls, added to the problem's running costs.
+template <class Problem>
+void addGroupLasso(Problem& problem, const RunSettings& s) {
+  if (s.groups.empty()) return;
+  const std::vector<std::string> names = controlNamesOf(problem.model);
+  std::vector<std::vector<int>> groups;
+  for (const std::string& text : splitList(s.groups)) {
+    std::vector<int> members;
+    std::stringstream ss(text);
+    for (std::string name; std::getline(ss, name, '+');) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) {
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw UsageError("--groups: no control named '" + name + "' (controls: " + known + ")");
+      }
+      members.push_back(static_cast<int>(it - names.begin()));
+    }
+    if (members.empty()) throw UsageError("--groups: an empty group in '" + s.groups + "'");
+    groups.push_back(members);
+  }
+  if (s.group_lambda.size() != 1 && s.group_lambda.size() != groups.size())
+    throw UsageError(concat("--group-lambda: expected 1 or ", groups.size(), " values, got ",
+                            s.group_lambda.size()));
+  try {
+    problem.running.push_back(
+        std::make_shared<GroupLassoCost<Problem::NX, Problem::NDX, Problem::NU>>(groups,
+                                                                                 s.group_lambda));
+  } catch (const InvalidInput& e) {
+    throw UsageError(std::string("--groups: ") + e.what());
+  }
+}
+
 // `extras(problem, trajectory)` adds problem-specific fields; `guess` is the initial control
 // sequence when the caller gives none (empty: zeros).
 template <class Problem, class Extras>
@@ -99,6 +135,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
   using Model = typename Problem::Model;
   constexpr int NU = Problem::NU;
   applyBounds(problem, s);
+  addGroupLasso(problem, s);
   problem.validate();
   auto shared = std::make_shared<const Problem>(std::move(problem));
   PreparedProblem prepared;

@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "losses/group_loss.hpp"
 #include "losses/kinked_loss.hpp"
 
 namespace jetddp {
@@ -71,6 +72,14 @@ class CostTerm {
   // addSmoothDerivatives. value() and addDerivatives() always include phi.
   virtual bool kinkedPart(KinkedLoss<NU>& phi) const {
     (void)phi;
+    return false;
+  }
+  // A group-sparsity loss sum_g lambda_g ||u_g - c_g|| to be minimised exactly
+  // (losses/group_loss.hpp): a term whose cost is smooth(x, u) + G(u) fills `groups`
+  // (unweighted) and returns true; the DDP solvers keep G exact in their backward-pass
+  // subproblem (solvers/group_qp.hpp) and take the smooth part from addSmoothDerivatives.
+  virtual bool groupPart(GroupLoss<NU>& groups) const {
+    (void)groups;
     return false;
   }
   // A copy whose sparsity-inducing control loss is smoothed: its kink or quadratic well

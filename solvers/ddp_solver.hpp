@@ -15,6 +15,9 @@
 //        phi, k from  min 0.5 k^T Quu k + Qu^T k + phi(u + k)  (and the box) solved exactly by
 //        kinked_qp.hpp; K on its free controls with Quu + diag(phi''); held ones stay at
 //        the kink. The expected improvement takes phi's exact change.)
+//       (a group loss sum_g lambda_g ||u_g - c_g|| (CostTerm::groupPart): the same with
+//        group_qp.hpp, its block soft-threshold switching whole groups off at a knot; K on
+//        the moving groups with the norm's curvature.)
 //       V_x  = Qx + K^T Quu k + K^T Qu + Qux^T k                 (Tassa 2014's general form)
 //       V_xx = Qxx + K^T Quu K + K^T Qux + Qux^T K + mu I = Qxx + Qux^T K + mu I
 //              (K_F = -Quu_FF^-1 Qux_F, K_C = 0)
@@ -57,6 +60,7 @@
 #include "core/solver_status.hpp"
 #include "solvers/box_qp.hpp"
 #include "solvers/cholesky_solve.hpp"
+#include "solvers/group_qp.hpp"
 #include "solvers/kinked_qp.hpp"
 #include "solvers/solver_options.hpp"
 #include "solvers/support_tracker.hpp"
@@ -548,7 +552,7 @@ class DdpSolver {
       d.L.setZero();
       for (std::size_t i = 0; i < running_->size(); ++i) {
         const auto& term = (*running_)[i];
-        if (static_cast<int>(i) == kinked_term_)
+        if (static_cast<int>(i) == kinked_term_ || static_cast<int>(i) == group_term_)
           term->addSmoothDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
         else
           term->addDerivatives(t, traj_.X[t], traj_.U[t], dt, d.L);
@@ -603,9 +607,12 @@ class DdpSolver {
       Qx_.noalias() = d.L.Lx + d.Fx.transpose().lazyProduct(costate_);
       costate_ = Qx_;
       const Control& u = traj_.U[static_cast<std::size_t>(t)];
+      if (grouped_) norm = std::max(norm, addGroupSlopes(u));
       for (int i = 0; i < NU; ++i) {
         const double g = gradient_[i];
         if (!std::isfinite(g)) return INFINITY;
+        if (grouped_ && groups_.group[i] >= 0 && group_norms_[groups_.group[i]] == 0.0)
+          continue;  // a zero group: its residual is addGroupSlopes'
         // The one-sided slopes of J along u_i: equal, unless a kinked loss has its kink here.
         double left = g, right = g;
         if (kinked_) {
@@ -620,6 +627,33 @@ class DdpSolver {
       }
     }
     return norm;
+  }
+
+  // With a group loss: adds its gradient lambda_g v / ||v|| to gradient_ on the moving
+  // groups and returns the largest residual of a zero group, max(0, ||r_g|| - lambda_g) with
+  // r the gradient less what a bound at the group's centre absorbs (its minimum-norm
+  // subgradient's distance from zero). Leaves the group norms in group_norms_.
+  double addGroupSlopes(const Control& u) {
+    group_norms_ = groups_.groupNorms(u);
+    const bool bounded = clamp();
+    zero_residual_.setZero();
+    for (int i = 0; i < NU; ++i) {
+      const int k = groups_.group[i];
+      if (k < 0) continue;
+      if (group_norms_[k] > 0.0) {
+        gradient_[i] += groups_.weight[k] * (u[i] - groups_.center[i]) / group_norms_[k];
+        continue;
+      }
+      double r = gradient_[i];
+      if (bounded && u[i] <= problem_.lower[i]) r = std::min(r, 0.0);
+      if (bounded && u[i] >= problem_.upper[i]) r = std::max(r, 0.0);
+      zero_residual_[k] += r * r;
+    }
+    double worst = 0.0;
+    for (int k = 0; k < groups_.num_groups; ++k)
+      if (group_norms_[k] == 0.0)
+        worst = std::max(worst, std::sqrt(zero_residual_[k]) - groups_.weight[k]);
+    return worst;
   }
 
   // projectedGradientNorm() at the measure's reference controls (the initial ones, or zero:
@@ -667,14 +701,17 @@ class DdpSolver {
           Derivatives::contract(tensors_[static_cast<std::size_t>(t)], Vx_next, Qxx_, d.Qux, d.Quu);
       }
       d.Quu.diagonal().array() += mu_;
-      const bool ok = kinked_ ? kinkedGains(t, d) : box_ ? boxGains(t, d) : newtonGains(d);
+      const bool ok = grouped_  ? groupGains(t, d)
+                      : kinked_ ? kinkedGains(t, d)
+                      : box_    ? boxGains(t, d)
+                                : newtonGains(d);
       if (!ok) return false;
       Tangent& Vx = Vx_[t];
       MatXX& Vxx = Vxx_[t];
       // The gradient of the step's model at k: Quu k + Qu, plus phi' on the kinked loss's
       // free controls (zero on the free controls when the subproblem is solved exactly).
       Quuk_.noalias() = d.Quu * d.k + d.Qu;
-      if (kinked_) Quuk_ += d.phi_slope;
+      if (kinked_ || grouped_) Quuk_ += d.phi_slope;
       Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
       // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
       // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu; with a
@@ -732,12 +769,33 @@ class DdpSolver {
     return true;
   }
 
+  // k from the subproblem with the group loss exact (and the box when bounded), K on its free
+  // controls (moving groups, off the bounds) with the loss's curvature there.
+  bool groupGains(int t, KnotData& d) {
+    const Control& u = traj_.U[static_cast<std::size_t>(t)];
+    const auto& qp =
+        box_ ? group_qp_.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, u, groups_, d.k)
+             : group_qp_.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, groups_, d.k);
+    if (!qp.ok()) return false;
+    d.k = qp.x;
+    d.phi_slope = qp.slope;
+    d.phi_change = groups_.value(u) - groups_.value(u + d.k);
+    d.K.setZero();
+    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
+    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+    return true;
+  }
+
   // The running costs of one stage of the solve: a smoothing stage or the problem itself.
   struct CostStage {
     std::vector<typename Problem::TermPtr> running;
     KinkedLoss<NU> phi;  // the kinked loss minimised exactly, dt-weighted
     int kinked_term = -1;
     bool kinked = false;
+    GroupLoss<NU> groups;  // the group loss minimised exactly, dt-weighted
+    int group_term = -1;
+    bool grouped = false;
   };
 
   // Smoothing continuation: stages k = 0 .. smoothing_stages - 1 with every running term
@@ -763,7 +821,9 @@ class DdpSolver {
       stages_.push_back(std::move(stage));
       width *= options_.smoothing_ratio;
     }
-    stages_.push_back(CostStage{problem_.running, {}, -1, false});
+    CostStage problem_stage;
+    problem_stage.running = problem_.running;
+    stages_.push_back(std::move(problem_stage));
     for (std::size_t k = 0; k < stages_.size(); ++k)
       findKinkedTerm(stages_[k], k + 1 == stages_.size() && options_.smoothing_stages > 0);
   }
@@ -772,8 +832,19 @@ class DdpSolver {
   // under LossModel::Exact, and under Auto when all its kinks are L1 ones (width 0) or in the
   // last stage of a smoothing continuation (loss_model.hpp); its slopes are weighted by dt
   // like every running cost. Further kinked terms keep their Taylor models.
+  // A group loss (CostTerm::groupPart) is minimised exactly unless LossModel::Taylor, and
+  // then a kinked loss keeps its Taylor model (one subproblem holds one of them).
   void findKinkedTerm(CostStage& stage, bool after_smoothing) const {
     if (options_.loss_model == LossModel::Taylor) return;
+    for (std::size_t i = 0; i < stage.running.size(); ++i) {
+      GroupLoss<NU> groups;
+      if (!stage.running[i]->groupPart(groups) || !groups.any()) continue;
+      groups.weight *= problem_.dt;
+      stage.groups = groups;
+      stage.group_term = static_cast<int>(i);
+      stage.grouped = true;
+      return;
+    }
     for (std::size_t i = 0; i < stage.running.size(); ++i) {
       KinkedLoss<NU> phi;
       if (!stage.running[i]->kinkedPart(phi) || !phi.any()) continue;
@@ -795,6 +866,9 @@ class DdpSolver {
     phi_ = stage.phi;
     kinked_term_ = stage.kinked_term;
     kinked_ = stage.kinked;
+    groups_ = stage.groups;
+    group_term_ = stage.group_term;
+    grouped_ = stage.grouped;
   }
   bool finalStage() const { return stage_ + 1 == stages_.size(); }
 
@@ -836,7 +910,7 @@ class DdpSolver {
       const KnotData& d = knots_[static_cast<std::size_t>(t)];
       dg_ -= d.Qu.dot(d.k);
       dq_ -= d.k.dot(d.Quu * d.k);
-      if (kinked_) dg_ += d.phi_change;
+      if (kinked_ || grouped_) dg_ += d.phi_change;
     }
     if (!feasible_) {
       for (int t = 0; t <= last; ++t) {
@@ -915,6 +989,11 @@ class DdpSolver {
   KinkedLoss<NU> phi_;  // the stage's kinked loss, dt-weighted (kinked_ only)
   int kinked_term_ = -1;
   bool kinked_ = false;
+  GroupLoss<NU> groups_;  // the stage's group loss, dt-weighted (grouped_ only)
+  int group_term_ = -1;
+  bool grouped_ = false;
+  GroupQP<NU> group_qp_;
+  Control group_norms_, zero_residual_;  // addGroupSlopes' per-group buffers
   const Control unbounded_lo_ = Control::Constant(-INFINITY);
   const Control unbounded_hi_ = Control::Constant(INFINITY);
   Control Quuk_, gradient_;

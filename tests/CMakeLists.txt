@@ -38,6 +38,8 @@ jetddp_add_test(test_solvers
   solvers/solver_status_test.cpp
   solvers/box_qp_test.cpp
   solvers/kinked_qp_test.cpp
+  solvers/group_qp_test.cpp
+  solvers/group_lasso_solve_test.cpp
   solvers/exact_l1_solve_test.cpp
   solvers/smoothing_continuation_test.cpp
   solvers/box_ddp_test.cpp

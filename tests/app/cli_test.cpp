@@ -545,6 +545,23 @@ TEST(Cli, SelectJointsUsesFewerJointsOnValkyrie) {
   EXPECT_NE(huber.out.find("--select-joints needs --loss l1"), std::string::npos) << huber.out;
 }
 
+// --groups: the double integrator's two accelerations as one group, kept exact: whole knots
+// switch off (both controls exactly 0), at a lower cost than the Taylor model's.
+TEST(Cli, GroupLassoSwitchesGroupsOffAsUnits) {
+  const std::string base =
+      "solve --problem double-integrator --loss l2 --lambda 0.05 --groups a0+a1 --group-lambda 0.5 "
+      "--json";
+  const ProgramRun exact = run(base);
+  ASSERT_EQ(exact.code, 0) << exact.out;
+  const double zeros = jsonNumber(exact.out, "exact_zero_controls");
+  EXPECT_GE(zeros, 100);
+  EXPECT_EQ(static_cast<int>(zeros) % 2, 0);  // whole groups
+  const ProgramRun taylor = run(base + " --loss-model taylor");
+  ASSERT_EQ(taylor.code, 0) << taylor.out;
+  EXPECT_EQ(jsonNumber(taylor.out, "exact_zero_controls"), 0);
+  EXPECT_LT(jsonNumber(exact.out, "cost"), jsonNumber(taylor.out, "cost"));
+}
+
 std::string fileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;

@@ -1,0 +1,311 @@
+// The backward-pass subproblem with a group-sparsity loss kept exact (losses/group_loss.hpp):
+//
+//   min_k  0.5 k^T H k + g^T k + sum_g lambda_g ||u_g + k_g - c_g||   s.t.  lo <= k <= hi
+//
+// H (N x N) positive definite, groups disjoint. In y = u + k - c the loss is sum lambda_g
+// ||y_g||, a block-separable convex term, so block coordinate descent over the groups (and the
+// ungrouped controls, each a block with only the box) converges to the minimiser (Tseng 2001,
+// "Convergence of a block coordinate descent method for nondifferentiable minimization",
+// JOTA 109). One block, the others fixed: min_z 0.5 z^T A z + b^T z + lambda ||z|| over its box
+// (A = H_gg, b = the smooth gradient minus A y_g). Its solution is z = 0 exactly - the block
+// soft-threshold - when 0 is in the box and
+//   || r || <= lambda,   r_i = b_i, or min(b_i, 0) where 0 is the lower bound, max(b_i, 0)
+//                         where it is the upper (the normal cone of the box at 0 absorbs the rest),
+// and otherwise the minimiser of the smooth problem away from 0, found by projected gradient
+// with backtracking. Rounds of a few sweeps (which find the zero groups and the bounds) alternate
+// with damped Newton steps on the free controls (BCD alone converges slowly where H couples the
+// blocks strongly), until a sweep moves no block by more than `tolerance`. Measured
+// (tests/solvers/group_qp_test.cpp): 600 random instances, n = 6, KKT residual <= 1e-7.
+// Cost: ~25 us per solve there; the satellite's 18 thrusters in 9 pairs make a backward pass
+// about 8 times slower than the exact L1 one (docs/lambda_paths.md).
+// Result: the step k; the free controls (in no zero group, at no bound) with the Cholesky factor
+// of (H + C)_FF, C = lambda_g / ||y_g|| (I - y^_g y^_g^T) the loss's curvature on each moving
+// group (the feedback gains K_F = -(H + C)_FF^-1 Q_ux,F); the loss's gradient on the free
+// controls. Allocates nothing.
+//
+//   jetddp::GroupQP<18> qp;
+//   const auto& r = qp.solve(Quu, Qu, lower - u, upper - u, u, loss, k_warm);
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "losses/group_loss.hpp"
+#include "solvers/cholesky_solve.hpp"
+
+namespace jetddp {
+
+struct GroupQPOptions {
+  int max_block_iterations = 50;
+  double tolerance = 1e-10;  // largest block change of a last sweep, relative to 1 + |y|_inf
+};
+
+template <int N>
+class GroupQP {
+ public:
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+
+  struct Result {
+    bool ok_ = false;
+    int sweeps = 0;
+    Vec x = Vec::Zero();  // the step k
+    Eigen::Matrix<bool, N, 1> free;
+    int num_free = 0;
+    Eigen::Matrix<int, N, 1> free_index;
+    Vec slope = Vec::Zero();  // the loss's gradient at u + k on the free controls, 0 elsewhere
+    Mat factor;               // Cholesky factor of (H + C)_FF in the leading block
+    bool ok() const { return ok_; }
+  };
+
+  explicit GroupQP(GroupQPOptions options = {}) : options_(options) {}
+
+  const Result& solve(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, const Vec& u,
+                      const GroupLoss<N>& loss, const Vec& warm_start) {
+    Result& r = result_;
+    r.ok_ = false;
+    y0_ = u - loss.center;
+    ylo_ = y0_ + lo;
+    yhi_ = y0_ + hi;
+    y_ = (y0_ + warm_start).cwiseMax(ylo_).cwiseMin(yhi_);
+    g_ = g;
+    grad_.noalias() = H * (y_ - y0_) + g;
+    // Block coordinate descent finds which groups are zero and which controls sit at a bound;
+    // it converges slowly where H couples the blocks strongly, so between rounds of sweeps a
+    // Newton polish on the free controls (the others held) does the rest.
+    r.sweeps = 0;
+    for (int round = 0; round < kRounds; ++round) {
+      bool settled = false;
+      for (int sweep = 0; sweep < kSweepsPerRound && !settled; ++sweep, ++r.sweeps) {
+        double change = 0.0;
+        for (int i = 0; i < N; ++i) {  // the ungrouped controls: a clamped Newton step
+          if (loss.group[i] >= 0) continue;
+          if (!(H(i, i) > 0.0)) return r;
+          const double b = grad_[i] - H(i, i) * y_[i];
+          const double z = std::min(std::max(-b / H(i, i), ylo_[i]), yhi_[i]);
+          change = std::max(change, move(H, i, z));
+        }
+        for (int k = 0; k < loss.num_groups; ++k) change = std::max(change, solveGroup(H, loss, k));
+        if (!std::isfinite(change)) return r;
+        settled = change <= options_.tolerance * (1.0 + y_.cwiseAbs().maxCoeff());
+      }
+      if (settled) break;
+      polish(H, loss);
+    }
+    // k = y - y0, with the bound itself where y sits on one (y0 + lo - y0 may miss lo by an
+    // ulp, which would read as free) and -y0 on the zero groups (u + k = c exactly for c = 0).
+    const Vec norms = groupNormsOfY(loss);
+    for (int i = 0; i < N; ++i) {
+      const int k = loss.group[i];
+      r.x[i] = y_[i] <= ylo_[i]              ? lo[i]
+               : y_[i] >= yhi_[i]            ? hi[i]
+               : k >= 0 && norms[k] == 0.0 ? -y0_[i]
+                                             : y_[i] - y0_[i];
+    }
+    return finishResult(H, loss);
+  }
+
+ private:
+  // Rounds of a few sweeps (enough to find the structure), each followed by a Newton polish.
+  static constexpr int kRounds = 30;
+  static constexpr int kSweepsPerRound = 4;
+
+  // ||y_g|| per group.
+  Vec groupNormsOfY(const GroupLoss<N>& loss) const {
+    Vec squares = Vec::Zero();
+    for (int i = 0; i < N; ++i)
+      if (loss.group[i] >= 0) squares[loss.group[i]] += y_[i] * y_[i];
+    return squares.cwiseSqrt();
+  }
+  // The subproblem's objective at y: 0.5 d^T H d + g^T d + sum lambda ||y_g||, d = y - y0.
+  double objective(const Mat& H, const GroupLoss<N>& loss, const Vec& y) const {
+    const Vec d = y - y0_;
+    double v = 0.5 * d.dot(H * d) + g_.dot(d);
+    Vec squares = Vec::Zero();
+    for (int i = 0; i < N; ++i)
+      if (loss.group[i] >= 0) squares[loss.group[i]] += y[i] * y[i];
+    for (int k = 0; k < loss.num_groups; ++k) v += loss.weight[k] * std::sqrt(squares[k]);
+    return v;
+  }
+
+  // Damped Newton steps on the free controls (in no zero group, at no bound), the others held,
+  // each projected onto the box and accepted only when it lowers the objective.
+  void polish(const Mat& H, const GroupLoss<N>& loss) {
+    for (int it = 0; it < 30; ++it) {
+      const Vec norms = groupNormsOfY(loss);
+      int m = 0;
+      double largest = 0.0;
+      for (int i = 0; i < N; ++i) {
+        const int k = loss.group[i];
+        if ((k >= 0 && norms[k] == 0.0) || y_[i] <= ylo_[i] || y_[i] >= yhi_[i]) continue;
+        index_[m] = i;
+        b_[m] = grad_[i] + (k >= 0 ? loss.weight[k] * y_[i] / norms[k] : 0.0);
+        largest = std::max(largest, std::abs(b_[m]));
+        ++m;
+      }
+      if (m == 0 || largest <= 1e-14 * (1.0 + grad_.cwiseAbs().maxCoeff())) return;
+      curvatureMatrix(H, loss, norms, m, newton_);
+      if (!choleskyFactorInPlace(newton_, m)) return;
+      Eigen::Matrix<double, N, 1> step = -b_;
+      choleskySolveInPlace(newton_, m, step);
+      const double f0 = objective(H, loss, y_);
+      double alpha = 1.0;
+      bool accepted = false;
+      for (int backtrack = 0; backtrack < 40 && !accepted; ++backtrack, alpha *= 0.5) {
+        trial_ = y_;
+        for (int a = 0; a < m; ++a) {
+          const int i = index_[a];
+          trial_[i] = std::min(std::max(y_[i] + alpha * step[a], ylo_[i]), yhi_[i]);
+        }
+        accepted = objective(H, loss, trial_) < f0;
+      }
+      if (!accepted) return;
+      y_ = trial_;
+      grad_.noalias() = H * (y_ - y0_) + g_;
+    }
+  }
+
+  // (H + C) on the m controls of index_: C = lambda / ||y_g|| (I - y^ y^T) within each group.
+  void curvatureMatrix(const Mat& H, const GroupLoss<N>& loss, const Vec& norms, int m,
+                       Mat& out) const {
+    for (int a = 0; a < m; ++a) {
+      const int i = index_[a];
+      for (int c = 0; c < m; ++c) {
+        const int j = index_[c];
+        double v = H(i, j);
+        const int k = loss.group[i];
+        if (k >= 0 && k == loss.group[j]) {
+          const double n = norms[k];
+          v += loss.weight[k] / n * ((i == j ? 1.0 : 0.0) - y_[i] * y_[j] / (n * n));
+        }
+        out(a, c) = v;
+      }
+    }
+  }
+
+  // Sets y_i = z, updating the smooth gradient; returns |change|.
+  double move(const Mat& H, int i, double z) {
+    const double d = z - y_[i];
+    if (d == 0.0) return 0.0;
+    y_[i] = z;
+    grad_ += H.col(i) * d;
+    return std::abs(d);
+  }
+
+  // One group's block: the soft-threshold test, else projected gradient away from 0.
+  double solveGroup(const Mat& H, const GroupLoss<N>& loss, int k) {
+    const double lambda = loss.weight[k];
+    int m = 0;
+    for (int i = 0; i < N; ++i)
+      if (loss.group[i] == k) index_[m++] = i;
+    if (m == 0) return 0.0;
+    // b = gradient of the smooth part without the block's own quadratic: grad - A y.
+    bool zero_in_box = true;
+    double residual = 0.0;
+    for (int a = 0; a < m; ++a) {
+      const int i = index_[a];
+      double b = grad_[i];
+      for (int c = 0; c < m; ++c) b -= H(i, index_[c]) * y_[index_[c]];
+      b_[a] = b;
+      zero_in_box = zero_in_box && ylo_[i] <= 0.0 && yhi_[i] >= 0.0;
+      double ri = b;
+      if (ylo_[i] == 0.0) ri = std::min(b, 0.0);
+      if (yhi_[i] == 0.0) ri = std::max(b, 0.0);
+      residual += ri * ri;
+    }
+    double change = 0.0;
+    if (zero_in_box && std::sqrt(residual) <= lambda) {
+      for (int a = 0; a < m; ++a) change = std::max(change, move(H, index_[a], 0.0));
+      return change;
+    }
+    // f(z) = 0.5 z^T A z + b^T z + lambda |z|, minimised over the block's box from its current
+    // value (or, from 0, a small step along the descent direction -r).
+    for (int a = 0; a < m; ++a) z_[a] = y_[index_[a]];
+    if (blockNorm(z_, m) == 0.0)
+      for (int a = 0; a < m; ++a) z_[a] = clampBlock(a, -1e-3 * b_[a] / (1.0 + std::abs(b_[a])));
+    double step = 1.0 / (blockScale(H, m) + lambda / std::max(blockNorm(z_, m), 1e-300));
+    double f = blockValue(H, lambda, z_, m);
+    for (int it = 0; it < options_.max_block_iterations; ++it) {
+      const double norm = blockNorm(z_, m);
+      for (int a = 0; a < m; ++a) {
+        double ga = b_[a] + (norm > 0.0 ? lambda * z_[a] / norm : 0.0);
+        for (int c = 0; c < m; ++c) ga += H(index_[a], index_[c]) * z_[c];
+        gz_[a] = ga;
+      }
+      double f_new = 0.0, moved = 0.0;
+      for (int backtrack = 0; backtrack < 60; ++backtrack) {
+        double model = f;
+        moved = 0.0;
+        for (int a = 0; a < m; ++a) {
+          trial_[a] = clampBlock(a, z_[a] - step * gz_[a]);
+          const double d = trial_[a] - z_[a];
+          model += gz_[a] * d + 0.5 / step * d * d;
+          moved = std::max(moved, std::abs(d));
+        }
+        f_new = blockValue(H, lambda, trial_, m);
+        if (f_new <= model + 1e-15 * std::abs(f)) break;
+        step *= 0.5;
+      }
+      for (int a = 0; a < m; ++a) z_[a] = trial_[a];
+      f = f_new;
+      if (moved <= 1e-15 * (1.0 + blockNorm(z_, m))) break;
+      step *= 2.0;  // let the step grow back after a backtrack
+    }
+    for (int a = 0; a < m; ++a) change = std::max(change, move(H, index_[a], z_[a]));
+    return change;
+  }
+
+  double clampBlock(int a, double v) const {
+    const int i = index_[a];
+    return std::min(std::max(v, ylo_[i]), yhi_[i]);
+  }
+  static double blockNorm(const Vec& z, int m) { return z.head(m).norm(); }
+  double blockScale(const Mat& H, int m) const {
+    double s = 0.0;  // the infinity norm of A: an upper bound of its largest eigenvalue
+    for (int a = 0; a < m; ++a) {
+      double row = 0.0;
+      for (int c = 0; c < m; ++c) row += std::abs(H(index_[a], index_[c]));
+      s = std::max(s, row);
+    }
+    return s;
+  }
+  double blockValue(const Mat& H, double lambda, const Vec& z, int m) const {
+    double v = lambda * blockNorm(z, m);
+    for (int a = 0; a < m; ++a) {
+      double Az = 0.0;
+      for (int c = 0; c < m; ++c) Az += H(index_[a], index_[c]) * z[c];
+      v += 0.5 * z[a] * Az + b_[a] * z[a];
+    }
+    return v;
+  }
+
+  // Free set, the loss's gradient and curvature on it, and the factor of (H + C)_FF.
+  const Result& finishResult(const Mat& H, const GroupLoss<N>& loss) {
+    Result& r = result_;
+    const Vec norms = groupNormsOfY(loss);
+    r.num_free = 0;
+    r.slope.setZero();
+    for (int i = 0; i < N; ++i) {
+      const int k = loss.group[i];
+      const bool zero_group = k >= 0 && norms[k] == 0.0;
+      const bool at_bound = y_[i] <= ylo_[i] || y_[i] >= yhi_[i];
+      r.free[i] = !zero_group && !at_bound;
+      if (!r.free[i]) continue;
+      index_[r.num_free] = i;
+      r.free_index[r.num_free++] = i;
+      if (k >= 0) r.slope[i] = loss.weight[k] * y_[i] / norms[k];
+    }
+    curvatureMatrix(H, loss, norms, r.num_free, r.factor);
+    r.ok_ = r.x.allFinite() && choleskyFactorInPlace(r.factor, r.num_free);
+    return r;
+  }
+
+  GroupQPOptions options_;
+  Result result_;
+  Vec y0_, ylo_, yhi_, y_, g_, grad_, b_, z_, gz_, trial_;
+  Mat newton_;
+  Eigen::Matrix<int, N, 1> index_;
+};
+
+}  // namespace jetddp
