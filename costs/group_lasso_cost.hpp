@@ -34,8 +34,8 @@ class GroupLassoCost : public CostTerm<NX, NDX, NU> {
   // for all; `center`: c (default 0); `floor`: the smallest norm in the Taylor curvature.
   GroupLassoCost(const std::vector<std::vector<int>>& groups, const std::vector<double>& weights,
                  const Control& center = Control::Zero(), double floor = 1e-3) {
-    require(!groups.empty() && static_cast<int>(groups.size()) <= NU,
-            "GroupLassoCost: needs 1 to ", NU, " groups, got ", groups.size());
+    require(!groups.empty() && static_cast<int>(groups.size()) <= NU, "GroupLassoCost: needs 1 to ",
+            NU, " groups, got ", groups.size());
     require(weights.size() == 1 || weights.size() == groups.size(), "GroupLassoCost: expected ",
             groups.size(), " weights (or one), got ", weights.size());
     require(std::isfinite(floor) && floor > 0.0, "GroupLassoCost: floor must be > 0, got ", floor);

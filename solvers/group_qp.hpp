@@ -98,10 +98,10 @@ class GroupQP {
     const Vec norms = groupNormsOfY(loss);
     for (int i = 0; i < N; ++i) {
       const int k = loss.group[i];
-      r.x[i] = y_[i] <= ylo_[i]              ? lo[i]
-               : y_[i] >= yhi_[i]            ? hi[i]
+      r.x[i] = y_[i] <= ylo_[i]            ? lo[i]
+               : y_[i] >= yhi_[i]          ? hi[i]
                : k >= 0 && norms[k] == 0.0 ? -y0_[i]
-                                             : y_[i] - y0_[i];
+                                           : y_[i] - y0_[i];
     }
     return finishResult(H, loss);
   }

@@ -19,8 +19,8 @@ DoubleIntegratorProblem groupProblem(double weight) {
   s.control.loss = LossKind::L2;
   s.control.lambda = {0.05};
   DoubleIntegratorProblem p = makeDoubleIntegratorReach(s);
-  p.running.push_back(std::make_shared<Term>(std::vector<std::vector<int>>{{0, 1}},
-                                             std::vector<double>{weight}));
+  p.running.push_back(
+      std::make_shared<Term>(std::vector<std::vector<int>>{{0, 1}}, std::vector<double>{weight}));
   return p;
 }
 
@@ -72,8 +72,7 @@ TEST(GroupLasso, DerivativesMatchCentralDifferencesAwayFromZeroAndVanishAtIt) {
       dm.setZero();
       term.addDerivatives(0, x, up, 1.0, dp);
       term.addDerivatives(0, x, down, 1.0, dm);
-      for (int j = 0; j < 2; ++j)
-        EXPECT_NEAR(d.Luu(j, i), (dp.Lu[j] - dm.Lu[j]) / (2 * h), 1e-5);
+      for (int j = 0; j < 2; ++j) EXPECT_NEAR(d.Luu(j, i), (dp.Lu[j] - dm.Lu[j]) / (2 * h), 1e-5);
     }
   }
   CostDerivatives<4, 4, 2> at_zero;

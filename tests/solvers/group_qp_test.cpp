@@ -69,18 +69,33 @@ TEST(GroupQP, RandomInstancesMeetTheOptimalityConditions) {
     Vec lo, hi;
     for (int i = 0; i < N; ++i) {
       switch ((trial / 3 + i) % 4) {
-        case 0: lo[i] = -INFINITY; hi[i] = INFINITY; break;
-        case 1: lo[i] = loss.center[i] - u[i]; hi[i] = lo[i] + 2.0; break;  // 0 on the lower bound
-        case 2: lo[i] = -2.0 - u[i]; hi[i] = 2.0 - u[i]; break;
-        default: lo[i] = 0.5 - u[i]; hi[i] = 1.5 - u[i]; break;            // c may lie outside
+        case 0:
+          lo[i] = -INFINITY;
+          hi[i] = INFINITY;
+          break;
+        case 1:
+          lo[i] = loss.center[i] - u[i];
+          hi[i] = lo[i] + 2.0;
+          break;  // 0 on the lower bound
+        case 2:
+          lo[i] = -2.0 - u[i];
+          hi[i] = 2.0 - u[i];
+          break;
+        default:
+          lo[i] = 0.5 - u[i];
+          hi[i] = 1.5 - u[i];
+          break;  // c may lie outside
       }
     }
     const Vec warm = trial % 2 ? Vec::Zero() : Vec(Vec::NullaryExpr([&] { return unit(rng); }));
     const auto& r = qp.solve(H, g, lo, hi, u, loss, warm);
     ASSERT_TRUE(r.ok()) << trial;
     sweeps += r.sweeps;
-    EXPECT_TRUE((r.x.array() >= lo.array() - 1e-15).all() && (r.x.array() <= hi.array() + 1e-15).all());
-    EXPECT_LE(kktViolation(H, g, lo, hi, u, loss, r.x), 1e-7) << "trial " << trial << " sweeps " << r.sweeps << " groups " << loss.group.transpose() << " y " << (u + r.x - loss.center).transpose();
+    EXPECT_TRUE((r.x.array() >= lo.array() - 1e-15).all() &&
+                (r.x.array() <= hi.array() + 1e-15).all());
+    EXPECT_LE(kktViolation(H, g, lo, hi, u, loss, r.x), 1e-7)
+        << "trial " << trial << " sweeps " << r.sweeps << " groups " << loss.group.transpose()
+        << " y " << (u + r.x - loss.center).transpose();
     const Vec norms = loss.groupNorms(u + r.x);
     for (int k = 0; k < loss.num_groups; ++k) {
       bool member = false;

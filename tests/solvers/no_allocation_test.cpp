@@ -7,8 +7,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "costs/group_lasso_cost.hpp"
 #include "problems/branch_robot_reach.hpp"
 #include "problems/cart_pole_swingup.hpp"
+#include "problems/double_integrator_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/receding_horizon.hpp"
 #include "tests/support/tight_options.hpp"
@@ -85,6 +87,31 @@ TEST(NoAllocation, SmoothingStagesAndExactKinksDoNotAllocate) {
     EXPECT_EQ(allocationsDuringIterations(SolverKind::BoxFddp, false, o, loss), 0);
     EXPECT_EQ(allocationsDuringIterations(SolverKind::Fddp, false, o, loss), 0);
   }
+}
+
+// The group lasso's exact subproblem (group_qp.hpp) in the backward pass.
+TEST(NoAllocation, GroupLassoIterationsDoNotAllocate) {
+  DoubleIntegratorReachSettings s;
+  s.control.loss = LossKind::L2;
+  s.control.lambda = {0.05};
+  DoubleIntegratorProblem problem = makeDoubleIntegratorReach(s);
+  problem.running.push_back(std::make_shared<GroupLassoCost<4, 4, 2>>(
+      std::vector<std::vector<int>>{{0, 1}}, std::vector<double>{0.5}));
+  SolverOptions o = tightOptions();
+  o.kind = SolverKind::BoxFddp;
+  o.max_iterations = 20;
+  o.gradient_tolerance = 0.0;
+  o.cost_tolerance = 0.0;
+  DdpSolver<DoubleIntegratorModel> solver(problem, o);
+  long at_first = -1, at_last = -1;
+  solver.setCallback([&](const IterationRecord& r) {
+    if (r.iteration == 1) at_first = g_allocations.load();
+    at_last = g_allocations.load();
+    return true;
+  });
+  const SolverResult r = solver.solve();
+  EXPECT_GT(r.iterations, 10);
+  EXPECT_EQ(at_last - at_first, 0);
 }
 
 // Kinematic-tree costs (chunked Jets over chains) and the box QP with 10 controls.
