@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -37,8 +38,8 @@ void declareGridFlags(ArgParser& args) {
   args.declare(
       {"--resume", "", "keep the rows already in FILE.csv and solve only the missing cells", ""});
   args.declare({"--warm-start", "",
-                "start each cell from the previous lambda's solution (same loss and beta; cells "
-                "then run in order along lambda)",
+                "start each cell from the solution at the next larger lambda (same loss and beta; "
+                "each such run is solved from its largest lambda down)",
                 ""});
   args.declare({"--quiet", "", "no progress on stderr", ""});
   declareRunFlags(args, "grid");
@@ -306,7 +307,16 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       try {
         for (std::size_t t; !g_interrupted.load() && (t = next_task++) < tasks.size();) {
           std::vector<double> previous;
-          for (std::size_t i = tasks[t].first; i < tasks[t].second && !g_interrupted.load(); ++i) {
+          // A warm-started run goes from its largest lambda down, like jetddp path: a warm
+          // start stays in its neighbour's basin, and the sparse ones serve the denser problems
+          // well while the dense ones do not (docs/lambda_paths.md). Rows keep the cell order.
+          std::vector<std::size_t> order;
+          for (std::size_t i = tasks[t].first; i < tasks[t].second; ++i) order.push_back(i);
+          std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return cells[a].lambda > cells[b].lambda;
+          });
+          for (std::size_t i : order) {
+            if (g_interrupted.load()) break;
             const std::string row = skip[i] ? std::string() : solveCell(i, previous);
             if (!skip[i] && row.empty()) break;  // interrupted mid-cell
             const std::lock_guard<std::mutex> lock(mutex);

@@ -424,9 +424,9 @@ TEST(Cli, GridWarmStartAndBadAxes) {
   const ProgramRun cold = run(kGrid + " --out " + (dir / "cold.csv").string());
   ASSERT_EQ(cold.code, 0) << cold.out;
   // A warm-started cell's status is judged like a cold one's: its stationarity measure is
-  // relative to the cold start's gradient (warmStartOptions). Along lambda upwards it may stop
-  // in its neighbour's basin, converged there but above the cold solve: that is what
-  // `jetddp path --both-directions` guards against (Cli.PathWritesItsRowsAndBeatsColdSolves).
+  // relative to the cold start's gradient (warmStartOptions). Each run goes from its largest
+  // lambda down, so a converged warm cell is at its cold cost (upwards, 23 of 25 cells of a
+  // cart-pole path converged more than 0.5% above: docs/lambda_paths.md).
   std::ifstream warm_rows(dir / "warm.csv"), cold_rows(dir / "cold.csv");
   int rows = 0, warm_converged = 0;
   for (std::string w, c; std::getline(warm_rows, w) && std::getline(cold_rows, c);) {
@@ -440,6 +440,7 @@ TEST(Cli, GridWarmStartAndBadAxes) {
     ++rows;
     if (wf[3] != "converged") continue;
     ++warm_converged;
+    EXPECT_LE(std::stod(wf[5]), 1.005 * std::stod(cf[5])) << w << "\n" << c;
   }
   EXPECT_EQ(rows, 12);
   EXPECT_GE(warm_converged, 6);  // the first lambda of each run is a cold start
