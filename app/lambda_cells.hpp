@@ -17,6 +17,17 @@ namespace jetddp {
 PathCellSolver programPathCells(const ArgParser& args, const ProblemEntry& entry,
                                 const RunSettings& settings);
 
+// A program solve as a PathCell (summary, controls, history, trajectory text).
+PathCell pathCellOf(ProblemRun run, double lambda = 0.0);
+
+// The summary JSON of `summary` with `fields` (",\n  \"name\": value" lines) added last.
+std::string summaryJsonWith(const SolveSummary& summary, const std::string& fields);
+
+// --out DIR of a cell: summary.json, trajectory.csv, iterations.csv (and `extra_name` with
+// `extra` when given), everything formatted before the first file is replaced.
+void writeCellFolder(const std::string& dir, const PathCell& cell,
+                     const std::string& extra_name = "", const std::string& extra = "");
+
 // "lambda,start,solves,status,..." and one row per cell: the columns of path.csv.
 extern const char* const kPathHeader;
 std::string pathCsvRow(const PathCell& cell);

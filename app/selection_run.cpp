@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/lambda_cells.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
 #include "solvers/control_selection.hpp"
@@ -80,13 +81,7 @@ int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
                                                               const std::vector<double>& start) {
     RunSettings cell = settings;
     cell.control.lambda = lambdas;
-    ProblemRun run = entry.prepare(*parsed, cell).solve(cell.solver, start, nullptr);
-    PathCell out;
-    out.summary = std::move(run.summary);
-    out.controls = std::move(run.controls);
-    out.history = std::move(run.result.history);
-    out.trajectory_csv = std::move(run.trajectory_csv);
-    return out;
+    return pathCellOf(entry.prepare(*parsed, cell).solve(cell.solver, start, nullptr));
   };
   const ControlSelection selection = selectControls(cells, 0, options);
   const int nu = static_cast<int>(selection.selected.size());
@@ -96,26 +91,14 @@ int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
     if (selection.selected[static_cast<std::size_t>(j)])
       names.push_back(j < static_cast<int>(s.control_names.size()) ? s.control_names[j]
                                                                    : "u" + std::to_string(j));
-  if (!settings.out.empty()) {
-    const std::string json = summaryJson(s);
-    const std::string trajectory =
-        selection.final.trajectory_csv ? selection.final.trajectory_csv() : std::string();
-    const std::string iterations = iterationsCsv(selection.final.history);
-    const std::filesystem::path dir = makeOutputDirectory(settings.out);
-    writeFileAtomically(dir / "trajectory.csv", trajectory);
-    writeFileAtomically(dir / "iterations.csv", iterations);
-    writeFileAtomically(dir / "summary.json", json);
-  }
+  if (!settings.out.empty()) writeCellFolder(settings.out, selection.final);
   if (settings.json) {
-    std::string json = summaryJson(s);
-    const std::size_t close = json.rfind('}');
-    const std::size_t last = json.find_last_not_of(" \n", close - 1);
-    std::ostringstream extra;
-    extra << ",\n  \"selected_controls\": " << quotedList(names)
-          << ",\n  \"selection_rounds\": " << selection.rounds.size()
-          << ",\n  \"selection_solves\": " << selection.solves
-          << ",\n  \"selection_time_s\": " << selection.time_s << "\n";
-    std::cout << json.substr(0, last + 1) + extra.str() + json.substr(close);
+    std::ostringstream fields;
+    fields << ",\n  \"selected_controls\": " << quotedList(names)
+           << ",\n  \"selection_rounds\": " << selection.rounds.size()
+           << ",\n  \"selection_solves\": " << selection.solves
+           << ",\n  \"selection_time_s\": " << selection.time_s;
+    std::cout << summaryJsonWith(s, fields.str());
   } else {
     std::cout << summaryText(s) << "  selection      " << selection.message << "; "
               << selection.solves << " solves in " << selection.time_s << " s\n"

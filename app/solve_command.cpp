@@ -113,33 +113,21 @@ int solveForTarget(const ArgParser& args, const ProblemEntry& entry, const RunSe
       searchLambda(programPathCells(args, entry, settings), target, lambda0);
   const PathCell& shown = search.met ? search.best : search.cells.back();
   if (!settings.out.empty()) {
-    const std::string json = summaryJson(shown.summary);
-    const std::string trajectory = shown.trajectory_csv ? shown.trajectory_csv() : std::string();
-    const std::string iterations = iterationsCsv(shown.history);
     std::ostringstream cells;
     cells << kPathHeader << '\n';
     for (const PathCell& c : search.cells) cells << pathCsvRow(c);
-    const std::filesystem::path dir = makeOutputDirectory(settings.out);
-    writeFileAtomically(dir / "trajectory.csv", trajectory);
-    writeFileAtomically(dir / "iterations.csv", iterations);
-    writeFileAtomically(dir / "search.csv", cells.str());
-    writeFileAtomically(dir / "summary.json", json);
+    writeCellFolder(settings.out, shown, "search.csv", cells.str());
   }
   if (settings.json) {
-    // The summary with the search's fields added before its closing brace.
-    std::string json = summaryJson(shown.summary);
-    const std::size_t close = json.rfind('}');
-    std::ostringstream extra;
-    extra.precision(17);
-    extra << ",\n  \"target_met\": " << (search.met ? "true" : "false")
-          << ",\n  \"target_close\": " << (search.close ? "true" : "false")
-          << ",\n  \"target_lambda\": " << (search.met ? search.lambda : 0.0)
-          << ",\n  \"target_measure\": " << target.measure(shown)
-          << ",\n  \"target_solves\": " << search.solves
-          << ",\n  \"target_time_s\": " << search.time_s << "\n";
-    const std::size_t last = json.find_last_not_of(" \n", close - 1);
-    json = json.substr(0, last + 1) + extra.str() + json.substr(close);
-    std::cout << json;
+    std::ostringstream fields;
+    fields.precision(17);
+    fields << ",\n  \"target_met\": " << (search.met ? "true" : "false")
+           << ",\n  \"target_close\": " << (search.close ? "true" : "false")
+           << ",\n  \"target_lambda\": " << (search.met ? search.lambda : 0.0)
+           << ",\n  \"target_measure\": " << target.measure(shown)
+           << ",\n  \"target_solves\": " << search.solves
+           << ",\n  \"target_time_s\": " << search.time_s;
+    std::cout << summaryJsonWith(shown.summary, fields.str());
   } else {
     std::cout << summaryText(shown.summary) << searchText(target, search);
   }

@@ -738,16 +738,23 @@ class DdpSolver {
     return true;
   }
 
+  // K = -(factor factor^T)^-1 Qux_F on a subproblem's free controls, 0 on the held ones
+  // (BoxQP, KinkedQP and GroupQP results: free_index, num_free, factor).
+  template <class QPResult>
+  void freeControlGains(const QPResult& qp, KnotData& d) {
+    d.K.setZero();
+    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
+    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+  }
+
   // k from the box QP on the control step, K on the free controls only.
   bool boxGains(int t, KnotData& d) {
     const Control& u = traj_.U[static_cast<std::size_t>(t)];
     const auto& qp = box_qp_.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, d.k);
     if (!qp.ok()) return false;
     d.k = qp.x;
-    d.K.setZero();
-    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
-    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
-    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+    freeControlGains(qp, d);
     return true;
   }
 
@@ -762,10 +769,7 @@ class DdpSolver {
     d.k = qp.x;
     d.phi_slope = qp.slope;
     d.phi_change = phi_.value(u) - phi_.value(u + d.k);
-    d.K.setZero();
-    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
-    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
-    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+    freeControlGains(qp, d);
     return true;
   }
 
@@ -780,10 +784,7 @@ class DdpSolver {
     d.k = qp.x;
     d.phi_slope = qp.slope;
     d.phi_change = groups_.value(u) - groups_.value(u + d.k);
-    d.K.setZero();
-    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
-    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
-    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+    freeControlGains(qp, d);
     return true;
   }
 
