@@ -1,5 +1,11 @@
 # The jetddp program. Each built-in problem is one file in problems/ (it registers itself and
 # instantiates the solvers for its model once); the commands know no problem by name.
+#
+# The program's parts are libraries so that the Python module (python/) runs the very same
+# code: the parsers, the run settings and registry (jetddp_program), the built-in problems
+# (jetddp_builtin_problems, an object library: each file registers itself at static
+# initialisation, which a static archive would drop as unreferenced). They are compiled once,
+# position independent, for the program and the module alike.
 
 # The parsers of the program's outside input (flags, axes, grid files), apart so that the unit
 # tests and the fuzz targets (fuzz/) link them without the problems.
@@ -10,24 +16,36 @@ add_library(jetddp_app_parsers STATIC
 target_link_libraries(jetddp_app_parsers PUBLIC jetddp::core PRIVATE jetddp_warnings)
 target_include_directories(jetddp_app_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_executable(jetddp_cli
-  main.cpp
+# The registry and the run settings (flags -> SolverOptions, losses, bounds): what a problem
+# entry, built in or a user's (python/jetddp_python.hpp), needs to be prepared and solved.
+add_library(jetddp_program STATIC
   problem_registry.cpp
-  run_settings.cpp
-  solve_command.cpp
-  compare_command.cpp
-  grid_command.cpp
-  lambda_cells.cpp
-  path_command.cpp
-  selection_run.cpp
-  mpc_command.cpp
+  run_settings.cpp)
+target_link_libraries(jetddp_program PUBLIC jetddp_app_parsers jetddp::jetddp
+  PRIVATE jetddp_warnings)
+
+add_library(jetddp_builtin_problems OBJECT
   problems/cartpole.cpp
   problems/pendulum.cpp
   problems/double_integrator.cpp
   problems/satellite.cpp
   problems/valkyrie.cpp
   problems/quadrotor.cpp)
+target_link_libraries(jetddp_builtin_problems PUBLIC jetddp_program PRIVATE jetddp_warnings)
+
+set_target_properties(jetddp_app_parsers jetddp_program jetddp_builtin_problems
+  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(jetddp_cli
+  main.cpp
+  solve_command.cpp
+  compare_command.cpp
+  grid_command.cpp
+  lambda_cells.cpp
+  path_command.cpp
+  selection_run.cpp
+  mpc_command.cpp)
 set_target_properties(jetddp_cli PROPERTIES OUTPUT_NAME jetddp
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(jetddp_cli PRIVATE JETDDP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(jetddp_cli PRIVATE jetddp_app_parsers jetddp::jetddp jetddp_warnings)
+target_link_libraries(jetddp_cli PRIVATE jetddp_builtin_problems jetddp_program jetddp_warnings)

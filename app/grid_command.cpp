@@ -66,26 +66,11 @@ code 130). 2 on bad usage (nothing written), 1 on other errors.
 std::atomic<bool> g_interrupted{false};
 extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 struct Cell {
   LossKind loss;
   double beta, lambda;
   std::string key() const { return gridCellKey(loss, beta, lambda); }
 };
-
-std::string rowOf(const Cell& c, const SolveSummary& s) {
-  std::ostringstream out;
-  out << c.key() << ',' << s.status << ',' << s.iterations << ',' << number(s.cost) << ','
-      << number(s.task_cost) << ',' << number(s.control_cost) << ',' << s.zero_controls << ','
-      << s.zero_controls_tol << ',' << number(s.final_state_error) << ',' << number(s.solve_time_s)
-      << ',' << (s.converged ? 1 : 0) << ',' << number(s.max_abs_control) << '\n';
-  return out.str();
-}
 
 // The shortest text that reads back as exactly v ("0.05", not "0.050000000000000003").
 std::string shortest(double v) {
@@ -296,11 +281,12 @@ int runGridCommand(int argc, const char* const* argv, int first) {
       // Each cell builds its own problem (its loss differs), so cells share nothing mutable.
       const PreparedProblem problem = entry.prepare(args, cell);
       const ProblemRun run =
-          problem.solve(cell.solver, warm ? previous : std::vector<double>{}, &g_interrupted);
+          problem.solve(cell.solver, warm ? previous : std::vector<double>{},
+                        [](const IterationRecord&) { return !g_interrupted.load(); });
       if (run.result.status == SolverStatus::StoppedByCallback) return std::string();  // no row
       previous = run.controls;
       if (run.summary.converged) ++converged_cells;
-      return rowOf(cells[i], run.summary);
+      return gridRow(cells[i].loss, cells[i].beta, cells[i].lambda, run.summary);
     };
 
     auto worker = [&] {

@@ -156,6 +156,21 @@ std::string gridCellKey(LossKind loss, double beta, double lambda) {
   return buf;
 }
 
+std::string gridRow(LossKind loss, double beta, double lambda, const SolveSummary& s) {
+  const auto number = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  std::ostringstream out;
+  out << gridCellKey(loss, beta, lambda) << ',' << s.status << ',' << s.iterations << ','
+      << number(s.cost) << ',' << number(s.task_cost) << ',' << number(s.control_cost) << ','
+      << s.zero_controls << ',' << s.zero_controls_tol << ',' << number(s.final_state_error) << ','
+      << number(s.solve_time_s) << ',' << (s.converged ? 1 : 0) << ',' << number(s.max_abs_control)
+      << '\n';
+  return out.str();
+}
+
 ResumedGrid readGridForResume(const std::string& path, const GridConfiguration& configuration) {
   std::ifstream in(path, std::ios::binary);
   if (!in.good()) return {};

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/run_summary.hpp"
 #include "losses/loss_kind.hpp"
 
 namespace jetddp {
@@ -47,6 +48,9 @@ class GridConfiguration {
 
 // "huber,0.001,25": the cell's key as its row starts (%.17g numbers).
 std::string gridCellKey(LossKind loss, double beta, double lambda);
+// One row of the file (kGridHeader's columns, numbers to 17 digits, newline-terminated): the
+// cell's key and its solve's summary.
+std::string gridRow(LossKind loss, double beta, double lambda, const SolveSummary& s);
 
 struct ResumedGrid {
   std::string rows;            // the valid data rows, each ending in '\n'

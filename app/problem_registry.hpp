@@ -10,10 +10,9 @@
 //   JETDDP_REGISTER_PROBLEM(cartPoleEntry);            // in app/problems/cartpole.cpp
 //   const ProblemEntry& e = jetddp::findProblem("cartpole");
 //   PreparedProblem p = e.prepare(args, settings);
-//   ProblemRun run = p.solve("boxfddp", {}, nullptr);
+//   ProblemRun run = p.solve("boxfddp", {}, {});
 #pragma once
 
-#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,15 +43,24 @@ struct ProblemDefaults {
 struct ProblemRun {
   SolveSummary summary;
   SolverResult result;
-  std::vector<double> controls;                 // U, knot-major (for warm starts)
+  int nx = 0, ndx = 0, nu = 0;   // state size, its tangent size, control size
+  std::vector<double> states;    // X, knot-major (knots x nx values)
+  std::vector<double> controls;  // U, knot-major ((knots - 1) x nu values; for warm starts)
+  // The DDP family's feedback gains K_t (u = u_t + K_t (x (-) x_t)), knot-major, each
+  // nu x ndx row-major; empty for NLopt.
+  std::vector<double> gains;
   std::function<std::string()> trajectory_csv;  // the trajectory.csv text
 };
 
+// Called after every iteration of a solve (DDP family) or objective evaluation (NLopt) with
+// its record; returning false stops the solve (status stopped_by_callback). Empty: none.
+using IterationCallback = std::function<bool(const IterationRecord&)>;
+
 struct PreparedProblem {
   // `start`: initial controls, knot-major ((knots - 1) x nu values) or empty (the problem's
-  // own initial guess); `stop`: when it becomes true, a DDP solve ends after its iteration.
+  // own initial guess).
   std::function<ProblemRun(const std::string& solver, const std::vector<double>& start,
-                           const std::atomic<bool>* stop)>
+                           const IterationCallback& callback)>
       solve;
 };
 

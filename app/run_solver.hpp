@@ -141,7 +141,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
   PreparedProblem prepared;
   prepared.solve = [shared, goal, s, extras, guess](const std::string& solver,
                                                     const std::vector<double>& start,
-                                                    const std::atomic<bool>* stop) {
+                                                    const IterationCallback& callback) {
     const Problem& p = *shared;
     Trajectory<Problem::NX, NU> initial(p.knots);
     const std::size_t controls = initial.U.size();
@@ -173,14 +173,20 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
           !start.empty() || use_states_from_file ? warmStartOptions(s.options) : s.options;
       options.kind = parseSolverKind(solver);
       DdpSolver<Model> ddp(p, options);
-      if (stop != nullptr)
-        ddp.setCallback([stop](const IterationRecord&) { return !stop->load(); });
+      if (callback) ddp.setCallback(callback);
       run.result = ddp.solve(initial, use_states);
       *trajectory = ddp.solution();
+      for (int t = 0; t + 1 < p.knots; ++t) {
+        // Row-major, as numpy reads it.
+        const auto& K = ddp.feedbackGain(t);
+        for (int i = 0; i < K.rows(); ++i)
+          for (int j = 0; j < K.cols(); ++j) run.gains.push_back(K(i, j));
+      }
     } else {
       NloptOptions options = s.nlopt;
       options.algorithm = algorithm;
       NloptShootingSolver<Model> nlopt(p, options);
+      if (callback) nlopt.setCallback(callback);
       run.result = nlopt.solve(initial);
       *trajectory = nlopt.solution();
     }
@@ -195,6 +201,11 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     SummaryExtras more = extras(p, *trajectory);
     run.summary.extras = std::move(more.numbers);
     run.summary.name_extras = std::move(more.names);
+    run.nx = Problem::NX;
+    run.ndx = Problem::NDX;
+    run.nu = NU;
+    for (const auto& x : trajectory->X)
+      run.states.insert(run.states.end(), x.data(), x.data() + Problem::NX);
     for (const auto& u : trajectory->U)
       run.controls.insert(run.controls.end(), u.data(), u.data() + NU);
     run.trajectory_csv = [shared, trajectory] {

@@ -16,6 +16,7 @@
 //   jetddp::NloptOptions o;  o.algorithm = "LD_LBFGS";  o.max_evaluations = 2000;
 //   jetddp::NloptShootingSolver<Model> solver(problem, o);
 //   jetddp::SolverResult r = solver.solve();          // history: one record per evaluation
+//   solver.setCallback([](const IterationRecord& r) { return r.iteration < 100; });  // stop
 #pragma once
 
 #include <nlopt.h>
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,11 @@ class NloptShootingSolver {
   }
 
   const TrajectoryType& solution() const { return traj_; }
+
+  // Called after every objective evaluation of solve() with its record; return false to stop
+  // (status StoppedByCallback, the best point so far kept).
+  using Callback = std::function<bool(const IterationRecord&)>;
+  void setCallback(Callback callback) { callback_ = std::move(callback); }
 
   // J(U) and, when `gradient` is given, dJ/dU by the adjoint recursion; U stacked per knot
   // ((N-1) * NU values). The rollout is left in solution().
@@ -172,7 +179,7 @@ class NloptShootingSolver {
       r.message = "NLopt ROUNDOFF_LIMITED: no further progress in floating point";
     } else if (code == NLOPT_FORCED_STOP) {
       r.status = SolverStatus::StoppedByCallback;
-      r.message = "NLopt FORCED_STOP";
+      r.message = "the callback asked to stop (NLopt FORCED_STOP)";
     } else {
       r.status = SolverStatus::Failed;
       r.message = "NLopt " + name;
@@ -261,6 +268,8 @@ class NloptShootingSolver {
       stop(grad, n);
       return HUGE_VAL;
     }
+    // Only NLopt's own evaluations (opt_ set), not solve()'s final gradient check.
+    if (callback_ && opt_ != nullptr && !callback_(record)) nlopt_force_stop(opt_);
     return cost;
   }
 
@@ -275,6 +284,7 @@ class NloptShootingSolver {
   std::string error_;
   double projected_gradient_ = NAN;
   nlopt_opt opt_ = nullptr;  // the optimiser of the running solve(), for force_stop
+  Callback callback_;
   Clock::time_point start_;
 };
 
