@@ -18,6 +18,7 @@ endif()
 option(JETDDP_BUILD_TESTS "Build the gtest suite" ON)
 option(JETDDP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(JETDDP_BUILD_EXAMPLES "Build the example programs" ON)
+option(JETDDP_BUILD_PYTHON "Build the Python module jetddp (pybind11, python/)" ON)
 option(JETDDP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # Jets are fixed-size Eigen vectors: SIMD width changes their speed a lot. The flag applies
 # to JetDDP's own objects only (it is not part of the exported usage requirements): a
@@ -107,6 +108,9 @@ add_library(jetddp INTERFACE)
 add_library(jetddp::jetddp ALIAS jetddp)
 target_link_libraries(jetddp INTERFACE jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems)
 
+# The Python module links these libraries into a shared object.
+set_target_properties(jetddp_core jetddp_urdf PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 add_subdirectory(app)
 
 if(JETDDP_BUILD_EXAMPLES OR JETDDP_BUILD_TESTS)
@@ -117,6 +121,9 @@ if(JETDDP_BUILD_EXAMPLES)
 endif()
 if(JETDDP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(JETDDP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(JETDDP_BUILD_TESTS OR JETDDP_FUZZ)
   add_subdirectory(fuzz)

@@ -11,7 +11,7 @@ move most are labelled), the controls as held steps with their bounds (dashed) a
 band |u - u_ref| <= beta (shaded), and per iteration the cost and the solver's stationarity
 measure (log scales) - or, for a closed loop (closed_loop.csv), the solve time and iterations
 of every control cycle. Headless (matplotlib's Agg backend; Debian python3-matplotlib,
-python3-numpy, installed by scripts/setup --plots).
+python3-numpy, installed by scripts/setup).
 """
 import argparse
 import csv
@@ -22,9 +22,12 @@ import sys
 
 import matplotlib
 
-matplotlib.use("Agg")
+if __name__ == "__main__":
+    # Headless as a script; imported (jetddp.plot) it leaves the caller's backend alone.
+    matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
 
 MAX_LABELLED = 8
 
@@ -137,18 +140,26 @@ def main():
             os.path.join(args.run, "summary.json")):
         plot_path(args.run, args.output)
         return
-    closed_loop = os.path.isfile(os.path.join(args.run, "closed_loop.csv"))
+    draw_run(args.run, args.output)
+
+
+def draw_run(directory, output=None):
+    """The three-panel figure of a run folder (or closed loop) to `output` (default
+    DIR/run.png); also what jetddp.plot(result) draws."""
+    closed_loop = os.path.isfile(os.path.join(directory, "closed_loop.csv"))
     if closed_loop:
-        summary, header, data, nx, nu, cycles = read_closed_loop(args.run)
+        summary, header, data, nx, nu, cycles = read_closed_loop(directory)
         iterations = []
     else:
-        summary, header, data, nx, nu, iterations = read_run(args.run)
+        summary, header, data, nx, nu, iterations = read_run(directory)
     t = data[:, 0]
     x = data[:, 1:1 + nx]
     u = data[:-1, 1 + nx:1 + nx + nu]
     control_names = header[1 + nx:1 + nx + nu]
 
-    fig, axes = plt.subplots(3, 1, figsize=(11, 11), gridspec_kw={"height_ratios": [1.2, 1.2, 1]})
+    # A Figure of its own, not pyplot's: no global state, whatever the caller's backend.
+    fig = Figure(figsize=(11, 11))
+    axes = fig.subplots(3, 1, gridspec_kw={"height_ratios": [1.2, 1.2, 1]})
     if closed_loop:
         title = ("closed loop, %s on %s: final error %.3g, %s of %s controls zero, %.0fx real time"
                  % (summary.get("solver", "?"), summary.get("problem", "?"),
@@ -200,7 +211,7 @@ def main():
     ax.grid(alpha=0.3)
 
     fig.tight_layout(rect=(0, 0, 1, 0.97))
-    output = args.output or os.path.join(args.run, "run.png")
+    output = output or os.path.join(directory, "run.png")
     tmp = output + ".tmp.png"
     fig.savefig(tmp, dpi=100)
     os.replace(tmp, output)

@@ -1,0 +1,78 @@
+"""JetDDP from Python: sparsity-inducing optimal control by DDP (Dinev, Merkt et al., ICRA 2021).
+
+    import jetddp
+    r = jetddp.solve(jetddp.cartpole(loss="huber", beta=1e-3, lam=25))
+    print(r)                       # the program's summary
+    r.cost, r.zero_controls, r.X.shape, r.U.shape, r.K.shape, r.history["cost"]
+    jetddp.solve(jetddp.cartpole(), solver="lbfgs", max_iter=2000)        # NLopt single shooting
+    jetddp.solve(p, init=r.U)                                             # a warm start
+    jetddp.solve(p, callback=lambda rec: rec["iteration"] >= 10)          # True stops
+    t = jetddp.grid(jetddp.cartpole, ["huber", "l1"], [1e-3], [1, 10])    # threads or Dask
+    jetddp.plot(r, "run.png")
+
+Problems: cartpole, pendulum, double_integrator, satellite, valkyrie, quadrotor, each taking the
+settings of `jetddp solve` as keywords (jetddp.problems explains the mapping; help(jetddp.cartpole)
+lists them). Bad settings raise ValueError with the program's message.
+"""
+import os
+
+import numpy as np
+
+# An installed package (<prefix>/lib/pythonX.Y/dist-packages/jetddp) finds the shipped data of
+# its prefix (<prefix>/share/jetddp) first, as the installed program does.
+_PREFIX_DATA = os.path.normpath(os.path.join(os.path.dirname(__file__), *[".."] * 4, "share",
+                                             "jetddp"))
+if "JETDDP_DATA_DIR" not in os.environ and os.path.isdir(_PREFIX_DATA):
+    os.environ["JETDDP_DATA_DIR"] = _PREFIX_DATA
+
+from . import _jetddp  # noqa: E402
+from .grid import grid, write_csv  # noqa: E402
+from .plotting import plot  # noqa: E402
+from .problems import Problem, flags_of, problem_factory  # noqa: E402
+from .result import Result  # noqa: E402
+
+__version__ = _jetddp.__version__
+data_file = _jetddp.data_file  # data_file("valkyrie/valkyrie.urdf"): the path the problems use
+
+for _handle in _jetddp.builtin_problems():
+    _name = _handle.name.replace("-", "_")
+    globals()[_name] = problem_factory(_handle, __name__, _name)
+del _handle, _name
+
+
+def solve(problem, solver=None, max_iter=None, init=None, callback=None, **options):
+    """Solves `problem` (a jetddp.Problem) and returns a jetddp.Result.
+
+    solver: "boxfddp" (default of most problems), "fddp", "ddp", "ilqr", "boxddp", "lbfgs" or
+        "nlopt:<ALGORITHM>"; max_iter: the iteration (NLopt: evaluation) limit;
+    init: None (the problem's initial guess), "rollout" | "hold" | "interpolate" | a
+        trajectory.csv path, a (knots - 1, nu) array of controls, or a Result (its U);
+    callback: called with each iteration's record (a dict: iteration, cost, gap,
+        stationarity, zeros_exact, ...); returning True stops the solve (status
+        stopped_by_callback); an exception in it stops the solve and is raised;
+    options: any further setting (cost_tol=1e-8, reg_init=0.1, verbose=True, ...), over the
+        problem's own.
+    """
+    if not isinstance(problem, Problem):
+        raise TypeError("solve: expected a jetddp.Problem (e.g. jetddp.cartpole()), got %r"
+                        % (problem,))
+    if callback is not None and not callable(callback):
+        raise TypeError("solve: callback must be callable, got %r" % (callback,))
+    settings = dict(problem.settings)
+    settings.update(options)
+    if solver is not None:
+        settings["solver"] = solver
+    if max_iter is not None:
+        settings["max_iter"] = max_iter
+    start = None
+    if isinstance(init, str):
+        settings["init"] = init
+    elif isinstance(init, Result):
+        start = init.U
+    elif init is not None:
+        start = np.asarray(init, dtype=float)
+    return Result(_jetddp.solve(problem._handle, flags_of(settings), start, callback))
+
+
+__all__ = ["Problem", "Result", "solve", "grid", "write_csv", "plot", "problem_factory",
+           "flags_of", "data_file"] + [h.name.replace("-", "_") for h in _jetddp.builtin_problems()]

@@ -1,0 +1,174 @@
+"""jetddp.grid: one solve per (loss, beta, lambda) cell, on local threads or a Dask cluster,
+with the rows of `jetddp grid`'s CSV.
+
+    t = jetddp.grid(jetddp.cartpole, ["huber", "l1"], [1e-3, 1e-2], [1, 10, 100])
+    t["cost"], t["zero_controls"]                  # numpy structured array (or pandas)
+
+    from distributed import Client
+    t = jetddp.grid(jetddp.cartpole, losses, betas, lambdas, client=Client("tcp://host:8786"))
+
+Cells are ordered loss, then beta, then lambda (the last fastest), as `jetddp grid` orders them,
+and each is solved as it solves them: the problem's settings with its default loss, then the
+cell's loss, beta and lambda. Progress goes to stderr as cells finish (progress=False hides it).
+"""
+import concurrent.futures
+import os
+import sys
+import time
+
+import numpy as np
+
+from . import _jetddp
+from .problems import Problem, flags_of
+
+# kGridHeader's columns and their types.
+COLUMNS = _jetddp.grid_header.split(",")
+_TYPES = {"loss": "U16", "status": "U24", "iterations": "i8", "zero_controls": "i8",
+          "zero_controls_tol": "i8", "converged": "?"}
+DTYPE = np.dtype([(c, _TYPES.get(c, "f8")) for c in COLUMNS])
+
+
+def _solve_cell(problem, options, loss, beta, lam):
+    """One cell's row (the grid file's text); runs in a thread or on a Dask worker."""
+    return _jetddp.solve_cell(problem._handle, flags_of(dict(problem.settings, **options)),
+                              loss, beta, lam)
+
+
+def _parse(row):
+    """A row of the grid file as a tuple of DTYPE's fields."""
+    out = []
+    for name, text in zip(COLUMNS, row.strip().split(",")):
+        kind = _TYPES.get(name, "f8")
+        if kind.startswith("U"):
+            out.append(text)
+        elif kind == "?":
+            out.append(text == "1")
+        else:
+            out.append(int(text) if kind == "i8" else float(text))
+    return tuple(out)
+
+
+class _Progress:
+    """A bar on a terminal, a line every 5 s otherwise (like jetddp grid's)."""
+
+    def __init__(self, total, show):
+        self.total, self.show = total, show and total > 0
+        self.tty = sys.stderr.isatty()
+        self.start = self.last = time.monotonic()
+
+    def update(self, done, final=False):
+        if not self.show:
+            return
+        now = time.monotonic()
+        if not final and now - self.last < (0.2 if self.tty else 5.0):
+            return
+        self.last = now
+        rate = done / (now - self.start) if now > self.start else 0.0
+        if self.tty:
+            filled = 30 * done // self.total
+            sys.stderr.write("\r  grid [%s%s] %d/%d cells, %.2f cells/s%s" % (
+                "#" * filled, "." * (30 - filled), done, self.total, rate,
+                ", done\n" if final else "   "))
+        else:
+            sys.stderr.write("jetddp.grid: %d/%d cells (%.0f%%), %.2f cells/s%s\n" % (
+                done, self.total, 100.0 * done / self.total, rate, ", done" if final else ""))
+        sys.stderr.flush()
+
+
+def _table(rows, output):
+    array = np.array(rows, dtype=DTYPE)
+    if output == "numpy":
+        return array
+    try:
+        import pandas
+    except ImportError:
+        if output == "pandas":
+            raise
+        return array
+    return pandas.DataFrame.from_records(array)
+
+
+def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progress=True,
+         output=None, **options):
+    """Solves every cell and returns the table (rows in cell order).
+
+    problem_factory: a problem factory (jetddp.cartpole, a user's model), a function of no
+        arguments returning a Problem (lambda: jetddp.cartpole(T=100)), or a Problem;
+    losses, betas, lambdas: the axes (loss names; positive betas; lambdas >= 0);
+    client: a dask.distributed.Client (cells become its tasks), or None: local threads
+        (`jobs`, default the CPU count; the GIL is released while a cell solves);
+    output: None (pandas when installed, else numpy), "numpy" or "pandas";
+    options: solve settings for every cell (solver="fddp", max_iter=500, ...).
+    """
+    problem = problem_factory if isinstance(problem_factory, Problem) else problem_factory()
+    if not isinstance(problem, Problem):
+        raise TypeError("grid: problem_factory must give a jetddp.Problem, got %r" % (problem,))
+    if output not in (None, "numpy", "pandas"):
+        raise ValueError("grid: output must be None, 'numpy' or 'pandas', got %r" % (output,))
+    losses = [losses] if isinstance(losses, str) else list(losses)
+    betas, lambdas = [float(b) for b in np.atleast_1d(betas)], [float(v) for v in np.atleast_1d(lambdas)]
+    for name, axis in (("losses", losses), ("betas", betas), ("lambdas", lambdas)):
+        if not axis:
+            raise ValueError("grid: %s needs at least one value" % name)
+    cells = [(loss, beta, lam) for loss in losses for beta in betas for lam in lambdas]
+    # Every distinct loss, and each axis value, built once before any solve (bad input
+    # fails now, with the program's message).
+    flags = flags_of(dict(problem.settings, **options))
+    for loss in losses:
+        _jetddp.solve_cell(problem._handle, flags, loss, betas[0], lambdas[0], solve=False)
+    for beta in betas:
+        _jetddp.solve_cell(problem._handle, flags, losses[0], beta, lambdas[0], solve=False)
+    for lam in lambdas:
+        _jetddp.solve_cell(problem._handle, flags, losses[0], betas[0], lam, solve=False)
+
+    bar = _Progress(len(cells), progress)
+    rows = [None] * len(cells)
+    if client is None:
+        workers = jobs or os.cpu_count() or 1
+        with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+            futures = {pool.submit(_solve_cell, problem, options, *cell): i
+                       for i, cell in enumerate(cells)}
+            try:
+                for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
+                    rows[futures[future]] = _parse(future.result())
+                    bar.update(done)
+            except BaseException:
+                for future in futures:
+                    future.cancel()
+                raise
+    else:
+        from distributed import as_completed
+
+        futures = [client.submit(_solve_cell, problem, options, *cell, pure=False)
+                   for cell in cells]
+        index = {future.key: i for i, future in enumerate(futures)}
+        try:
+            for done, future in enumerate(as_completed(futures), 1):
+                rows[index[future.key]] = _parse(future.result())
+                bar.update(done)
+        except BaseException:
+            client.cancel(futures)
+            raise
+    bar.update(len(cells), final=True)
+    return _table(rows, output)
+
+
+def write_csv(table, path):
+    """The table as `jetddp grid` writes its file (header and rows; no configuration line),
+    through a temporary file renamed when complete."""
+    array = table.to_records(index=False) if hasattr(table, "to_records") else table
+    tmp = "%s.tmp-%d" % (path, os.getpid())
+    with open(tmp, "w") as f:
+        f.write(_jetddp.grid_header + "\n")
+        for row in array:
+            f.write(",".join(_field(name, row[name]) for name in COLUMNS) + "\n")
+    os.replace(tmp, path)
+    return path
+
+
+def _field(name, value):
+    if name == "converged":
+        return "1" if value else "0"
+    if isinstance(value, (float, np.floating)):
+        return "%.17g" % value
+    return str(value)

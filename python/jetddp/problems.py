@@ -1,0 +1,107 @@
+"""Problems as Python objects: a problem entry (built in, or a user's C++ model exposed with
+python/jetddp_python.hpp) with its settings as keyword arguments.
+
+    p = jetddp.cartpole(loss="huber", beta=1e-3, lam=25, T=200)
+    p.settings                       # {'loss': 'huber', 'beta': 0.001, 'lam': 25, 'T': 200}
+    q = p.with_settings(lam=10)      # a copy with one setting changed
+
+A setting is a flag of `jetddp solve` without its dashes, '-' as '_' (`max_iter` for
+--max-iter, `reg_init`, `umin`), `lam` for --lambda (lambda is a Python keyword); lists give
+one value per control; True is a switch (`clamp=True`). Settings are checked when the problem
+is made: a bad one raises ValueError with the program's message.
+"""
+import functools
+import math
+import numbers
+
+from . import _jetddp
+
+
+def flag_of(name):
+    """The program's flag of a keyword: 'max_iter' -> '--max-iter', 'lam' -> '--lambda'."""
+    if name in ("lam", "lambda_"):
+        return "--lambda"
+    return "--" + name.replace("_", "-")
+
+
+def _text(name, value):
+    if isinstance(value, bool):
+        raise ValueError("%s: a switch takes True or False, not a value" % name)
+    if isinstance(value, numbers.Real):
+        if not math.isfinite(float(value)):
+            raise ValueError("%s must be finite, got %r" % (name, value))
+        return repr(float(value)) if not isinstance(value, numbers.Integral) else str(int(value))
+    if isinstance(value, str):
+        return value
+    try:
+        items = list(value)
+    except TypeError:
+        raise ValueError("%s: expected a number, a string or a list, got %r" % (name, value))
+    return ",".join(_text(name, v) for v in items)
+
+
+def flags_of(settings):
+    """The program's flags for a dict of settings (None and False leave a flag out)."""
+    flags = []
+    for name, value in settings.items():
+        if value is None or value is False:
+            continue
+        flags.append(flag_of(name))
+        if value is not True:
+            flags.append(_text(name, value))
+    return flags
+
+
+class Problem:
+    """One problem with its settings; made by a factory (jetddp.cartpole, ...), taken by
+    jetddp.solve, jetddp.grid and pickled (for Dask) as (factory, settings)."""
+
+    def __init__(self, handle, factory, settings):
+        self._handle = handle
+        self._factory = factory
+        self.settings = dict(settings)
+        _jetddp.check(handle, flags_of(self.settings))
+
+    @property
+    def name(self):
+        return self._handle.name
+
+    @property
+    def description(self):
+        return self._handle.description
+
+    def with_settings(self, **changes):
+        """A copy with some settings changed (None removes one)."""
+        merged = dict(self.settings)
+        merged.update(changes)
+        return self._factory(**{k: v for k, v in merged.items() if v is not None})
+
+    def __reduce__(self):
+        return (_rebuild, (self._factory, self.settings))
+
+    def __repr__(self):
+        inner = ", ".join("%s=%r" % kv for kv in self.settings.items())
+        return "jetddp.%s(%s)" % (self._factory.__name__, inner)
+
+
+def _rebuild(factory, settings):
+    return factory(**settings)
+
+
+def problem_factory(handle, module, name):
+    """The function `module.name(**settings) -> Problem` for a problem entry; picklable by
+    reference (module and name), as Dask ships it to its workers."""
+
+    def factory(**settings):
+        return Problem(handle, factory, settings)
+
+    factory.__module__ = module
+    factory.__name__ = factory.__qualname__ = name
+    factory.__doc__ = "%s: %s\n\nSettings (keyword arguments; flags of `jetddp solve`):\n%s" % (
+        handle.name, handle.description, _jetddp.flag_help(handle))
+    return factory
+
+
+@functools.lru_cache(maxsize=None)
+def builtin_handles():
+    return {h.name: h for h in _jetddp.builtin_problems()}

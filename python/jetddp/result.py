@@ -1,0 +1,69 @@
+"""The outcome of jetddp.solve: the program's summary as attributes, the trajectory and the
+gains as numpy arrays, the per-iteration history as a structured array.
+
+    r = jetddp.solve(jetddp.cartpole())
+    r.cost, r.status, r.converged, r.zero_controls    # every field of summary.json
+    r.X.shape, r.U.shape, r.K.shape     # (knots, nx), (knots - 1, nu), (knots - 1, nu, ndx)
+    r.history["cost"]                   # one entry per iteration (iterations.csv's columns)
+    print(r)                            # the program's summary text
+    r.save("run")                       # summary.json, trajectory.csv, iterations.csv
+"""
+import json
+import os
+import tempfile
+
+import numpy as np
+
+
+class Result:
+    def __init__(self, raw):
+        self.summary = json.loads(raw["summary_json"])
+        self.X = raw["X"]
+        self.U = raw["U"]
+        # K[t] maps a state deviation to a control change: u = U[t] + K[t] (x (-) X[t]);
+        # None for NLopt (single shooting has no gains).
+        self.K = raw["K"]
+        columns = raw["history"]
+        dtype = [(name, values.dtype) for name, values in columns.items()]
+        n = len(next(iter(columns.values()))) if columns else 0
+        self.history = np.zeros(n, dtype=dtype)
+        for name, values in columns.items():
+            self.history[name] = values
+        self._text = raw["summary_text"]
+        self._files = {"summary.json": raw["summary_json"],
+                       "trajectory.csv": raw["trajectory_csv"],
+                       "iterations.csv": raw["iterations_csv"]}
+
+    def __getattr__(self, name):
+        # Only reached for names that are not attributes: the summary's fields.
+        summary = self.__dict__.get("summary")
+        if summary is not None and name in summary:
+            return summary[name]
+        raise AttributeError("Result has no attribute or summary field %r" % name)
+
+    def __dir__(self):
+        return sorted(set(object.__dir__(self)) | set(self.summary))
+
+    def __str__(self):
+        return self._text
+
+    def __repr__(self):
+        return "<jetddp.Result %s on %s: %s, cost %.6g, %d of %d controls zero>" % (
+            self.summary["solver"], self.summary["problem"], self.summary["status"],
+            self.summary["cost"], self.summary["zero_controls"], self.summary["num_controls"])
+
+    def save(self, directory):
+        """Writes the run folder of `jetddp solve --out DIR` (scripts/plot_run.py draws it);
+        each file through a temporary file renamed when complete."""
+        os.makedirs(directory, exist_ok=True)
+        for name, text in self._files.items():
+            fd, tmp = tempfile.mkstemp(prefix="." + name, dir=directory)
+            try:
+                with os.fdopen(fd, "w") as f:
+                    f.write(text)
+                os.replace(tmp, os.path.join(directory, name))
+            except BaseException:
+                if os.path.exists(tmp):
+                    os.unlink(tmp)
+                raise
+        return directory

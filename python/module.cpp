@@ -1,0 +1,255 @@
+// The compiled part of the Python package jetddp (python/jetddp/): the program's own problem
+// entries, flag parsing and solves, with numpy results. The package's Python code
+// (python/jetddp/*.py) turns keyword arguments into the program's flags, so settings, defaults
+// and error messages are the program's.
+//
+//   _jetddp.solve(handle, ["--loss", "l1", "--max-iter", "50"], None, None)
+//     -> {"summary_json": ..., "X": (knots, nx), "U": (knots - 1, nu), "K": (knots - 1, nu, ndx),
+//         "history": {column: array}, ...}
+//
+// The GIL is released while C++ works; a Python callback (and Ctrl-C) is served between
+// iterations with the GIL taken for that moment only.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Python.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/grid_file.hpp"
+#include "app/run_settings.hpp"
+#include "core/data_files.hpp"
+#include "python/problem_handle.hpp"
+
+namespace py = pybind11;
+
+namespace jetddp::python {
+namespace {
+
+// The run flags of `jetddp solve` (no --out, --json: Python has Result.save) and the entry's own.
+ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  ArgParser args;
+  declareRunFlags(args, "solve");
+  for (const FlagSpec& f : h.entry.flags) args.declare(f);
+  std::vector<const char*> argv = {"jetddp", "solve"};
+  for (const std::string& f : flags) argv.push_back(f.c_str());
+  args.parse(static_cast<int>(argv.size()), argv.data(), 2);
+  if (args.has("--out"))
+    throw UsageError("out= does not apply in Python: Result.save(DIR) writes the run folder");
+  if (args.has("--json")) throw UsageError("json= does not apply in Python: see Result.summary");
+  if (args.has("--problem"))
+    throw UsageError("problem= does not apply: the factory (jetddp.cartpole, ...) names it");
+  return args;
+}
+
+// Solves with the GIL released. The callback, if any, and Python's signal check run between
+// iterations with the GIL held; a Python error there stops the solve and is raised after it.
+ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solver,
+                         const std::vector<double>& start, const py::object& callback) {
+  std::unique_ptr<py::error_already_set> error;
+  const IterationCallback serve = [&](const IterationRecord& r) {
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (callback.is_none()) return true;
+      py::dict record;
+      record["iteration"] = r.iteration;
+      record["cost"] = r.cost;
+      record["gap"] = r.gap;
+      record["regularization"] = r.regularization;
+      record["step_length"] = r.step_length;
+      record["expected_improvement"] = r.expected_improvement;
+      record["stop_measure"] = r.stop_measure;
+      record["time_s"] = r.time_s;
+      record["stationarity"] = r.stationarity;
+      record["zeros_within_beta"] = r.zeros_within_beta;
+      record["zeros_exact"] = r.zeros_exact;
+      record["at_bound"] = r.at_bound;
+      record["support_changes"] = r.support_changes;
+      // scipy's convention: a callback returning True stops the solve.
+      return !py::bool_(callback(record));
+    } catch (py::error_already_set& e) {
+      error = std::make_unique<py::error_already_set>(std::move(e));
+      return false;
+    }
+  };
+  ProblemRun run;
+  {
+    py::gil_scoped_release released;
+    run = problem.solve(solver, start, serve);
+  }
+  if (error) throw *error;
+  return run;
+}
+
+py::array_t<double> matrix(const std::vector<double>& values, std::size_t rows,
+                           std::size_t cols) {
+  py::array_t<double> out({rows, cols});
+  if (!values.empty()) std::memcpy(out.mutable_data(), values.data(), values.size() * 8);
+  return out;
+}
+
+py::dict historyOf(const std::vector<IterationRecord>& h) {
+  const std::size_t n = h.size();
+  py::dict out;
+  const auto real = [&](const char* name, double IterationRecord::*field) {
+    py::array_t<double> a(n);
+    for (std::size_t i = 0; i < n; ++i) a.mutable_at(i) = h[i].*field;
+    out[name] = a;
+  };
+  const auto count = [&](const char* name, int IterationRecord::*field) {
+    py::array_t<std::int64_t> a(n);
+    for (std::size_t i = 0; i < n; ++i) a.mutable_at(i) = h[i].*field;
+    out[name] = a;
+  };
+  // The columns of iterations.csv, in its order.
+  count("iteration", &IterationRecord::iteration);
+  real("cost", &IterationRecord::cost);
+  real("gap", &IterationRecord::gap);
+  real("regularization", &IterationRecord::regularization);
+  real("step_length", &IterationRecord::step_length);
+  real("expected_improvement", &IterationRecord::expected_improvement);
+  real("stop_measure", &IterationRecord::stop_measure);
+  real("time_s", &IterationRecord::time_s);
+  real("stationarity", &IterationRecord::stationarity);
+  count("zeros_within_beta", &IterationRecord::zeros_within_beta);
+  count("zeros_exact", &IterationRecord::zeros_exact);
+  count("at_bound", &IterationRecord::at_bound);
+  count("support_changes", &IterationRecord::support_changes);
+  return out;
+}
+
+// Initial controls from a (knots - 1, nu) array; its size is checked against the problem by
+// the solve ("initial controls: got 10 values, expected 199").
+std::vector<double> startOf(const py::object& init, int knots) {
+  if (init.is_none()) return {};
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(init);
+  if (!a) throw UsageError("init: expected a numpy array of controls, shape (knots - 1, nu)");
+  if (a.ndim() != 2 || a.shape(0) != knots - 1)
+    throw UsageError(concat("init: expected shape (", knots - 1, ", nu) (knots - 1 rows), got ",
+                            a.ndim() == 2 ? concat("(", a.shape(0), ", ", a.shape(1), ")")
+                                          : concat(a.ndim(), " dimensions")));
+  const double* p = a.data();
+  std::vector<double> start(p, p + a.size());
+  for (double v : start)
+    if (!std::isfinite(v)) throw UsageError("init: the controls hold a NaN or an infinity");
+  return start;
+}
+
+py::dict solve(const ProblemHandle& h, const std::vector<std::string>& flags,
+               const py::object& init, const py::object& callback) {
+  const ArgParser args = parsedFlags(h, flags);
+  const RunSettings settings = readRunSettings(args, h.entry);
+  checkSolverName(settings.solver);
+  const std::vector<double> start = startOf(init, settings.knots);
+  const PreparedProblem problem = h.entry.prepare(args, settings);
+  const ProblemRun run = solveReleased(problem, settings.solver, start, callback);
+  const std::size_t knots = static_cast<std::size_t>(settings.knots);
+  const std::size_t nu = static_cast<std::size_t>(run.nu);
+  py::dict out;
+  out["summary_json"] = summaryJson(run.summary);
+  out["summary_text"] = summaryText(run.summary);
+  out["trajectory_csv"] = run.trajectory_csv();
+  out["iterations_csv"] = iterationsCsv(run.result.history);
+  out["X"] = matrix(run.states, knots, static_cast<std::size_t>(run.nx));
+  out["U"] = matrix(run.controls, knots - 1, nu);
+  if (run.gains.empty()) {
+    out["K"] = py::none();
+  } else {
+    py::array_t<double> K({knots - 1, nu, static_cast<std::size_t>(run.ndx)});
+    std::memcpy(K.mutable_data(), run.gains.data(), run.gains.size() * 8);
+    out["K"] = K;
+  }
+  out["history"] = historyOf(run.result.history);
+  return out;
+}
+
+// The settings of one cell as `jetddp grid` makes them: the run settings of the problem's
+// default loss, then the cell's loss, beta and lambda.
+RunSettings cellSettings(const ProblemHandle& h, const ArgParser& args, const std::string& loss,
+                         double beta, double lambda) {
+  RunSettings cell = readRunSettings(args, h.entry, true);
+  checkSolverName(cell.solver);
+  cell.control.loss = parseLossKind(loss);
+  if (!(beta > 0.0) || !std::isfinite(beta))
+    throw UsageError(concat("betas: each must be finite and > 0, got ", beta));
+  if (!(lambda >= 0.0) || !std::isfinite(lambda))
+    throw UsageError(concat("lambdas: each must be finite and >= 0, got ", lambda));
+  cell.control.beta = {beta};
+  cell.control.lambda = {lambda};
+  return cell;
+}
+
+// One cell solved; the row as the grid file holds it. With `solve` false only built (a bad
+// setting fails before any cell is solved).
+std::string solveCell(const ProblemHandle& h, const std::vector<std::string>& flags,
+                      const std::string& loss, double beta, double lambda, bool solve) {
+  const ArgParser args = parsedFlags(h, flags);
+  const RunSettings cell = cellSettings(h, args, loss, beta, lambda);
+  const PreparedProblem problem = h.entry.prepare(args, cell);
+  if (!solve) return std::string();
+  const ProblemRun run = solveReleased(problem, cell.solver, {}, py::none());
+  return gridRow(cell.control.loss, beta, lambda, run.summary);
+}
+
+// Builds the problem (bad settings, a missing URDF fail here, before any solve).
+void check(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  const ArgParser args = parsedFlags(h, flags);
+  const RunSettings settings = readRunSettings(args, h.entry);
+  checkSolverName(settings.solver);
+  h.entry.prepare(args, settings);
+}
+
+std::string flagHelp(const ProblemHandle& h) {
+  ArgParser args;
+  declareRunFlags(args, "solve");
+  for (const FlagSpec& f : h.entry.flags) args.declare(f);
+  return args.help();
+}
+
+}  // namespace
+}  // namespace jetddp::python
+
+PYBIND11_MODULE(_jetddp, m) {
+  using namespace jetddp;
+  using jetddp::python::ProblemHandle;
+  m.doc() = "JetDDP's compiled core; use the package jetddp.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const UsageError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const InvalidInput& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+  py::class_<ProblemHandle>(m, "ProblemHandle")
+      .def_property_readonly("name", [](const ProblemHandle& h) { return h.entry.name; })
+      .def_property_readonly("description",
+                             [](const ProblemHandle& h) { return h.entry.description; })
+      .def_property_readonly("default_loss",
+                             [](const ProblemHandle& h) { return to_string(h.entry.default_loss); })
+      .def("__repr__",
+           [](const ProblemHandle& h) { return "<jetddp problem entry '" + h.entry.name + "'>"; });
+  m.def("builtin_problems", [] {
+    std::vector<ProblemHandle> out;
+    for (const ProblemEntry& e : problemRegistry()) out.push_back({e});
+    return out;
+  });
+  m.def("solve", &python::solve, py::arg("handle"), py::arg("flags"), py::arg("init"),
+        py::arg("callback"));
+  m.def("solve_cell", &python::solveCell, py::arg("handle"), py::arg("flags"), py::arg("loss"),
+        py::arg("beta"), py::arg("lam"), py::arg("solve") = true);
+  m.def("check", &python::check, py::arg("handle"), py::arg("flags"));
+  m.def("flag_help", &python::flagHelp, py::arg("handle"));
+  m.def("data_file", &findDataFile, py::arg("relative"));
+  m.def("data_directories", &dataDirectories);
+  m.attr("grid_header") = std::string(kGridHeader);
+  m.attr("__version__") = JETDDP_VERSION;
+}

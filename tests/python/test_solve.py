@@ -1,0 +1,181 @@
+"""jetddp.solve against the program: identical summaries, numpy shapes and dtypes, warm
+starts, errors with the program's messages, the callback, the GIL released while solving."""
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import jetddp
+
+HISTORY_COLUMNS = ("iteration,cost,gap,regularization,step_length,expected_improvement,"
+                   "stop_measure,time_s,stationarity,zeros_within_beta,zeros_exact,at_bound,"
+                   "support_changes").split(",")
+
+
+@pytest.mark.parametrize("kwargs,flags", [
+    ({}, []),
+    ({"loss": "l1", "lam": 0.025}, ["--loss", "l1", "--lambda", "0.025"]),
+    ({"loss": "pseudohuber", "beta": 1e-2, "lam": 10, "T": 150},
+     ["--loss", "pseudohuber", "--beta", "0.01", "--lambda", "10", "--T", "150"]),
+])
+def test_cartpole_equals_the_program(program_json, kwargs, flags):
+    r = jetddp.solve(jetddp.cartpole(**kwargs))
+    ref = program_json(*flags)
+    for field in ("status", "converged", "iterations", "evaluations", "cost", "task_cost",
+                  "control_cost", "zero_controls", "zero_controls_tol", "exact_zero_controls",
+                  "num_controls", "final_state", "stationarity", "loss", "beta", "lambda"):
+        assert getattr(r, field) == ref[field], field
+    assert r.converged and r.summary.keys() == ref.keys()
+
+
+@pytest.mark.parametrize("problem,flags,solver", [
+    ("pendulum", ["--problem", "pendulum"], "lbfgs"),
+    ("double_integrator", ["--problem", "double-integrator", "--loss", "l1"], "fddp"),
+    ("quadrotor", ["--problem", "quadrotor"], None),
+])
+def test_other_problems_and_solvers_equal_the_program(program_json, problem, flags, solver):
+    kwargs = {"loss": "l1"} if "l1" in flags else {}
+    r = jetddp.solve(getattr(jetddp, problem)(**kwargs), solver=solver, max_iter=300)
+    ref = program_json(*flags, "--max-iter", "300", *(["--solver", solver] if solver else []))
+    assert (r.cost, r.zero_controls, r.exact_zero_controls, r.status) == (
+        ref["cost"], ref["zero_controls"], ref["exact_zero_controls"], ref["status"])
+
+
+def test_satellite_and_valkyrie_equal_the_program(program_json):
+    sat = jetddp.solve(jetddp.satellite(), max_iter=20)
+    ref = program_json("--problem", "satellite", "--max-iter", "20")
+    assert (sat.cost, sat.zero_controls) == (ref["cost"], ref["zero_controls"])
+    assert sat.X.shape == (1400, 13) and sat.U.shape == (1399, 18) and sat.K.shape == (1399, 18, 12)
+    val = jetddp.solve(jetddp.valkyrie(loss="l1"))
+    ref = program_json("--problem", "valkyrie", "--loss", "l1")
+    assert (val.cost, val.zero_controls, val.active_joint_names) == (
+        ref["cost"], ref["zero_controls"], ref["active_joint_names"])
+
+
+def test_arrays_are_the_trajectory_file_and_gains(cli, tmp_path):
+    r = jetddp.solve(jetddp.cartpole())
+    assert r.X.shape == (200, 4) and r.U.shape == (199, 1) and r.K.shape == (199, 1, 4)
+    assert r.X.dtype == r.U.dtype == r.K.dtype == np.float64
+    subprocess.run([cli, "solve", "--out", str(tmp_path)], check=True, capture_output=True)
+    data = np.genfromtxt(tmp_path / "trajectory.csv", delimiter=",", skip_header=1)
+    np.testing.assert_array_equal(r.X, data[:, 1:5])
+    np.testing.assert_array_equal(r.U, data[:-1, 5:6])
+    assert np.isfinite(r.K).all() and np.abs(r.K).max() > 0
+    assert np.allclose(r.X[0], [0, 0, 0, 0]) and abs(r.X[-1, 1] - np.pi) < 0.01
+
+
+def test_history_is_a_structured_array_of_the_iterations_file(cli, tmp_path):
+    r = jetddp.solve(jetddp.cartpole())
+    assert list(r.history.dtype.names) == HISTORY_COLUMNS
+    assert r.history.dtype["iteration"] == np.int64 and r.history.dtype["cost"] == np.float64
+    assert len(r.history) == r.iterations == 191
+    assert r.history["iteration"][0] == 1 and (np.diff(r.history["iteration"]) > 0).all()
+    subprocess.run([cli, "solve", "--out", str(tmp_path)], check=True, capture_output=True)
+    file = np.genfromtxt(tmp_path / "iterations.csv", delimiter=",", names=True)
+    np.testing.assert_array_equal(r.history["cost"], file["cost"])
+    np.testing.assert_array_equal(r.history["zeros_within_beta"], file["zeros_within_beta"])
+
+
+def test_warm_start_from_an_array_or_a_result():
+    cold = jetddp.solve(jetddp.cartpole())
+    for init in (cold, cold.U, cold.U.tolist()):
+        warm = jetddp.solve(jetddp.cartpole(), init=init)
+        assert warm.init == "warm-start" and warm.converged
+        assert warm.iterations <= 2 and abs(warm.cost - cold.cost) <= 1e-9 * cold.cost
+    shifted = jetddp.solve(jetddp.cartpole(lam=20), init=cold)
+    assert shifted.iterations < cold.iterations
+
+
+def test_bad_input_raises_value_error_with_the_program_message(program_error):
+    cases = [({"T": 1}, ["--T", "1"]), ({"loss": "abc"}, ["--loss", "abc"]),
+             ({"beta": [1e-3, 1e-3]}, ["--beta", "1e-3,1e-3"]),
+             ({"umin": -1, "umax": -2}, ["--umin", "-1", "--umax", "-2"]),
+             ({"urdf": "x.urdf"}, ["--urdf", "x.urdf"])]
+    for kwargs, flags in cases:
+        with pytest.raises(ValueError) as e:
+            jetddp.cartpole(**kwargs)
+        assert program_error(*flags) == "jetddp solve: %s (see jetddp solve --help)" % e.value
+    with pytest.raises(ValueError, match="unknown flag '--no-such-setting'"):
+        jetddp.cartpole(no_such_setting=1)
+    with pytest.raises(ValueError, match="satellite URDF /no/such/file.urdf: cannot open"):
+        jetddp.satellite(urdf="/no/such/file.urdf")
+    with pytest.raises(ValueError, match="unknown solver|solver"):
+        jetddp.solve(jetddp.cartpole(), solver="newton")
+    with pytest.raises(ValueError, match=r"init: expected shape \(199, nu\)"):
+        jetddp.solve(jetddp.cartpole(), init=np.zeros((10, 1)))
+    with pytest.raises(ValueError, match="initial controls: got 398 values, expected 199"):
+        jetddp.solve(jetddp.cartpole(), init=np.zeros((199, 2)))
+    with pytest.raises(ValueError, match="NaN"):
+        jetddp.solve(jetddp.cartpole(), init=np.full((199, 1), np.nan))
+    with pytest.raises(ValueError, match="must be finite"):
+        jetddp.cartpole(lam=float("inf"))
+    with pytest.raises(ValueError, match="Result.save"):
+        jetddp.solve(jetddp.cartpole(), out="x")
+    with pytest.raises(TypeError, match="jetddp.Problem"):
+        jetddp.solve("cartpole")
+
+
+def test_callback_sees_every_iteration_and_can_stop_the_solve():
+    seen = []
+    r = jetddp.solve(jetddp.cartpole(), callback=lambda rec: seen.append(rec))
+    # Every record but the last, the stopping test's (no step taken), is a callback's.
+    assert len(seen) == len(r.history) - 1 and set(seen[0]) == set(HISTORY_COLUMNS)
+    for name in HISTORY_COLUMNS:
+        np.testing.assert_array_equal([s[name] for s in seen], r.history[name][:-1], name)
+    for solver in ("boxfddp", "ddp", "lbfgs"):
+        stopped = jetddp.solve(jetddp.cartpole(), solver=solver,
+                               callback=lambda rec: rec["iteration"] >= 7)
+        assert stopped.status == "stopped_by_callback" and not stopped.converged
+        assert stopped.iterations == 7 and len(stopped.history) == 7
+
+
+def test_an_exception_in_the_callback_stops_the_solve_and_is_raised():
+    calls = []
+
+    def failing(rec):
+        calls.append(rec["iteration"])
+        raise KeyError("from the callback")
+
+    with pytest.raises(KeyError, match="from the callback"):
+        jetddp.solve(jetddp.cartpole(), callback=failing)
+    assert calls == [1]
+
+
+def test_the_gil_is_released_while_solving():
+    done = threading.Event()
+    counted = []
+
+    def solve():
+        jetddp.solve(jetddp.cartpole(T=2000, dt=0.001), max_iter=400)
+        done.set()
+
+    worker = threading.Thread(target=solve)
+    worker.start()
+    ticks = 0
+    while not done.is_set():
+        ticks += 1  # pure Python: runs only while the solve does not hold the GIL
+    worker.join()
+    counted.append(ticks)
+    assert ticks > 100000
+
+
+def test_settings_and_pickling():
+    import pickle
+
+    p = jetddp.cartpole(loss="l1", lam=0.05, T=120)
+    q = pickle.loads(pickle.dumps(p))
+    assert q.settings == p.settings and q.name == "cartpole" and repr(q) == repr(p)
+    assert jetddp.solve(q).cost == jetddp.solve(p).cost
+    assert p.with_settings(lam=None).settings == {"loss": "l1", "T": 120}
+    assert "--max-iter" in jetddp.cartpole.__doc__ and jetddp.double_integrator().name == (
+        "double-integrator")
+
+
+def test_result_save_writes_a_run_folder(tmp_path):
+    r = jetddp.solve(jetddp.cartpole())
+    r.save(str(tmp_path / "run"))
+    assert sorted(os.listdir(tmp_path / "run")) == ["iterations.csv", "summary.json",
+                                                   "trajectory.csv"]
+    assert "converged" in str(r) and "cartpole" in repr(r)
