@@ -123,12 +123,14 @@ class NloptShootingSolver {
     // (reserving the allowed maximum would take gigabytes for a large --max-iter).
     history_.reserve(static_cast<std::size_t>(std::min(options_.max_evaluations, 4096)) + 8);
     error_.clear();
+    stopped_ = false;
     support_.reset(guess.U);
     start_ = Clock::now();
     double final_cost = HUGE_VAL;
     const nlopt_result code = nlopt_optimize(opt, u.data(), &final_cost);
     nlopt_destroy(opt);
     opt_ = nullptr;
+    stopped_ = false;  // the final gradient check below evaluates
 
     // NLopt leaves the best point in u; make the trajectory its rollout.
     for (int t = 0; t + 1 < problem_.knots; ++t)
@@ -262,6 +264,9 @@ class NloptShootingSolver {
     record.zeros_within_beta = support.within_beta;
     record.at_bound = support.at_bound;
     record.support_changes = support.changed;
+    // After the callback's stop NLopt may evaluate a few more times: answered, not recorded
+    // (the history ends where the stop was asked).
+    if (stopped_) return finite ? cost : HUGE_VAL;
     history_.push_back(record);
     if (!finite) {
       error_ = concat("non-finite cost or gradient at evaluation ", record.iteration);
@@ -269,7 +274,10 @@ class NloptShootingSolver {
       return HUGE_VAL;
     }
     // Only NLopt's own evaluations (opt_ set), not solve()'s final gradient check.
-    if (callback_ && opt_ != nullptr && !callback_(record)) nlopt_force_stop(opt_);
+    if (callback_ && opt_ != nullptr && !callback_(record)) {
+      stopped_ = true;
+      nlopt_force_stop(opt_);
+    }
     return cost;
   }
 
@@ -285,6 +293,7 @@ class NloptShootingSolver {
   double projected_gradient_ = NAN;
   nlopt_opt opt_ = nullptr;  // the optimiser of the running solve(), for force_stop
   Callback callback_;
+  bool stopped_ = false;  // the callback asked to stop the running solve()
   Clock::time_point start_;
 };
 

@@ -1,8 +1,10 @@
 """jetddp.solve against the program: identical summaries, numpy shapes and dtypes, warm
 starts, errors with the program's messages, the callback, the GIL released while solving."""
 import os
+import signal
 import subprocess
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -159,6 +161,16 @@ def test_the_gil_is_released_while_solving():
     worker.join()
     counted.append(ticks)
     assert ticks > 100000
+
+
+def test_ctrl_c_stops_a_solve_between_iterations():
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        jetddp.solve(jetddp.satellite(), max_iter=2000)  # about 1.3 s, 83 iterations
+    timer.join()
+    assert time.monotonic() - start < 0.9
 
 
 def test_settings_and_pickling():

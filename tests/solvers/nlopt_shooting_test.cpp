@@ -113,6 +113,35 @@ TEST(NloptShooting, CartPoleL2WithinOnePercentOfBoxFddpAndInsideBounds) {
             << to_string(r.status) << ", " << r.evaluations << " evaluations)\n";
 }
 
+TEST(NloptShooting, CallbackSeesEveryEvaluationAndStopsTheSolve) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::L2;
+  const auto problem = makeCartPoleSwingUp(s);
+  NloptShootingSolver<CartPoleModel> lbfgs(problem);
+  std::vector<IterationRecord> seen;
+  lbfgs.setCallback([&](const IterationRecord& r) {
+    seen.push_back(r);
+    return r.iteration < 12;
+  });
+  const SolverResult r = lbfgs.solve();
+  EXPECT_EQ(r.status, SolverStatus::StoppedByCallback) << r.message;
+  ASSERT_EQ(seen.size(), 12u);
+  ASSERT_EQ(r.history.size(), 12u);  // nothing evaluated after the stop is kept
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].iteration, static_cast<int>(i) + 1);
+    EXPECT_EQ(seen[i].cost, r.history[i].cost);
+  }
+  // The best point so far: no worse than the first evaluation (the zero controls).
+  EXPECT_LE(r.cost, seen.front().cost);
+  // Without a stop the callback sees the whole solve and changes nothing.
+  NloptShootingSolver<CartPoleModel> plain(problem), watched(problem);
+  int calls = 0;
+  watched.setCallback([&](const IterationRecord&) { return ++calls > 0; });
+  const SolverResult a = plain.solve(), b = watched.solve();
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(calls, b.evaluations);
+}
+
 TEST(NloptShooting, HonoursBindingBounds) {
   CartPoleSwingUpSettings s;
   s.control.loss = LossKind::Huber;  // bang-bang: the bounds bind
