@@ -9,7 +9,7 @@
 //     jetddp::ProblemEntry e;
 //     e.name = "unicycle";
 //     e.description = "park a unicycle";
-//     e.defaults = [](jetddp::LossKind loss) { ... return jetddp::defaultsOf(s, options, lo, hi); };
+//     e.defaults = [](jetddp::LossKind loss) { ...; return jetddp::defaultsOf(s, o, lo, hi); };
 //     e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
 //       UnicycleSettings s;  jetddp::takeRunSettings(s, run);
 //       return jetddp::preparedProblem(makeUnicycle(s), goal, run, jetddp::NoExtras{});
@@ -42,8 +42,8 @@ namespace jetddp::python {
 inline void exposeProblem(pybind11::module_& m, ProblemEntry entry) {
   const std::string name = pythonName(entry.name);
   pybind11::module_ jetddp = pybind11::module_::import("jetddp");
-  m.attr(name.c_str()) = jetddp.attr("problem_factory")(ProblemHandle{std::move(entry)},
-                                                        m.attr("__name__"), name);
+  m.attr(name.c_str()) =
+      jetddp.attr("problem_factory")(ProblemHandle{std::move(entry)}, m.attr("__name__"), name);
 }
 
 }  // namespace jetddp::python

@@ -13,8 +13,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <Python.h>
-
 #include <cstring>
 #include <memory>
 #include <string>
@@ -86,8 +84,7 @@ ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solv
   return run;
 }
 
-py::array_t<double> matrix(const std::vector<double>& values, std::size_t rows,
-                           std::size_t cols) {
+py::array_t<double> matrix(const std::vector<double>& values, std::size_t rows, std::size_t cols) {
   py::array_t<double> out({rows, cols});
   if (!values.empty()) std::memcpy(out.mutable_data(), values.data(), values.size() * 8);
   return out;

@@ -70,8 +70,7 @@ jetddp::ProblemEntry unicycleEntry() {
   e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
     UnicycleSettings s;
     jetddp::takeRunSettings(s, run);
-    return jetddp::preparedProblem(makeUnicycleParking(s), parkingPose(), run,
-                                   jetddp::NoExtras{});
+    return jetddp::preparedProblem(makeUnicycleParking(s), parkingPose(), run, jetddp::NoExtras{});
   };
   return e;
 }
