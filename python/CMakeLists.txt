@@ -43,6 +43,17 @@ add_custom_target(jetddp_python_files ALL ${copies}
   COMMENT "Python package jetddp in ${JETDDP_PYTHON_DIR}")
 add_dependencies(_jetddp jetddp_python_files)
 
+# The interpreter the module is built for and its package folders: another interpreter of
+# the same version without numpy (pyenv's python3 first on PATH) borrows them on import.
+execute_process(COMMAND ${Python_EXECUTABLE} -c
+  "import site; print(repr([p for p in site.getsitepackages()]))"
+  OUTPUT_VARIABLE JETDDP_PYTHON_SITE_PACKAGES OUTPUT_STRIP_TRAILING_WHITESPACE)
+file(WRITE ${JETDDP_PYTHON_DIR}/jetddp/_build.py
+  "# Written by CMake (python/CMakeLists.txt): the interpreter this package was built for.\n"
+  "PYTHON_EXECUTABLE = \"${Python_EXECUTABLE}\"\n"
+  "PYTHON_VERSION = (${Python_VERSION_MAJOR}, ${Python_VERSION_MINOR})\n"
+  "SITE_PACKAGES = ${JETDDP_PYTHON_SITE_PACKAGES}\n")
+
 # The example of a user's own model as a module (python/examples/unicycle_module.cpp).
 jetddp_add_python_module(jetddp_unicycle examples/unicycle_module.cpp)
 set_target_properties(jetddp_unicycle PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${JETDDP_PYTHON_DIR})

@@ -15,8 +15,25 @@ settings of `jetddp solve` as keywords (jetddp.problems explains the mapping; he
 lists them). Bad settings raise ValueError with the program's message.
 """
 import os
+import sys
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:
+    # Another interpreter of the version the module was built for (pyenv's or a virtualenv's
+    # python3 first on PATH, without numpy): take the build interpreter's packages (numpy,
+    # Dask), which the module was built and tested with.
+    from ._build import PYTHON_EXECUTABLE, PYTHON_VERSION, SITE_PACKAGES
+
+    if tuple(sys.version_info[:2]) != PYTHON_VERSION:
+        raise ImportError("jetddp was built for Python %d.%d (%s), this is %d.%d" % (
+            PYTHON_VERSION + (PYTHON_EXECUTABLE,) + tuple(sys.version_info[:2])))
+    sys.path.extend(p for p in SITE_PACKAGES if p not in sys.path)
+    try:
+        import numpy as np
+    except ImportError as e:
+        raise ImportError("jetddp needs numpy (Debian: apt-get install python3-numpy, for %s)"
+                          % PYTHON_EXECUTABLE) from e
 
 # An installed package (<prefix>/lib/pythonX.Y/dist-packages/jetddp) finds the shipped data of
 # its prefix (<prefix>/share/jetddp) first, as the installed program does.
@@ -25,7 +42,7 @@ _PREFIX_DATA = os.path.normpath(os.path.join(os.path.dirname(__file__), *[".."] 
 if "JETDDP_DATA_DIR" not in os.environ and os.path.isdir(_PREFIX_DATA):
     os.environ["JETDDP_DATA_DIR"] = _PREFIX_DATA
 
-from . import _jetddp  # noqa: E402
+from . import _build, _jetddp  # noqa: E402,F401
 from .grid import grid, write_csv  # noqa: E402
 from .plotting import plot  # noqa: E402
 from .problems import Problem, flags_of, problem_factory  # noqa: E402

@@ -3,6 +3,7 @@ starts, errors with the program's messages, the callback, the GIL released while
 import os
 import signal
 import subprocess
+import sys
 import threading
 import time
 
@@ -171,6 +172,17 @@ def test_ctrl_c_stops_a_solve_between_iterations():
         jetddp.solve(jetddp.satellite(), max_iter=2000)  # about 1.3 s, 83 iterations
     timer.join()
     assert time.monotonic() - start < 0.9
+
+
+def test_an_interpreter_without_numpy_borrows_the_build_interpreters_packages():
+    # -S: no site packages, as a pyenv or virtualenv python3 of the same version has none.
+    done = subprocess.run([sys.executable, "-S", "-c", "import jetddp, numpy, sys; "
+                           "print(jetddp.solve(jetddp.cartpole()).cost, numpy.__file__)"],
+                          capture_output=True, text=True, env=dict(os.environ))
+    assert done.returncode == 0, done.stderr
+    cost, numpy_file = done.stdout.split()
+    assert float(cost) == jetddp.solve(jetddp.cartpole()).cost
+    assert numpy_file.startswith(tuple(jetddp._build.SITE_PACKAGES))
 
 
 def test_settings_and_pickling():
