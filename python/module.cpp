@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -49,11 +50,20 @@ ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& fl
 ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solver,
                          const std::vector<double>& start, const py::object& callback) {
   std::unique_ptr<py::error_already_set> error;
+  const bool watched = !callback.is_none();
+  auto last_check = std::chrono::steady_clock::now();
   const IterationCallback serve = [&](const IterationRecord& r) {
+    // Without a callback the GIL is taken only every 50 ms, for Ctrl-C: a thread busy in
+    // Python would otherwise delay every iteration by up to its switch interval (5 ms).
+    if (!watched) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_check < std::chrono::milliseconds(50)) return true;
+      last_check = now;
+    }
     py::gil_scoped_acquire gil;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-      if (callback.is_none()) return true;
+      if (!watched) return true;
       py::dict record;
       record["iteration"] = r.iteration;
       record["cost"] = r.cost;

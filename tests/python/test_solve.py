@@ -132,6 +132,7 @@ def test_callback_sees_every_iteration_and_can_stop_the_solve():
                                callback=lambda rec: rec["iteration"] >= 7)
         assert stopped.status == "stopped_by_callback" and not stopped.converged
         assert stopped.iterations == 7 and len(stopped.history) == 7
+        assert (stopped.K is None) == (solver == "lbfgs")  # single shooting has no gains
 
 
 def test_an_exception_in_the_callback_stops_the_solve_and_is_raised():
