@@ -133,10 +133,15 @@ if(JETDDP_BUILD_BENCHMARKS)
 endif()
 
 # --- install: headers, data, libraries, the program, the package files ---
-install(DIRECTORY core autodiff losses models costs solvers problems io
+install(DIRECTORY core autodiff losses models costs solvers problems io app
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR} FILES_MATCHING PATTERN "*.hpp")
+# A user's own Python model module (find_package(jetddp COMPONENTS python)).
+install(FILES python/jetddp_python.hpp python/problem_handle.hpp
+  DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR}/python)
+install(FILES cmake/jetddpPython.cmake DESTINATION ${JETDDP_INSTALL_CMAKE_DIR})
 install(DIRECTORY data/ DESTINATION ${JETDDP_INSTALL_DATA_DIR})
-install(TARGETS jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems jetddp
+install(TARGETS jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems jetddp jetddp_app_parsers
+  jetddp_program
   EXPORT jetddpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

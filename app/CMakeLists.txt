@@ -13,16 +13,20 @@ add_library(jetddp_app_parsers STATIC
   arg_parser.cpp
   grid_axis.cpp
   grid_file.cpp)
-target_link_libraries(jetddp_app_parsers PUBLIC jetddp::core PRIVATE jetddp_warnings)
-target_include_directories(jetddp_app_parsers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(jetddp_app_parsers PUBLIC jetddp::core
+  PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
+target_include_directories(jetddp_app_parsers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
 # The registry and the run settings (flags -> SolverOptions, losses, bounds): what a problem
 # entry, built in or a user's (python/jetddp_python.hpp), needs to be prepared and solved.
+# Installed as jetddp::program (find_package(jetddp COMPONENTS python)).
 add_library(jetddp_program STATIC
   problem_registry.cpp
   run_settings.cpp)
 target_link_libraries(jetddp_program PUBLIC jetddp_app_parsers jetddp::jetddp
-  PRIVATE jetddp_warnings)
+  PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
+set_target_properties(jetddp_app_parsers PROPERTIES EXPORT_NAME app_parsers)
+set_target_properties(jetddp_program PROPERTIES EXPORT_NAME program)
 
 add_library(jetddp_builtin_problems OBJECT
   problems/cartpole.cpp

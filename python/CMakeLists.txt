@@ -54,8 +54,9 @@ file(WRITE ${JETDDP_PYTHON_DIR}/jetddp/_build.py
   "PYTHON_VERSION = (${Python_VERSION_MAJOR}, ${Python_VERSION_MINOR})\n"
   "SITE_PACKAGES = ${JETDDP_PYTHON_SITE_PACKAGES}\n")
 
-# The example of a user's own model as a module (python/examples/unicycle_module.cpp).
-jetddp_add_python_module(jetddp_unicycle examples/unicycle_module.cpp)
+# The example of a user's own model as a module (examples/python_model, which also builds it
+# against an installed JetDDP).
+jetddp_add_python_module(jetddp_unicycle ${PROJECT_SOURCE_DIR}/examples/python_model/unicycle_module.cpp)
 set_target_properties(jetddp_unicycle PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${JETDDP_PYTHON_DIR})
 
 install(TARGETS _jetddp LIBRARY DESTINATION ${JETDDP_PYTHON_INSTALL_DIR}/jetddp)

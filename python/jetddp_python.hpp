@@ -21,9 +21,10 @@
 //   >>> import jetddp, my_models
 //   >>> jetddp.solve(my_models.unicycle(lam=0.1)).cost
 //
-// Build the module with the same compiler and flags as JetDDP (jetddp_add_python_model in
-// python/CMakeLists.txt does), link jetddp_program; the full example is
-// python/examples/unicycle_module.cpp.
+// Build it with jetddp_add_python_model(target source...) from find_package(jetddp COMPONENTS
+// python) against an installed JetDDP (links jetddp::program), or jetddp_add_python_module in
+// this tree (python/CMakeLists.txt); the same compiler as the jetddp module (the problem type is
+// shared between the two). The full example: examples/python_model/.
 #pragma once
 
 #include <pybind11/pybind11.h>

@@ -1,4 +1,4 @@
-"""A user's own C++ model as a module (python/examples/unicycle_module.cpp, built by CMake):
+"""A user's own C++ model as a module (examples/python_model/unicycle_module.cpp, built by CMake):
 solved, warm-started, gridded on threads and Dask, with the program's settings and errors."""
 import pickle
 
