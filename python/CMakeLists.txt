@@ -56,8 +56,8 @@ file(WRITE ${JETDDP_PYTHON_DIR}/jetddp/_build.py
 
 # The example of a user's own model as a module (examples/python_model, which also builds it
 # against an installed JetDDP).
-jetddp_add_python_module(jetddp_unicycle ${PROJECT_SOURCE_DIR}/examples/python_model/unicycle_module.cpp)
-set_target_properties(jetddp_unicycle PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${JETDDP_PYTHON_DIR})
+jetddp_add_python_module(jetddp_boat ${PROJECT_SOURCE_DIR}/examples/python_model/boat_module.cpp)
+set_target_properties(jetddp_boat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${JETDDP_PYTHON_DIR})
 
 install(TARGETS _jetddp LIBRARY DESTINATION ${JETDDP_PYTHON_INSTALL_DIR}/jetddp)
 install(DIRECTORY ${JETDDP_PYTHON_DIR}/jetddp/ DESTINATION ${JETDDP_PYTHON_INSTALL_DIR}/jetddp

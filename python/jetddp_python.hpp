@@ -5,21 +5,21 @@
 // (loss, beta, lam, T, dt, umin, umax, max_iter, ...) and the entry's own.
 //
 //   #include "python/jetddp_python.hpp"
-//   jetddp::ProblemEntry unicycleEntry() {
+//   jetddp::ProblemEntry boatEntry() {
 //     jetddp::ProblemEntry e;
-//     e.name = "unicycle";
-//     e.description = "park a unicycle";
+//     e.name = "boat";
+//     e.description = "moor a boat";
 //     e.defaults = [](jetddp::LossKind loss) { ...; return jetddp::defaultsOf(s, o, lo, hi); };
 //     e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
-//       UnicycleSettings s;  jetddp::takeRunSettings(s, run);
-//       return jetddp::preparedProblem(makeUnicycle(s), goal, run, jetddp::NoExtras{});
+//       BoatSettings s;  jetddp::takeRunSettings(s, run);
+//       return jetddp::preparedProblem(makeBoatMooring(s), goal, run, jetddp::NoExtras{});
 //     };
 //     return e;
 //   }
-//   PYBIND11_MODULE(my_models, m) { jetddp::python::exposeProblem(m, unicycleEntry()); }
+//   PYBIND11_MODULE(my_models, m) { jetddp::python::exposeProblem(m, boatEntry()); }
 //
 //   >>> import jetddp, my_models
-//   >>> jetddp.solve(my_models.unicycle(lam=0.1)).cost
+//   >>> jetddp.solve(my_models.boat(lam=0.1)).cost
 //
 // Build it with jetddp_add_python_model(target source...) from find_package(jetddp COMPONENTS
 // python) against an installed JetDDP (links jetddp::program), or jetddp_add_python_module in

@@ -1,4 +1,4 @@
-"""A user's own C++ model as a module (examples/python_model/unicycle_module.cpp, built by CMake):
+"""A user's own C++ model as a module (examples/python_model/boat_module.cpp, built by CMake):
 solved, warm-started, gridded on threads and Dask, with the program's settings and errors."""
 import pickle
 
@@ -6,39 +6,41 @@ import numpy as np
 import pytest
 
 import jetddp
-import jetddp_unicycle
+import jetddp_boat
 
 
-def test_the_unicycle_parks_with_sparse_controls():
-    r = jetddp.solve(jetddp_unicycle.unicycle())
-    assert r.converged and r.problem == "unicycle"
+def test_the_boat_moors_with_sparse_controls():
+    r = jetddp.solve(jetddp_boat.boat())
+    assert r.converged and r.problem == "boat"
+    assert r.state_names == ["px", "py", "heading", "speed"]
+    assert r.control_names == ["thrust", "turn"]
     assert r.final_state_error < 1e-2
-    np.testing.assert_allclose(r.X[-1], [2.0, 2.0, np.pi / 2], atol=1e-2)
-    assert r.X.shape == (81, 3) and r.U.shape == (80, 2) and r.K.shape == (80, 2, 3)
+    np.testing.assert_allclose(r.X[-1], [2.0, 2.0, np.pi / 2, 0.0], atol=1e-2)
+    assert r.X.shape == (81, 4) and r.U.shape == (80, 2) and r.K.shape == (80, 2, 4)
     assert np.abs(r.U).max() <= 3.0 + 1e-12
-    sparse = jetddp.solve(jetddp_unicycle.unicycle(loss="l1", lam=2.0))
+    sparse = jetddp.solve(jetddp_boat.boat(loss="l1", lam=2.0))
     assert sparse.exact_zero_controls >= 40 and sparse.final_state_error < 0.05
 
 
 def test_settings_errors_and_pickling_work_as_for_built_in_problems():
-    p = jetddp_unicycle.unicycle(T=41, dt=0.1, umax=2.5, umin=-2.5)
+    p = jetddp_boat.boat(T=41, dt=0.1, umax=2.5, umin=-2.5)
     r = jetddp.solve(p, solver="lbfgs")
     assert r.U.shape == (40, 2) and np.abs(r.U).max() <= 2.5 + 1e-12
     assert pickle.loads(pickle.dumps(p)).settings == p.settings
     with pytest.raises(ValueError, match=r"--umin needs 1 or 2 values \(one per control\), got 3"):
-        jetddp_unicycle.unicycle(umin=[-1, -1, -1])
+        jetddp_boat.boat(umin=[-1, -1, -1])
     with pytest.raises(ValueError, match="--integrator"):
-        jetddp_unicycle.unicycle(integrator="rk4")
+        jetddp_boat.boat(integrator="rk4")
 
 
 def test_a_user_model_grids_on_dask_like_on_threads():
     from distributed import Client, LocalCluster
 
     axes = (["pseudohuber", "l1"], [1e-2], [0.5, 2.0])
-    threads = jetddp.grid(jetddp_unicycle.unicycle, *axes, output="numpy", progress=False)
+    threads = jetddp.grid(jetddp_boat.boat, *axes, output="numpy", progress=False)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        dask = jetddp.grid(jetddp_unicycle.unicycle, *axes, client=client, output="numpy",
+        dask = jetddp.grid(jetddp_boat.boat, *axes, client=client, output="numpy",
                            progress=False)
     np.testing.assert_array_equal(dask["cost"], threads["cost"])
     np.testing.assert_array_equal(dask["zero_controls"], threads["zero_controls"])

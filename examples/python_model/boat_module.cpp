@@ -1,0 +1,92 @@
+// A user's own model as a Python module: a boat (heading and speed, with water drag) brought to
+// rest at a mooring with sparse thrust and steering, exposed with one call
+// (python/jetddp_python.hpp).
+//
+//   >>> import jetddp, jetddp_boat
+//   >>> r = jetddp.solve(jetddp_boat.boat(loss="l1", lam=2))
+//   >>> r.final_state_error, r.exact_zero_controls
+//
+// State [px, py, heading, speed], control [thrust, turn rate]:
+//   px' = v cos(theta), py' = v sin(theta), theta' = omega, v' = thrust - drag v,
+// explicit Euler; from the origin at rest heading +x to rest at (2, 2) heading +y in 4 s
+// (81 knots, dt 0.05 s), |u| <= 3; control cost lambda * sum l(u; beta) (pseudo-Huber by
+// default), terminal weight 100 on the state.
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "costs/control_loss_cost.hpp"
+#include "costs/state_tracking_cost.hpp"
+#include "python/jetddp_python.hpp"
+
+namespace {
+
+struct Boat {
+  static constexpr int NX = 4, NU = 2;
+  double drag = 0.5;  // 1/s
+  template <class T>
+  Eigen::Matrix<T, 4, 1> step(const Eigen::Matrix<T, 4, 1>& x, const Eigen::Matrix<T, 2, 1>& u,
+                              double dt) const {
+    using std::cos;
+    using std::sin;
+    Eigen::Matrix<T, 4, 1> next;
+    next[0] = x[0] + dt * x[3] * cos(x[2]);
+    next[1] = x[1] + dt * x[3] * sin(x[2]);
+    next[2] = x[2] + dt * u[1];
+    next[3] = x[3] + dt * (u[0] - drag * x[3]);
+    return next;
+  }
+  std::vector<std::string> stateNames() const { return {"px", "py", "heading", "speed"}; }
+  std::vector<std::string> controlNames() const { return {"thrust", "turn"}; }
+};
+
+// What the run settings set: the horizon, the step and the control loss.
+struct BoatSettings {
+  int knots = 81;
+  double dt = 0.05;
+  jetddp::ControlLossSettings control;
+};
+
+Eigen::Vector4d mooring() { return {2.0, 2.0, M_PI / 2, 0.0}; }
+
+jetddp::ShootingProblem<Boat> makeBoatMooring(const BoatSettings& s) {
+  jetddp::ShootingProblem<Boat> problem(Boat{}, s.knots, s.dt, Eigen::Vector4d::Zero());
+  problem.running.push_back(std::make_shared<jetddp::ControlLossCost<4, 4, 2>>(
+      Eigen::Vector2d::Zero(), s.control.makeLoss<2>()));
+  problem.terminal.push_back(
+      std::make_shared<jetddp::StateTrackingCost<jetddp::EuclideanSpace<4>, 2>>(
+          mooring(), Eigen::Vector4d::Constant(100.0)));
+  problem.setControlBounds(Eigen::Vector2d::Constant(-3.0), Eigen::Vector2d::Constant(3.0));
+  return problem;
+}
+
+jetddp::ProblemEntry boatEntry() {
+  jetddp::ProblemEntry e;
+  e.name = "boat";
+  e.description = "moor a boat at rest at (2, 2) heading +y, 81 knots, |u| <= 3";
+  e.default_loss = jetddp::LossKind::PseudoHuber;
+  e.integrator_choice = false;
+  e.defaults = [](jetddp::LossKind loss) {
+    BoatSettings s;
+    s.control.loss = loss;
+    s.control.beta = {1e-2};
+    s.control.lambda = {0.5};
+    jetddp::SolverOptions options;
+    options.max_iterations = 500;
+    return jetddp::defaultsOf(s, options, {-3.0}, {3.0}, "euler");
+  };
+  e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
+    BoatSettings s;
+    jetddp::takeRunSettings(s, run);
+    return jetddp::preparedProblem(makeBoatMooring(s), mooring(), run, jetddp::NoExtras{});
+  };
+  return e;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(jetddp_boat, m) {
+  m.doc() = "JetDDP example: a user's own model (a boat) as a Python module";
+  jetddp::python::exposeProblem(m, boatEntry());
+}
