@@ -17,12 +17,14 @@ target_link_libraries(jetddp_app_parsers PUBLIC jetddp::core
   PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
 target_include_directories(jetddp_app_parsers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
-# The registry and the run settings (flags -> SolverOptions, losses, bounds): what a problem
-# entry, built in or a user's (python/jetddp_python.hpp), needs to be prepared and solved.
+# The registry, the run settings (flags -> SolverOptions, losses, bounds) and the lambda-path
+# cells: what a problem entry, built in or a user's (python/jetddp_python.hpp), needs to be
+# prepared and solved, alone or along a path.
 # Installed as jetddp::program (find_package(jetddp COMPONENTS python)).
 add_library(jetddp_program STATIC
   problem_registry.cpp
-  run_settings.cpp)
+  run_settings.cpp
+  lambda_cells.cpp)
 target_link_libraries(jetddp_program PUBLIC jetddp_app_parsers jetddp::jetddp
   PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
 set_target_properties(jetddp_app_parsers PROPERTIES EXPORT_NAME app_parsers)
@@ -45,7 +47,6 @@ add_executable(jetddp_cli
   solve_command.cpp
   compare_command.cpp
   grid_command.cpp
-  lambda_cells.cpp
   path_command.cpp
   selection_run.cpp
   mpc_command.cpp)

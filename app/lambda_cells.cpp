@@ -1,5 +1,7 @@
 #include "app/lambda_cells.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -19,6 +21,37 @@ PathCellSolver programPathCells(const ArgParser& args, const ProblemEntry& entry
     const PreparedProblem problem = entry.prepare(*parsed, cell);
     return pathCellOf(problem.solve(cell.solver, start, nullptr), lambda);
   };
+}
+
+PathSweep pathSweep(const ArgParser& args, const ProblemEntry& entry, std::vector<double> lambdas,
+                    bool upwards) {
+  PathSweep sweep;
+  RunSettings& settings = sweep.settings;
+  settings = readRunSettings(args, entry, true);
+  checkSolverName(settings.solver);
+  LossKind loss = entry.default_loss;
+  if (args.has("--loss")) {
+    try {
+      loss = parseLossKind(args.value("--loss", ""));
+    } catch (const InvalidInput& e) {
+      throw UsageError(e.what());
+    }
+  }
+  const ProblemDefaults defaults = entry.defaults(loss);
+  settings.control.loss = loss;
+  settings.control.beta = args.numbers("--beta", defaults.control.beta, positive());
+  if (lambdas.empty()) throw UsageError("--lambda: a path needs at least one lambda");
+  for (double l : lambdas)
+    if (!std::isfinite(l) || l < 0.0)
+      throw UsageError(concat("--lambda: each must be finite and >= 0, got ", l));
+  // The sweep's order; why downwards by default: a warm start stays in its neighbour's
+  // basin, and the sparse basins found at large lambda stay good as lambda falls, while the
+  // dense ones of small lambda do not as it rises (docs/lambda_paths.md).
+  std::sort(lambdas.begin(), lambdas.end());
+  lambdas.erase(std::unique(lambdas.begin(), lambdas.end()), lambdas.end());
+  if (!upwards) std::reverse(lambdas.begin(), lambdas.end());
+  sweep.lambdas = std::move(lambdas);
+  return sweep;
 }
 
 PathCell pathCellOf(ProblemRun run, double lambda) {
@@ -61,6 +94,15 @@ std::string number(double v) {
   return buf;
 }
 }  // namespace
+
+std::string pathProgressLine(const std::string& who, const PathCell& c, int done, int total) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s: %d/%d  lambda %.4g (%s)  %s, %d iterations, cost %.4g, %zu zeros\n",
+                who.c_str(), done, total, c.lambda, c.start.c_str(), c.summary.status.c_str(),
+                c.summary.iterations, c.summary.cost, c.summary.zero_controls);
+  return line;
+}
 
 std::string pathCsvRow(const PathCell& c) {
   const SolveSummary& s = c.summary;

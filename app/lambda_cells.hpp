@@ -1,11 +1,13 @@
 // The program's PathCellSolver (solvers/lambda_path.hpp): a built-in problem with the run's
 // settings at a given lambda (the same for every control), solved by the run's solver; a
-// warm cell with warmStartOptions (app/run_solver.hpp). Serves `jetddp path` and
-// `jetddp solve --target-zeros / --max-task-cost`.
+// warm cell with warmStartOptions (app/run_solver.hpp). Serves `jetddp path`,
+// `jetddp solve --target-zeros / --max-task-cost` and jetddp.path in Python.
 //
 //   PathCellSolver cells = jetddp::programPathCells(args, entry, settings);
 //   PathCell c = cells(25.0, {});
 #pragma once
+
+#include <vector>
 
 #include "app/arg_parser.hpp"
 #include "app/problem_registry.hpp"
@@ -17,6 +19,16 @@ namespace jetddp {
 PathCellSolver programPathCells(const ArgParser& args, const ProblemEntry& entry,
                                 const RunSettings& settings);
 
+// The settings and order of `jetddp path` (and jetddp.path in Python): the run settings with
+// the loss and beta of --loss and --beta (each cell sets its lambda), and `lambdas` sorted,
+// without repeats, largest first unless `upwards`. UsageError on no lambda or a negative one.
+struct PathSweep {
+  RunSettings settings;
+  std::vector<double> lambdas;
+};
+PathSweep pathSweep(const ArgParser& args, const ProblemEntry& entry, std::vector<double> lambdas,
+                    bool upwards);
+
 // A program solve as a PathCell (summary, controls, history, trajectory text).
 PathCell pathCellOf(ProblemRun run, double lambda = 0.0);
 
@@ -27,6 +39,9 @@ std::string summaryJsonWith(const SolveSummary& summary, const std::string& fiel
 // `extra` when given), everything formatted before the first file is replaced.
 void writeCellFolder(const std::string& dir, const PathCell& cell,
                      const std::string& extra_name = "", const std::string& extra = "");
+
+// "<who>: 3/25  lambda 10 (forward)  converged, 68 iterations, cost 0.6097, 88 zeros\n".
+std::string pathProgressLine(const std::string& who, const PathCell& cell, int done, int total);
 
 // "lambda,start,solves,status,..." and one row per cell: the columns of path.csv.
 extern const char* const kPathHeader;

@@ -1,6 +1,5 @@
 #include "app/path_command.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -77,26 +76,10 @@ int runPathCommand(int argc, const char* const* argv, int first) {
     if (args.has("--json"))
       throw UsageError("--json does not apply to path (the rows go to DIR/path.csv)");
     const ProblemEntry& entry = chosenProblem(args);
-    RunSettings settings = readRunSettings(args, entry, true);
-    checkSolverName(settings.solver);
-    LossKind loss = entry.default_loss;
-    if (args.has("--loss")) {
-      try {
-        loss = parseLossKind(args.value("--loss", ""));
-      } catch (const InvalidInput& e) {
-        throw UsageError(e.what());
-      }
-    }
-    const ProblemDefaults defaults = entry.defaults(loss);
-    settings.control.loss = loss;
-    settings.control.beta = args.numbers("--beta", defaults.control.beta, positive());
-    // The sweep's order; why downwards by default: a warm start stays in its neighbour's
-    // basin, and the sparse basins found at large lambda stay good as lambda falls, while the
-    // dense ones of small lambda do not as it rises (docs/lambda_paths.md).
-    std::vector<double> lambdas = parseGridAxis(args.value("--lambda", ""), "--lambda");
-    std::sort(lambdas.begin(), lambdas.end());
-    lambdas.erase(std::unique(lambdas.begin(), lambdas.end()), lambdas.end());
-    if (!args.has("--upwards")) std::reverse(lambdas.begin(), lambdas.end());
+    const PathSweep sweep = pathSweep(
+        args, entry, parseGridAxis(args.value("--lambda", ""), "--lambda"), args.has("--upwards"));
+    const RunSettings& settings = sweep.settings;
+    const std::vector<double>& lambdas = sweep.lambdas;
     const std::string out = settings.out.empty() ? "path" : settings.out;
     const bool quiet = args.has("--quiet");
 
@@ -110,10 +93,7 @@ int runPathCommand(int argc, const char* const* argv, int first) {
     options.both_directions = args.has("--both-directions");
     if (!quiet)
       options.progress = [](const PathCell& c, int done, int total) {
-        std::cerr << "jetddp path: " << done << "/" << total << "  lambda " << shortNumber(c.lambda)
-                  << " (" << c.start << ")  " << c.summary.status << ", " << c.summary.iterations
-                  << " iterations, cost " << shortNumber(c.summary.cost) << ", "
-                  << c.summary.zero_controls << " zeros\n";
+        std::cerr << pathProgressLine("jetddp path", c, done, total) << std::flush;
       };
     const PathResult path =
         solveLambdaPath(lambdas, programPathCells(args, entry, settings), options);

@@ -31,7 +31,7 @@ set_target_properties(_jetddp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${JETDDP_PYTHO
 
 # The package's Python files, and the run-folder figure (scripts/plot_run.py) that
 # jetddp.plot draws, copied at every build.
-set(JETDDP_PYTHON_FILES __init__.py problems.py result.py grid.py plotting.py)
+set(JETDDP_PYTHON_FILES __init__.py problems.py result.py tables.py grid.py path.py plotting.py)
 set(copies)
 foreach(file ${JETDDP_PYTHON_FILES})
   list(APPEND copies COMMAND ${CMAKE_COMMAND} -E copy_if_different

@@ -15,11 +15,13 @@
 
 #include <chrono>
 #include <cstring>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/grid_file.hpp"
+#include "app/lambda_cells.hpp"
 #include "app/run_settings.hpp"
 #include "core/data_files.hpp"
 #include "python/problem_handle.hpp"
@@ -203,6 +205,44 @@ std::string solveCell(const ProblemHandle& h, const std::vector<std::string>& fl
   return gridRow(cell.control.loss, beta, lambda, run.summary);
 }
 
+// `jetddp path` (app/path_command.cpp): the rows of path.csv in the order of `lambdas` after
+// the sweep's sorting (largest first unless `upwards`); with `progress` a line on stderr after
+// every solve. Ctrl-C stops the path after the solve running.
+py::list path(const ProblemHandle& h, const std::vector<std::string>& flags,
+              std::vector<double> lambdas, bool upwards, bool both_directions, bool progress) {
+  const ArgParser args = parsedFlags(h, flags);
+  const PathSweep sweep = pathSweep(args, h.entry, std::move(lambdas), upwards);
+  RunSettings first = sweep.settings;
+  first.control.lambda = {sweep.lambdas.front()};
+  h.entry.prepare(args, first);  // bad settings fail before any solve
+  struct Stopped {};
+  std::unique_ptr<py::error_already_set> error;
+  PathOptions options;
+  options.both_directions = both_directions;
+  options.progress = [&](const PathCell& cell, int done, int total) {
+    // Printed from C++: a Python call would take a pending Ctrl-C before its first line.
+    if (progress) std::cerr << pathProgressLine("jetddp.path", cell, done, total) << std::flush;
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    } catch (py::error_already_set& e) {
+      error = std::make_unique<py::error_already_set>(std::move(e));
+      throw Stopped{};  // out of solveLambdaPath, after this solve
+    }
+  };
+  PathResult result;
+  try {
+    py::gil_scoped_release released;
+    result =
+        solveLambdaPath(sweep.lambdas, programPathCells(args, h.entry, sweep.settings), options);
+  } catch (const Stopped&) {
+    throw *error;
+  }
+  py::list rows;
+  for (const PathCell& cell : result.cells) rows.append(pathCsvRow(cell));
+  return rows;
+}
+
 // Builds the problem (bad settings, a missing URDF fail here, before any solve).
 void check(const ProblemHandle& h, const std::vector<std::string>& flags) {
   const ArgParser args = parsedFlags(h, flags);
@@ -253,10 +293,13 @@ PYBIND11_MODULE(_jetddp, m) {
         py::arg("callback"));
   m.def("solve_cell", &python::solveCell, py::arg("handle"), py::arg("flags"), py::arg("loss"),
         py::arg("beta"), py::arg("lam"), py::arg("solve") = true);
+  m.def("path", &python::path, py::arg("handle"), py::arg("flags"), py::arg("lambdas"),
+        py::arg("upwards"), py::arg("both_directions"), py::arg("progress"));
   m.def("check", &python::check, py::arg("handle"), py::arg("flags"));
   m.def("flag_help", &python::flagHelp, py::arg("handle"));
   m.def("data_file", &findDataFile, py::arg("relative"));
   m.def("data_directories", &dataDirectories);
   m.attr("grid_header") = std::string(kGridHeader);
+  m.attr("path_header") = std::string(kPathHeader);
   m.attr("__version__") = JETDDP_VERSION;
 }

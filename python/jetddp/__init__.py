@@ -8,6 +8,7 @@
     jetddp.solve(p, init=r.U)                                             # a warm start
     jetddp.solve(p, callback=lambda rec: rec["iteration"] >= 10)          # True stops
     t = jetddp.grid(jetddp.cartpole, ["huber", "l1"], [1e-3], [1, 10])    # threads or Dask
+    t = jetddp.path(jetddp.cartpole(), np.logspace(2, -2, 25))            # warm-started sweep
     jetddp.plot(r, "run.png")
 
 Problems: cartpole, pendulum, double_integrator, satellite, valkyrie, quadrotor, each taking the
@@ -44,6 +45,7 @@ if "JETDDP_DATA_DIR" not in os.environ and os.path.isdir(_PREFIX_DATA):
 
 from . import _build, _jetddp  # noqa: E402,F401
 from .grid import grid, write_csv  # noqa: E402
+from .path import path  # noqa: E402
 from .plotting import plot  # noqa: E402
 from .problems import Problem, flags_of, problem_factory  # noqa: E402
 from .result import Result  # noqa: E402
@@ -91,5 +93,5 @@ def solve(problem, solver=None, max_iter=None, init=None, callback=None, **optio
     return Result(_jetddp.solve(problem._handle, flags_of(settings), start, callback))
 
 
-__all__ = ["Problem", "Result", "solve", "grid", "write_csv", "plot", "problem_factory",
+__all__ = ["Problem", "Result", "solve", "grid", "path", "write_csv", "plot", "problem_factory",
            "flags_of", "data_file"] + [h.name.replace("-", "_") for h in _jetddp.builtin_problems()]

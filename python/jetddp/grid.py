@@ -20,32 +20,19 @@ import numpy as np
 
 from . import _jetddp
 from .problems import Problem, flags_of
+from .tables import dtype_of, parse_row, table
 
 # kGridHeader's columns and their types.
-COLUMNS = _jetddp.grid_header.split(",")
-_TYPES = {"loss": "U16", "status": "U24", "iterations": "i8", "zero_controls": "i8",
-          "zero_controls_tol": "i8", "converged": "?"}
-DTYPE = np.dtype([(c, _TYPES.get(c, "f8")) for c in COLUMNS])
+DTYPE = dtype_of(_jetddp.grid_header, {
+    "loss": "U16", "status": "U24", "iterations": "i8", "zero_controls": "i8",
+    "zero_controls_tol": "i8", "converged": "?"})
+COLUMNS = list(DTYPE.names)
 
 
 def _solve_cell(problem, options, loss, beta, lam):
     """One cell's row (the grid file's text); runs in a thread or on a Dask worker."""
     return _jetddp.solve_cell(problem._handle, flags_of(dict(problem.settings, **options)),
                               loss, beta, lam)
-
-
-def _parse(row):
-    """A row of the grid file as a tuple of DTYPE's fields."""
-    out = []
-    for name, text in zip(COLUMNS, row.strip().split(",")):
-        kind = _TYPES.get(name, "f8")
-        if kind.startswith("U"):
-            out.append(text)
-        elif kind == "?":
-            out.append(text == "1")
-        else:
-            out.append(int(text) if kind == "i8" else float(text))
-    return tuple(out)
 
 
 class _Progress:
@@ -75,19 +62,6 @@ class _Progress:
         sys.stderr.flush()
 
 
-def _table(rows, output):
-    array = np.array(rows, dtype=DTYPE)
-    if output == "numpy":
-        return array
-    try:
-        import pandas
-    except ImportError:
-        if output == "pandas":
-            raise
-        return array
-    return pandas.DataFrame.from_records(array)
-
-
 def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progress=True,
          output=None, **options):
     """Solves every cell and returns the table (rows in cell order).
@@ -103,8 +77,7 @@ def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progre
     problem = problem_factory if isinstance(problem_factory, Problem) else problem_factory()
     if not isinstance(problem, Problem):
         raise TypeError("grid: problem_factory must give a jetddp.Problem, got %r" % (problem,))
-    if output not in (None, "numpy", "pandas"):
-        raise ValueError("grid: output must be None, 'numpy' or 'pandas', got %r" % (output,))
+    table([], DTYPE, output)  # a bad output fails before any solve
     losses = [losses] if isinstance(losses, str) else list(losses)
     betas, lambdas = [float(b) for b in np.atleast_1d(betas)], [float(v) for v in np.atleast_1d(lambdas)]
     for name, axis in (("losses", losses), ("betas", betas), ("lambdas", lambdas)):
@@ -130,7 +103,7 @@ def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progre
                        for i, cell in enumerate(cells)}
             try:
                 for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
-                    rows[futures[future]] = _parse(future.result())
+                    rows[futures[future]] = parse_row(future.result(), DTYPE)
                     bar.update(done)
             except BaseException:
                 for future in futures:
@@ -144,13 +117,13 @@ def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progre
         index = {future.key: i for i, future in enumerate(futures)}
         try:
             for done, future in enumerate(as_completed(futures), 1):
-                rows[index[future.key]] = _parse(future.result())
+                rows[index[future.key]] = parse_row(future.result(), DTYPE)
                 bar.update(done)
         except BaseException:
             client.cancel(futures)
             raise
     bar.update(len(cells), final=True)
-    return _table(rows, output)
+    return table(rows, DTYPE, output)
 
 
 def write_csv(table, path):

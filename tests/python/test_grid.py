@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import jetddp
+from program_rows import assert_rows_equal
 
 LOSSES = ["huber", "l1", "pseudohuber"]
 BETAS = [1e-3, 3e-3, 1e-2, 3e-2, 1e-1]
@@ -20,19 +21,6 @@ def program_grid(cli, path, *extra):
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
-def assert_rows_equal(table, rows):
-    assert len(table) == len(rows) == 75
-    assert list(table.dtype.names) == list(rows[0].keys())
-    for got, want in zip(table, rows):
-        for name in table.dtype.names:
-            if name == "solve_time_s":
-                continue
-            text = want[name]
-            expected = (text == "1" if name == "converged" else
-                        text if name in ("loss", "status") else float(text))
-            assert got[name] == expected, (name, got, want)
-
-
 @pytest.fixture(scope="module")
 def reference(cli, tmp_path_factory):
     return program_grid(cli, tmp_path_factory.mktemp("grid") / "grid.csv")
@@ -45,6 +33,7 @@ def threads():
 
 
 def test_threads_equal_the_program_row_for_row(reference, threads):
+    assert len(threads) == 75
     assert_rows_equal(threads, reference)
     assert threads["converged"].sum() >= 60 and (threads["zero_controls"] > 0).all()
 
