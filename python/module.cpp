@@ -18,6 +18,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "app/grid_file.hpp"
@@ -47,6 +48,25 @@ ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& fl
   return args;
 }
 
+// f(name, &IterationRecord::member) for the columns of iterations.csv, in its order: the
+// callback's record and the history's columns.
+template <class F>
+void forEachRecordField(F&& f) {
+  f("iteration", &IterationRecord::iteration);
+  f("cost", &IterationRecord::cost);
+  f("gap", &IterationRecord::gap);
+  f("regularization", &IterationRecord::regularization);
+  f("step_length", &IterationRecord::step_length);
+  f("expected_improvement", &IterationRecord::expected_improvement);
+  f("stop_measure", &IterationRecord::stop_measure);
+  f("time_s", &IterationRecord::time_s);
+  f("stationarity", &IterationRecord::stationarity);
+  f("zeros_within_beta", &IterationRecord::zeros_within_beta);
+  f("zeros_exact", &IterationRecord::zeros_exact);
+  f("at_bound", &IterationRecord::at_bound);
+  f("support_changes", &IterationRecord::support_changes);
+}
+
 // Solves with the GIL released. The callback, if any, and Python's signal check run between
 // iterations with the GIL held; a Python error there stops the solve and is raised after it.
 ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solver,
@@ -67,19 +87,7 @@ ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solv
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       if (!watched) return true;
       py::dict record;
-      record["iteration"] = r.iteration;
-      record["cost"] = r.cost;
-      record["gap"] = r.gap;
-      record["regularization"] = r.regularization;
-      record["step_length"] = r.step_length;
-      record["expected_improvement"] = r.expected_improvement;
-      record["stop_measure"] = r.stop_measure;
-      record["time_s"] = r.time_s;
-      record["stationarity"] = r.stationarity;
-      record["zeros_within_beta"] = r.zeros_within_beta;
-      record["zeros_exact"] = r.zeros_exact;
-      record["at_bound"] = r.at_bound;
-      record["support_changes"] = r.support_changes;
+      forEachRecordField([&](const char* name, auto field) { record[name] = r.*field; });
       // scipy's convention: a callback returning True stops the solve.
       return !py::bool_(callback(record));
     } catch (py::error_already_set& e) {
@@ -103,32 +111,15 @@ py::array_t<double> matrix(const std::vector<double>& values, std::size_t rows, 
 }
 
 py::dict historyOf(const std::vector<IterationRecord>& h) {
-  const std::size_t n = h.size();
   py::dict out;
-  const auto real = [&](const char* name, double IterationRecord::*field) {
-    py::array_t<double> a(n);
-    for (std::size_t i = 0; i < n; ++i) a.mutable_at(i) = h[i].*field;
+  forEachRecordField([&](const char* name, auto field) {
+    // Counts as int64, the rest float64.
+    using Value = std::decay_t<decltype(h.front().*field)>;
+    using Column = std::conditional_t<std::is_integral_v<Value>, std::int64_t, double>;
+    py::array_t<Column> a(h.size());
+    for (std::size_t i = 0; i < h.size(); ++i) a.mutable_at(i) = h[i].*field;
     out[name] = a;
-  };
-  const auto count = [&](const char* name, int IterationRecord::*field) {
-    py::array_t<std::int64_t> a(n);
-    for (std::size_t i = 0; i < n; ++i) a.mutable_at(i) = h[i].*field;
-    out[name] = a;
-  };
-  // The columns of iterations.csv, in its order.
-  count("iteration", &IterationRecord::iteration);
-  real("cost", &IterationRecord::cost);
-  real("gap", &IterationRecord::gap);
-  real("regularization", &IterationRecord::regularization);
-  real("step_length", &IterationRecord::step_length);
-  real("expected_improvement", &IterationRecord::expected_improvement);
-  real("stop_measure", &IterationRecord::stop_measure);
-  real("time_s", &IterationRecord::time_s);
-  real("stationarity", &IterationRecord::stationarity);
-  count("zeros_within_beta", &IterationRecord::zeros_within_beta);
-  count("zeros_exact", &IterationRecord::zeros_exact);
-  count("at_bound", &IterationRecord::at_bound);
-  count("support_changes", &IterationRecord::support_changes);
+  });
   return out;
 }
 

@@ -760,30 +760,25 @@ class DdpSolver {
 
   // k from the subproblem with the kinked loss exact (and the box when bounded), K on its
   // free controls with the curvature of their pieces.
-  bool kinkedGains(int t, KnotData& d) {
-    const Control& u = traj_.U[static_cast<std::size_t>(t)];
-    const auto& qp =
-        box_ ? kinked_qp_.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, u, phi_, d.k)
-             : kinked_qp_.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, phi_, d.k);
-    if (!qp.ok()) return false;
-    d.k = qp.x;
-    d.phi_slope = qp.slope;
-    d.phi_change = phi_.value(u) - phi_.value(u + d.k);
-    freeControlGains(qp, d);
-    return true;
-  }
+  bool kinkedGains(int t, KnotData& d) { return exactLossGains(t, d, kinked_qp_, phi_); }
 
   // k from the subproblem with the group loss exact (and the box when bounded), K on its free
   // controls (moving groups, off the bounds) with the loss's curvature there.
-  bool groupGains(int t, KnotData& d) {
+  bool groupGains(int t, KnotData& d) { return exactLossGains(t, d, group_qp_, groups_); }
+
+  // The two subproblems that keep a nonsmooth loss exact take the same inputs: the step's
+  // box (none when unbounded), the control and the loss; the loss's change along k enters
+  // the expected decrease.
+  template <class Subproblem, class Loss>
+  bool exactLossGains(int t, KnotData& d, Subproblem& subproblem, const Loss& loss) {
     const Control& u = traj_.U[static_cast<std::size_t>(t)];
     const auto& qp =
-        box_ ? group_qp_.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, u, groups_, d.k)
-             : group_qp_.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, groups_, d.k);
+        box_ ? subproblem.solve(d.Quu, d.Qu, problem_.lower - u, problem_.upper - u, u, loss, d.k)
+             : subproblem.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, loss, d.k);
     if (!qp.ok()) return false;
     d.k = qp.x;
     d.phi_slope = qp.slope;
-    d.phi_change = groups_.value(u) - groups_.value(u + d.k);
+    d.phi_change = loss.value(u) - loss.value(u + d.k);
     freeControlGains(qp, d);
     return true;
   }

@@ -34,6 +34,21 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace jetddp {
 namespace {
 
+// Solves from zero controls (more than 10 iterations expected) and counts the allocations
+// between the first and the last iteration's callback.
+template <class Model>
+long allocationsSolvingFromZero(DdpSolver<Model>& solver) {
+  long at_first = -1, at_last = -1;
+  solver.setCallback([&](const IterationRecord& r) {
+    if (r.iteration == 1) at_first = g_allocations.load();
+    at_last = g_allocations.load();
+    return true;
+  });
+  const SolverResult r = solver.solve();
+  EXPECT_GT(r.iterations, 10);
+  return at_last - at_first;
+}
+
 long allocationsDuringIterations(SolverKind kind, bool infeasible_start,
                                  SolverOptions o = tightOptions(),
                                  LossKind loss = LossKind::Huber) {
@@ -103,15 +118,7 @@ TEST(NoAllocation, GroupLassoIterationsDoNotAllocate) {
   o.gradient_tolerance = 0.0;
   o.cost_tolerance = 0.0;
   DdpSolver<DoubleIntegratorModel> solver(problem, o);
-  long at_first = -1, at_last = -1;
-  solver.setCallback([&](const IterationRecord& r) {
-    if (r.iteration == 1) at_first = g_allocations.load();
-    at_last = g_allocations.load();
-    return true;
-  });
-  const SolverResult r = solver.solve();
-  EXPECT_GT(r.iterations, 10);
-  EXPECT_EQ(at_last - at_first, 0);
+  EXPECT_EQ(allocationsSolvingFromZero(solver), 0);
 }
 
 // Kinematic-tree costs (chunked Jets over chains) and the box QP with 10 controls.
@@ -127,15 +134,7 @@ TEST(NoAllocation, TreeReachBoxFddpIterationsDoNotAllocate) {
   o.gradient_tolerance = 0.0;
   o.cost_tolerance = 0.0;
   DdpSolver<JointSpaceDoubleIntegrator<10>> solver(problem, o);
-  long at_first = -1, at_last = -1;
-  solver.setCallback([&](const IterationRecord& r) {
-    if (r.iteration == 1) at_first = g_allocations.load();
-    at_last = g_allocations.load();
-    return true;
-  });
-  const SolverResult r = solver.solve();
-  EXPECT_GT(r.iterations, 10);
-  EXPECT_EQ(at_last - at_first, 0);
+  EXPECT_EQ(allocationsSolvingFromZero(solver), 0);
 }
 
 }  // namespace
