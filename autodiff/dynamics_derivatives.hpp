@@ -92,6 +92,11 @@ struct DynamicsDerivatives {
   using MatZZ = Eigen::Matrix<double, NZ, NZ>;
   using Tensor = std::array<MatZZ, NDX>;
 
+  // Nested Jets hold (NZ + 1)^2 doubles per scalar: past ~16 variables they neither fit the
+  // stack nor pay off, so a solver compiles full DDP (secondOrder) only for small models.
+  static constexpr int kMaxSecondOrderVariables = 16;
+  static constexpr bool kSecondOrderAvailable = NZ <= kMaxSecondOrderVariables;
+
   // Forced inlining pays for small nested Jets (cart-pole: NZ = 5) but grows the function
   // with (NZ + 1)^2 doubles per scalar operation: at NZ = 16 (the quadrotor) GCC 12 crashes
   // with an internal compiler error (in gimple_duplicate_bb) on the flattened body. Larger

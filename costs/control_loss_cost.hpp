@@ -1,12 +1,14 @@
-// The control cost of the spec, as one cost term:
+// The control cost of the paper (section II), as one cost term:
 //
 //   c(u) = e^T R e + sum_i lambda_i l(e_i; beta_i),   e = u - u_ref,   R = diag(r) >= 0
 //   dc/du = 2 R e + lambda . l'(e),   d2c/du2 = 2 R + diag(max(lambda l'', floor))
 // u_ref (default 0) is the control that costs nothing: zero for thrusters that only push,
 // the hover thrust for a quadrotor (sparse deviations from hover).
 //
-// The loss is one of losses/ (L2, L1, SmoothL1, Huber, PseudoHuber) with its Hessian floor;
-// R may be zero (the sparse runs of the paper use R = 0). Kind: control cost.
+// The loss is any registered one (losses/loss_registry.hpp) with its Hessian floor; R may be
+// zero (the sparse runs of the paper use R = 0). Kind: control cost. A sparse loss is the
+// term's sparse part (core/sparse_control_part.hpp): its kink kept exact, its zero criterion
+// and its smoothed copy come from the loss's traits (losses/loss_traits.hpp).
 //
 //   jetddp::ElementwiseLoss<1> huber(jetddp::LossKind::Huber, {1e-3}, {25.0});
 //   auto c = std::make_shared<jetddp::ControlLossCost<4, 4, 1>>(Eigen::Matrix<double,1,1>::Zero(),
@@ -14,7 +16,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@
 namespace jetddp {
 
 template <int NX, int NDX, int NU>
-class ControlLossCost : public CostTerm<NX, NDX, NU> {
+class ControlLossCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<NX, NDX, NU> {
  public:
   using Base = CostTerm<NX, NDX, NU>;
   using typename Base::Control;
@@ -64,45 +65,50 @@ class ControlLossCost : public CostTerm<NX, NDX, NU> {
     return e.dot(r_.cwiseProduct(e)) + loss_.value(e);
   }
 
-  // L1, SmoothL1 and Huber are kinked losses (losses/kinked_loss.hpp); L2 and PseudoHuber
-  // are smooth and keep their Taylor model.
+  // A sparse loss (every registered one but l2) is this term's sparse part.
+  const SparseControlPart<NX, NDX, NU>* sparsePart() const override {
+    return loss_.kind().sparse() ? this : nullptr;
+  }
+  // The loss's kink (LossTraits::kink: L1, SmoothL1, Huber, the elastic net), per control;
+  // the others are smooth and keep their Taylor model.
   bool kinkedPart(KinkedLoss<NU>& phi) const override {
-    const LossKind k = loss_.kind();
-    const bool l1 = k == LossKind::L1 || k == LossKind::L1L2;
-    if (!l1 && k != LossKind::SmoothL1 && k != LossKind::Huber) return false;
-    for (int i = 0; i < NU; ++i) {
-      const double lambda = loss_.lambda()[i], beta = loss_.beta()[i];
-      phi.width[i] = l1 ? 0.0 : beta;
-      phi.slope[i] = k == LossKind::Huber ? lambda * beta : lambda;
-    }
-    phi.center = reference_;
-    return true;
+    return loss_.kind().visit([&](auto loss) {
+      for (int i = 0; i < NU; ++i) {
+        const auto kink = decltype(loss)::kink(loss_.lambda()[i], loss_.beta()[i]);
+        if (!kink) return false;
+        phi.width[i] = kink->width;
+        phi.slope[i] = kink->slope;
+      }
+      phi.center = reference_;
+      return true;
+    });
   }
   bool zeroCriterion(Control& beta, Control& center) const override {
-    if (loss_.kind() == LossKind::L2) return false;
     beta = loss_.beta();
     center = reference_;
     return true;
   }
-  // L1 becomes SmoothL1 of that width (the elastic net: SmoothL1 plus lambda2 in R); SmoothL1
-  // widens its well; Huber and PseudoHuber widen beta and scale lambda by beta / beta' so that
-  // their slope lambda beta far from zero stays.
+  // The loss's smoothed shape per control (LossTraits::smoothed: L1 becomes SmoothL1 of that
+  // width, the elastic net SmoothL1 plus lambda2 in R; the wells widen with their slope kept).
   std::shared_ptr<const Base> smoothed(const Control& width) const override {
-    const LossKind k = loss_.kind();
-    if (k == LossKind::L2 || (width.array() <= 0.0).all()) return nullptr;
+    if ((width.array() <= 0.0).all()) return nullptr;
     std::vector<double> beta(NU), lambda(NU);
-    for (int i = 0; i < NU; ++i) {
-      const double b = loss_.beta()[i], l = loss_.lambda()[i];
-      const bool l1 = k == LossKind::L1 || k == LossKind::L1L2;
-      const double wide = l1 ? width[i] : std::max(b, width[i]);
-      beta[i] = wide > 0.0 ? wide : b;
-      const bool keeps_slope = k == LossKind::Huber || k == LossKind::PseudoHuber;
-      lambda[i] = keeps_slope ? l * b / beta[i] : l;
-    }
-    const LossKind kind = k == LossKind::L1 || k == LossKind::L1L2 ? LossKind::SmoothL1 : k;
+    const char* name = loss_.kind().visit([&](auto loss) -> const char* {
+      const char* smoothed_loss = nullptr;
+      for (int i = 0; i < NU; ++i) {
+        const auto s = decltype(loss)::smoothed(loss_.lambda()[i], loss_.beta()[i], width[i]);
+        if (!s) return nullptr;
+        beta[i] = s->beta;
+        lambda[i] = s->lambda;
+        smoothed_loss = s->loss;
+      }
+      return smoothed_loss;
+    });
+    if (name == nullptr) return nullptr;
     return std::make_shared<ControlLossCost>(
         Control(r_ + loss_.lambda2()),
-        ElementwiseLoss<NU>(kind, beta, lambda, loss_.hessianFloor(), loss_.curvatureModel()),
+        ElementwiseLoss<NU>(parseLossKind(name), beta, lambda, loss_.hessianFloor(),
+                            loss_.curvatureModel()),
         reference_);
   }
   double addSmoothDerivatives(int, const State&, const Control& u, double weight,

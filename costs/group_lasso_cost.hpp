@@ -23,7 +23,7 @@
 namespace jetddp {
 
 template <int NX, int NDX, int NU>
-class GroupLassoCost : public CostTerm<NX, NDX, NU> {
+class GroupLassoCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<NX, NDX, NU> {
  public:
   using Base = CostTerm<NX, NDX, NU>;
   using typename Base::Control;
@@ -85,6 +85,7 @@ class GroupLassoCost : public CostTerm<NX, NDX, NU> {
     return loss_.value(u);
   }
 
+  const SparseControlPart<NX, NDX, NU>* sparsePart() const override { return this; }
   bool groupPart(GroupLoss<NU>& groups) const override {
     groups = loss_;
     return true;

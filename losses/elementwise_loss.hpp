@@ -1,10 +1,12 @@
-// A sparsity-inducing control loss applied elementwise, with per-control beta and lambda:
+// A control loss (any registered one: losses/loss_registry.hpp) applied elementwise, with
+// per-control beta and lambda:
 //
 //   c(u)      = sum_i lambda_i l(u_i; beta_i)                        (NU controls)
 //   dc/du_i   = lambda_i l'(u_i; beta_i)
 //   d2c/du_i2 = max(lambda_i k(u_i; beta_i), hessian_floor)          (diagonal model)
-// The elastic net (L1L2) is L1 plus lambda2_i u_i^2: value + lambda2 u^2, gradient + 2 lambda2 u,
-// curvature + 2 lambda2 (lambda2 >= 0 per control, given only for l1l2; beta is not used).
+// The elastic net (l1l2: LossKind::takesLambda2) is L1 plus lambda2_i u_i^2: value + lambda2 u^2,
+// gradient + 2 lambda2 u, curvature + 2 lambda2 (lambda2 >= 0 per control, given only for l1l2;
+// beta is not used).
 //
 // The curvature k of the quadratic model, CurvatureModel:
 //   Exact   k = l''(u): the loss Hessian, as in the paper.
@@ -35,12 +37,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "losses/huber.hpp"
-#include "losses/l1.hpp"
-#include "losses/l2.hpp"
 #include "losses/loss_kind.hpp"
-#include "losses/pseudo_huber.hpp"
-#include "losses/smooth_l1.hpp"
 
 namespace jetddp {
 
@@ -73,7 +70,7 @@ class ElementwiseLoss {
         lambda2_(lambda2.empty() ? Control::Zero() : expand(lambda2, "lambda2")),
         floor_(hessian_floor),
         curvature_(curvature) {
-    require(kind == LossKind::L1L2 || lambda2.empty(), "loss ", to_string(kind),
+    require(kind.takesLambda2() || lambda2.empty(), "loss ", to_string(kind),
             ": lambda2 applies to l1l2 only");
     for (int i = 0; i < NU; ++i) {
       require(std::isfinite(beta_[i]) && beta_[i] > 0.0, "loss ", to_string(kind),
@@ -119,38 +116,15 @@ class ElementwiseLoss {
     return h;
   }
 
+  // l, l', l'' of this loss at one control (losses/loss_kind.hpp dispatches statically).
   double scalarValue(double x, double beta) const {
-    switch (kind_) {
-      case LossKind::L2: return L2Loss::value(x, beta);
-      case LossKind::L1:
-      case LossKind::L1L2: return L1Loss::value(x, beta);
-      case LossKind::SmoothL1: return SmoothL1Loss::value(x, beta);
-      case LossKind::Huber: return HuberLoss::value(x, beta);
-      case LossKind::PseudoHuber: return PseudoHuberLoss::value(x, beta);
-    }
-    return NAN;
+    return kind_.visit([&](auto loss) { return decltype(loss)::value(x, beta); });
   }
   double scalarGradient(double x, double beta) const {
-    switch (kind_) {
-      case LossKind::L2: return L2Loss::gradient(x, beta);
-      case LossKind::L1:
-      case LossKind::L1L2: return L1Loss::gradient(x, beta);
-      case LossKind::SmoothL1: return SmoothL1Loss::gradient(x, beta);
-      case LossKind::Huber: return HuberLoss::gradient(x, beta);
-      case LossKind::PseudoHuber: return PseudoHuberLoss::gradient(x, beta);
-    }
-    return NAN;
+    return kind_.visit([&](auto loss) { return decltype(loss)::gradient(x, beta); });
   }
   double scalarHessian(double x, double beta) const {
-    switch (kind_) {
-      case LossKind::L2: return L2Loss::hessian(x, beta);
-      case LossKind::L1:
-      case LossKind::L1L2: return L1Loss::hessian(x, beta);
-      case LossKind::SmoothL1: return SmoothL1Loss::hessian(x, beta);
-      case LossKind::Huber: return HuberLoss::hessian(x, beta);
-      case LossKind::PseudoHuber: return PseudoHuberLoss::hessian(x, beta);
-    }
-    return NAN;
+    return kind_.visit([&](auto loss) { return decltype(loss)::hessian(x, beta); });
   }
 
  private:

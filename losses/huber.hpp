@@ -2,13 +2,20 @@
 //   |x| <= beta:  l = x^2 / 2,                 l' = x,              l'' = 1
 //   |x| >  beta:  l = beta (|x| - beta / 2),   l' = beta sign(x),   l'' = 0
 // Huber = beta * SmoothL1: the same shape scaled so the quadratic well has unit curvature;
-// its L1 slope is beta, so small beta needs a large lambda for sparsity (spec section 4).
+// its L1 slope is beta, so small beta needs a large lambda for sparsity (docs/problems.md, section
+// 4).
 //   double g = jetddp::HuberLoss::gradient(3.0, 1.0);   // 1
+// Kept exact by the DDP family as slope lambda beta, width beta (losses/kinked_loss.hpp);
+// smoothed, beta widens and lambda shrinks so that the slope lambda beta stays.
 #pragma once
+
+#include "losses/loss_traits.hpp"
 
 namespace jetddp {
 
-struct HuberLoss {
+struct HuberLoss : LossTraits {
+  static constexpr const char* kName = "huber";
+  static constexpr LossScale kScale = LossScale::UnitWell;
   static double value(double x, double beta) {
     const double a = x < 0.0 ? -x : x;
     return a <= beta ? 0.5 * x * x : beta * (a - 0.5 * beta);
@@ -19,6 +26,12 @@ struct HuberLoss {
     return x;
   }
   static double hessian(double x, double beta) { return (x <= beta && x >= -beta) ? 1.0 : 0.0; }
+  static std::optional<KinkShape> kink(double lambda, double beta) {
+    return KinkShape{lambda * beta, beta};
+  }
+  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
+    return widenedWell(kName, lambda, beta, width);
+  }
 };
 
 }  // namespace jetddp

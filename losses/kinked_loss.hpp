@@ -27,6 +27,14 @@
 
 namespace jetddp {
 
+// The distance from 0 of a coordinate's subdifferential [left, right] (its one-sided slopes;
+// -inf / +inf where a bound blocks that direction): the stationarity residual of one control,
+// 0 where the interval holds 0 (at an L1 kink while |g| <= the slope, or at a bound the
+// gradient pushes against).
+inline double subgradientResidual(double left, double right) {
+  return right < 0.0 ? -right : (left > 0.0 ? left : 0.0);
+}
+
 template <int N>
 struct KinkedLoss {
   using Vec = Eigen::Matrix<double, N, 1>;
@@ -70,14 +78,6 @@ struct KinkedLoss {
     if (below) return {0.0, -s, -INFINITY, -b};
     if (above) return {0.0, s, b, INFINITY};
     return {s / b, 0.0, -b, b};  // only reached with b > 0
-  }
-  // The minimum-norm element of the subdifferential of g y + phi_i at y: the stationarity
-  // residual of one coordinate (0 where g lies within [-s, s] at the kink).
-  double residual(int i, double y, double g) const {
-    const double left = g + slopeLeft(i, y), right = g + slopeRight(i, y);
-    if (right < 0.0) return right;
-    if (left > 0.0) return left;
-    return 0.0;
   }
   bool any() const { return (slope.array() > 0.0).any(); }
 };

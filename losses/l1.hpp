@@ -1,19 +1,29 @@
 // L1 loss: l(x) = |x|,  l'(x) = sign(x) (0 at x = 0, the subgradient of least norm),
-// l''(x) = 0.   (beta is not used)
+// l''(x) = 0.   (beta is not used, but for the zero criterion |u| <= beta)
 //
-// Zero curvature everywhere: a DDP solver needs the Hessian floor of ElementwiseLoss (or
-// other control costs) to keep Q_uu positive definite.
+// Zero curvature everywhere: a DDP solver keeps its kink exact (kink: slope lambda, width 0;
+// solvers/kinked_qp.hpp) or needs the Hessian floor of ElementwiseLoss. Smoothed, it is the
+// smooth L1 loss of the stage's width.
 //   double g = jetddp::L1Loss::gradient(-2.0, 1.0);   // -1
 #pragma once
 
+#include "losses/loss_traits.hpp"
+
 namespace jetddp {
 
-struct L1Loss {
+struct L1Loss : LossTraits {
+  static constexpr const char* kName = "l1";
   static double value(double x, double /*beta*/) { return x < 0.0 ? -x : x; }
   static double gradient(double x, double /*beta*/) {
     return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
   }
   static double hessian(double /*x*/, double /*beta*/) { return 0.0; }
+  static std::optional<KinkShape> kink(double lambda, double /*beta*/) {
+    return KinkShape{lambda, 0.0};
+  }
+  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
+    return SmoothedShape{"smoothl1", width > 0.0 ? width : beta, lambda};
+  }
 };
 
 }  // namespace jetddp

@@ -1,42 +1,112 @@
-// The control losses by name: "l2", "l1", "smoothl1", "huber", "pseudohuber", "l1l2"
-// (the elastic net: lambda |u| + lambda2 u^2).
+// A control loss by name (losses/loss_registry.hpp lists them): a small value that says which
+// registered loss it is and answers for it (name, traits) or calls code with its type (visit),
+// so the hot loops of ElementwiseLoss dispatch statically with no virtual call.
 //
 //   jetddp::LossKind k = jetddp::parseLossKind("huber");   // throws InvalidInput if unknown
 //   std::string s = jetddp::to_string(k);                 // "huber"
+//   double v = k.visit([&](auto loss) { return decltype(loss)::value(x, beta); });
+//   for (jetddp::LossKind k : jetddp::LossKind::all()) ...
 #pragma once
 
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "core/error.hpp"
+#include "losses/loss_registry.hpp"
 
 namespace jetddp {
 
-enum class LossKind { L2, L1, SmoothL1, Huber, PseudoHuber, L1L2 };
+class LossKind {
+ public:
+  constexpr LossKind() = default;  // the first registered loss (l2)
 
-inline std::string to_string(LossKind kind) {
-  switch (kind) {
-    case LossKind::L2: return "l2";
-    case LossKind::L1: return "l1";
-    case LossKind::SmoothL1: return "smoothl1";
-    case LossKind::Huber: return "huber";
-    case LossKind::PseudoHuber: return "pseudohuber";
-    case LossKind::L1L2: return "l1l2";
+  // The kind of a registered loss type.
+  template <class Loss>
+  static constexpr LossKind of() {
+    return LossKind(indexOf<Loss>(RegisteredLosses{}));
   }
-  return "unknown";
+  // The paper's losses, by their C++ names.
+  static const LossKind L2, L1, SmoothL1, Huber, PseudoHuber, L1L2;
+
+  // Every registered loss, in registration order.
+  static std::vector<LossKind> all() {
+    std::vector<LossKind> kinds;
+    for (int i = 0; i < RegisteredLosses::size; ++i) kinds.push_back(LossKind(i));
+    return kinds;
+  }
+
+  // f(Loss{}) for this kind's loss type; returns what f returns.
+  // (Every loss's f must return the same type.)
+  template <class F>
+  std::invoke_result_t<F&, L2Loss> visit(F&& f) const {
+    return dispatch<0, std::invoke_result_t<F&, L2Loss>>(RegisteredLosses{}, f);
+  }
+
+  const char* name() const {
+    return visit([](auto loss) { return decltype(loss)::kName; });
+  }
+  LossScale scale() const {
+    return visit([](auto loss) { return decltype(loss)::kScale; });
+  }
+  bool sparse() const {
+    return visit([](auto loss) { return decltype(loss)::kSparse; });
+  }
+  bool takesLambda2() const {
+    return visit([](auto loss) { return decltype(loss)::kTakesLambda2; });
+  }
+
+  constexpr int index() const { return index_; }
+  friend constexpr bool operator==(LossKind a, LossKind b) { return a.index_ == b.index_; }
+  friend constexpr bool operator!=(LossKind a, LossKind b) { return a.index_ != b.index_; }
+  friend constexpr bool operator<(LossKind a, LossKind b) { return a.index_ < b.index_; }
+
+ private:
+  constexpr explicit LossKind(int index) : index_(index) {}
+
+  template <class Loss, class First, class... Rest>
+  static constexpr int indexOf(LossList<First, Rest...>) {
+    if constexpr (std::is_same_v<Loss, First>) {
+      return 0;
+    } else {
+      static_assert(sizeof...(Rest) > 0, "LossKind::of: the loss is not in RegisteredLosses");
+      return 1 + indexOf<Loss>(LossList<Rest...>{});
+    }
+  }
+
+  template <int I, class Result, class First, class... Rest, class F>
+  Result dispatch(LossList<First, Rest...>, F& f) const {
+    if constexpr (sizeof...(Rest) == 0) {
+      return f(First{});  // the last one: every index is in range by construction
+    } else {
+      if (index_ == I) return f(First{});
+      return dispatch<I + 1, Result>(LossList<Rest...>{}, f);
+    }
+  }
+
+  int index_ = 0;
+};
+
+inline constexpr LossKind LossKind::L2 = LossKind::of<L2Loss>();
+inline constexpr LossKind LossKind::L1 = LossKind::of<L1Loss>();
+inline constexpr LossKind LossKind::SmoothL1 = LossKind::of<SmoothL1Loss>();
+inline constexpr LossKind LossKind::Huber = LossKind::of<HuberLoss>();
+inline constexpr LossKind LossKind::PseudoHuber = LossKind::of<PseudoHuberLoss>();
+inline constexpr LossKind LossKind::L1L2 = LossKind::of<ElasticNetLoss>();
+
+inline std::string to_string(LossKind kind) { return kind.name(); }
+
+// "l2, l1, smoothl1, ...": the registered names, for help texts and messages.
+inline std::string lossNames(const char* separator = ", ") {
+  std::string out;
+  for (LossKind k : LossKind::all()) out += (out.empty() ? "" : separator) + to_string(k);
+  return out;
 }
 
 inline LossKind parseLossKind(const std::string& name) {
-  for (LossKind k : {LossKind::L2, LossKind::L1, LossKind::SmoothL1, LossKind::Huber,
-                     LossKind::PseudoHuber, LossKind::L1L2})
+  for (LossKind k : LossKind::all())
     if (to_string(k) == name) return k;
-  throw InvalidInput(concat("unknown loss '", name,
-                            "': expected one of l2, l1, smoothl1, huber, pseudohuber, l1l2"));
-}
-
-// True for the losses whose curvature vanishes somewhere (need the Hessian floor).
-inline bool hasFlatRegions(LossKind kind) {
-  return kind == LossKind::L1 || kind == LossKind::SmoothL1 || kind == LossKind::Huber ||
-         kind == LossKind::L1L2;
+  throw InvalidInput(concat("unknown loss '", name, "': expected one of ", lossNames()));
 }
 
 }  // namespace jetddp

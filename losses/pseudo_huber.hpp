@@ -1,16 +1,22 @@
 // Pseudo-Huber loss, shape beta > 0, with s = sqrt(1 + (x / beta)^2):
 //   l = beta^2 (s - 1),   l' = x / s,   l'' = 1 / s^3
-//   (the spec's l'' = beta^4 s / (beta^2 + x^2)^2 simplifies to 1 / s^3)
+//   (the paper's l'' = beta^4 s / (beta^2 + x^2)^2 simplifies to 1 / s^3)
 // Smooth everywhere: quadratic x^2 / 2 near 0, slope -> beta * sign(x) for |x| >> beta,
 // curvature > 0 but tending to 0.
 //   double h = jetddp::PseudoHuberLoss::hessian(0.0, 1e-3);   // 1
+// Smooth: the DDP family uses its Taylor model; smoothed, beta widens and lambda shrinks so
+// that the slope lambda beta stays.
 #pragma once
 
 #include <cmath>
 
+#include "losses/loss_traits.hpp"
+
 namespace jetddp {
 
-struct PseudoHuberLoss {
+struct PseudoHuberLoss : LossTraits {
+  static constexpr const char* kName = "pseudohuber";
+  static constexpr LossScale kScale = LossScale::UnitWell;
   static double value(double x, double beta) {
     const double r = x / beta;
     // beta^2 (sqrt(1 + r^2) - 1) written as beta^2 r^2 / (sqrt(1 + r^2) + 1): no cancellation
@@ -25,6 +31,9 @@ struct PseudoHuberLoss {
     const double r = x / beta;
     const double s = std::sqrt(1.0 + r * r);
     return 1.0 / (s * s * s);
+  }
+  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
+    return widenedWell(kName, lambda, beta, width);
   }
 };
 

@@ -4,11 +4,18 @@
 // Value and slope are continuous at |x| = beta; the curvature jumps from 1/beta to 0.
 // Small beta approaches L1 (slope 1 outside a narrow quadratic well).
 //   double v = jetddp::SmoothL1Loss::value(0.1, 1.0);   // 0.005
+// Kept exact by the DDP family as slope lambda, width beta (losses/kinked_loss.hpp); smoothed,
+// its well widens to the stage's width.
 #pragma once
+
+#include <algorithm>
+
+#include "losses/loss_traits.hpp"
 
 namespace jetddp {
 
-struct SmoothL1Loss {
+struct SmoothL1Loss : LossTraits {
+  static constexpr const char* kName = "smoothl1";
   static double value(double x, double beta) {
     const double a = x < 0.0 ? -x : x;
     return a <= beta ? 0.5 * x * x / beta : a - 0.5 * beta;
@@ -20,6 +27,12 @@ struct SmoothL1Loss {
   }
   static double hessian(double x, double beta) {
     return (x <= beta && x >= -beta) ? 1.0 / beta : 0.0;
+  }
+  static std::optional<KinkShape> kink(double lambda, double beta) {
+    return KinkShape{lambda, beta};
+  }
+  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
+    return SmoothedShape{kName, std::max(beta, width), lambda};
   }
 };
 

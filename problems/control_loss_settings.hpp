@@ -1,9 +1,11 @@
 // The control-loss choice shared by the reference problems: loss, beta, lambda, R, floor.
 //
-// Defaults per loss when only the loss is chosen (spec section 4, beta = 1e-3):
+// Defaults per loss when only the loss is chosen (the paper's cart-pole, section IV-A,
+// beta = 1e-3):
 //   huber 25, pseudohuber 25, smoothl1 0.023, l1 0.025 (the same effective L1 weight),
 //   l2 1e-3 (lambda u^2, i.e. R = lambda I), l1l2 0.025 with lambda2 1e-3 (the elastic net:
-//   the L1 weight of l1 plus the quadratic weight of l2).
+//   the L1 weight of l1 plus the quadratic weight of l2); a loss of another scale by its
+//   LossScale (logcosh 25).
 //
 //   jetddp::ControlLossSettings s;  s.loss = jetddp::LossKind::PseudoHuber;
 //   double lambda = s.lambdaOrDefault()[0];   // 25
@@ -16,14 +18,15 @@
 
 namespace jetddp {
 
+// The default weight of a loss on the cart-pole, pendulum and double integrator: the same
+// effective L1 weight 0.025 for every sparse loss (lambda beta for the unit-well ones, lambda
+// for the unit-slope ones; smooth L1 the paper's 0.023), lambda u^2 of 1e-3 for L2.
 inline double defaultLambda(LossKind loss) {
-  switch (loss) {
-    case LossKind::Huber: return 25.0;
-    case LossKind::PseudoHuber: return 25.0;
-    case LossKind::SmoothL1: return 0.023;
-    case LossKind::L1: return 0.025;
-    case LossKind::L2: return 1e-3;
-    case LossKind::L1L2: return 0.025;
+  if (loss == LossKind::SmoothL1) return 0.023;
+  switch (loss.scale()) {
+    case LossScale::Quadratic: return 1e-3;
+    case LossScale::UnitWell: return 25.0;
+    case LossScale::UnitSlope: return 0.025;
   }
   return 0.0;
 }
@@ -43,7 +46,7 @@ struct ControlLossSettings {
   }
   // The elastic net's weight; empty (none) for every other loss.
   std::vector<double> lambda2OrDefault() const {
-    if (loss != LossKind::L1L2) return {};
+    if (!loss.takesLambda2()) return {};
     return lambda2.empty() ? std::vector<double>{kDefaultLambda2} : lambda2;
   }
 

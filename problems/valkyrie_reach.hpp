@@ -1,4 +1,4 @@
-// Experiment C of the paper: the Valkyrie humanoid reaching forward (spec section 6).
+// Experiment C of the paper: the Valkyrie humanoid reaching forward (docs/problems.md, section 6).
 //
 //   38 coordinates: floating base (x y z roll pitch yaw at `pelvis`) + 32 revolute joints in
 //   the SRDF group `whole_body` order; T = 20 intervals (21 knots), dt = 0.1 s; start = goal
@@ -70,19 +70,11 @@ inline std::vector<double> valkyrieStartPosture() {
   // clang-format on
 }
 
-// The control weight of each loss in the Valkyrie runs: the spec's L2 (1e-3 x 1000) and
-// PseudoHuber (1000) values; Huber the same as PseudoHuber, SmoothL1, L1 and the elastic net
-// the same effective L1 weight (lambda beta).
+// The control weight of each loss in the Valkyrie runs: the paper's L2 (1e-3 x 1000) and
+// PseudoHuber (1000) values; every unit-well loss (Huber, log-cosh) the same as PseudoHuber,
+// the unit-slope ones (SmoothL1, L1, the elastic net) the same effective L1 weight (lambda beta).
 inline double valkyrieDefaultLambda(LossKind loss) {
-  switch (loss) {
-    case LossKind::L2: return 1.0;
-    case LossKind::PseudoHuber:
-    case LossKind::Huber: return 1000.0;
-    case LossKind::SmoothL1:
-    case LossKind::L1:
-    case LossKind::L1L2: return 1.0;
-  }
-  return 1.0;
+  return loss.scale() == LossScale::UnitWell ? 1000.0 : 1.0;
 }
 
 inline TreeReachSettings valkyrieReachSettings(LossKind loss = LossKind::L2) {
@@ -98,8 +90,8 @@ inline TreeReachSettings valkyrieReachSettings(LossKind loss = LossKind::L2) {
   return s;
 }
 
-// The spec's solver settings (section 6): BoxFDDP, up to 500 iterations, gradient tolerance
-// 1e-4, regularisation 1e-3.
+// The paper's solver settings (docs/problems.md, section 6): BoxFDDP, up to 500 iterations,
+// gradient tolerance 1e-4, regularisation 1e-3.
 inline SolverOptions valkyrieReachSolverOptions() {
   SolverOptions o;
   o.kind = SolverKind::BoxFddp;

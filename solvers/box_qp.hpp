@@ -18,37 +18,20 @@
 //
 //   jetddp::BoxQP<2> qp;
 //   const auto& r = qp.solve(H, g, lo, hi, warm_start);
-//   if (r.status == jetddp::BoxQPStatus::Converged) use(r.x);
+//   if (r.ok()) use(r.x);
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
-#include <string>
 
 #include "solvers/cholesky_solve.hpp"
+#include "solvers/qp_result.hpp"
 
 namespace jetddp {
 
-enum class BoxQPStatus {
-  Converged,   // small free gradient or small relative improvement
-  AllClamped,  // every variable on an active bound: x is optimal
-  MaxIterations,
-  NotPositiveDefinite,  // the free block of H has no Cholesky factor
-  NoDescent,            // the Newton direction does not descend (H badly conditioned)
-  StepTooSmall,         // the line search shrank the step below min_step
-};
-
-inline std::string to_string(BoxQPStatus s) {
-  switch (s) {
-    case BoxQPStatus::Converged: return "converged";
-    case BoxQPStatus::AllClamped: return "all_clamped";
-    case BoxQPStatus::MaxIterations: return "max_iterations";
-    case BoxQPStatus::NotPositiveDefinite: return "not_positive_definite";
-    case BoxQPStatus::NoDescent: return "no_descent";
-    case BoxQPStatus::StepTooSmall: return "step_too_small";
-  }
-  return "unknown";
-}
+// The statuses this QP reports: Converged, AllClamped, MaxIterations, NotPositiveDefinite,
+// NoDescent, StepTooSmall (qp_result.hpp).
+using BoxQPStatus = QPStatus;
 
 struct BoxQPOptions {
   int max_iterations = 100;
@@ -65,21 +48,7 @@ class BoxQP {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  struct Result {
-    BoxQPStatus status = BoxQPStatus::MaxIterations;
-    int iterations = 0;
-    Vec x = Vec::Zero();
-    double value = 0.0;
-    Eigen::Matrix<bool, N, 1> free;  // free[i]: variable i is not clamped
-    int num_free = 0;
-    Eigen::Matrix<int, N, 1> free_index;  // the free variables in order: free_index[0..num_free)
-    Mat factor;                           // Cholesky factor L of H_FF in the leading block
-
-    bool ok() const {
-      return status == BoxQPStatus::Converged || status == BoxQPStatus::AllClamped ||
-             status == BoxQPStatus::MaxIterations || status == BoxQPStatus::StepTooSmall;
-    }
-  };
+  using Result = QPResult<N>;
 
   explicit BoxQP(BoxQPOptions options = {}) : options_(options) {}
 

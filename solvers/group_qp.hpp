@@ -33,6 +33,7 @@
 
 #include "losses/group_loss.hpp"
 #include "solvers/cholesky_solve.hpp"
+#include "solvers/qp_result.hpp"
 
 namespace jetddp {
 
@@ -47,24 +48,17 @@ class GroupQP {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  struct Result {
-    bool ok_ = false;
-    int sweeps = 0;
-    Vec x = Vec::Zero();  // the step k
-    Eigen::Matrix<bool, N, 1> free;
-    int num_free = 0;
-    Eigen::Matrix<int, N, 1> free_index;
-    Vec slope = Vec::Zero();  // the loss's gradient at u + k on the free controls, 0 elsewhere
-    Mat factor;               // Cholesky factor of (H + C)_FF in the leading block
-    bool ok() const { return ok_; }
-  };
+  // x: the step k; iterations: the sweeps; slope: the loss's gradient at u + k on the free
+  // controls, 0 elsewhere; status Converged, MaxIterations (no sweep settled), NotFinite or
+  // NotPositiveDefinite.
+  using Result = QPResult<N>;
 
   explicit GroupQP(GroupQPOptions options = {}) : options_(options) {}
 
   const Result& solve(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, const Vec& u,
                       const GroupLoss<N>& loss, const Vec& warm_start) {
     Result& r = result_;
-    r.ok_ = false;
+    r.status = QPStatus::MaxIterations;
     y0_ = u - loss.center;
     ylo_ = y0_ + lo;
     yhi_ = y0_ + hi;
@@ -74,20 +68,21 @@ class GroupQP {
     // Block coordinate descent finds which groups are zero and which controls sit at a bound;
     // it converges slowly where H couples the blocks strongly, so between rounds of sweeps a
     // Newton polish on the free controls (the others held) does the rest.
-    r.sweeps = 0;
+    r.iterations = 0;
+    bool settled = false;
     for (int round = 0; round < kRounds; ++round) {
-      bool settled = false;
-      for (int sweep = 0; sweep < kSweepsPerRound && !settled; ++sweep, ++r.sweeps) {
+      settled = false;
+      for (int sweep = 0; sweep < kSweepsPerRound && !settled; ++sweep, ++r.iterations) {
         double change = 0.0;
         for (int i = 0; i < N; ++i) {  // the ungrouped controls: a clamped Newton step
           if (loss.group[i] >= 0) continue;
-          if (!(H(i, i) > 0.0)) return r;
+          if (!(H(i, i) > 0.0)) return failed(QPStatus::NotPositiveDefinite);
           const double b = grad_[i] - H(i, i) * y_[i];
           const double z = std::min(std::max(-b / H(i, i), ylo_[i]), yhi_[i]);
           change = std::max(change, move(H, i, z));
         }
         for (int k = 0; k < loss.num_groups; ++k) change = std::max(change, solveGroup(H, loss, k));
-        if (!std::isfinite(change)) return r;
+        if (!std::isfinite(change)) return failed(QPStatus::NotFinite);
         settled = change <= options_.tolerance * (1.0 + y_.cwiseAbs().maxCoeff());
       }
       if (settled) break;
@@ -103,7 +98,7 @@ class GroupQP {
                : k >= 0 && norms[k] == 0.0 ? -y0_[i]
                                            : y_[i] - y0_[i];
     }
-    return finishResult(H, loss);
+    return finishResult(H, loss, settled);
   }
 
  private:
@@ -281,7 +276,12 @@ class GroupQP {
   }
 
   // Free set, the loss's gradient and curvature on it, and the factor of (H + C)_FF.
-  const Result& finishResult(const Mat& H, const GroupLoss<N>& loss) {
+  const Result& failed(QPStatus status) {
+    result_.status = status;
+    return result_;
+  }
+
+  const Result& finishResult(const Mat& H, const GroupLoss<N>& loss, bool settled) {
     Result& r = result_;
     const Vec norms = groupNormsOfY(loss);
     r.num_free = 0;
@@ -297,7 +297,10 @@ class GroupQP {
       if (k >= 0) r.slope[i] = loss.weight[k] * y_[i] / norms[k];
     }
     curvatureMatrix(H, loss, norms, r.num_free, r.factor);
-    r.ok_ = r.x.allFinite() && choleskyFactorInPlace(r.factor, r.num_free);
+    r.status = !r.x.allFinite()                               ? QPStatus::NotFinite
+               : !choleskyFactorInPlace(r.factor, r.num_free) ? QPStatus::NotPositiveDefinite
+               : settled                                      ? QPStatus::Converged
+                                                              : QPStatus::MaxIterations;
     return r;
   }
 

@@ -36,29 +36,16 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <string>
 
 #include "losses/kinked_loss.hpp"
 #include "solvers/cholesky_solve.hpp"
+#include "solvers/qp_result.hpp"
 
 namespace jetddp {
 
-enum class KinkedQPStatus {
-  Converged,            // every residual below tolerance
-  MaxIterations,        // the last iterate is returned
-  NotPositiveDefinite,  // (H + diag a)_FF has no Cholesky factor
-  NoDescent,            // round-off: no step decreases the objective any further
-};
-
-inline std::string to_string(KinkedQPStatus s) {
-  switch (s) {
-    case KinkedQPStatus::Converged: return "converged";
-    case KinkedQPStatus::MaxIterations: return "max_iterations";
-    case KinkedQPStatus::NotPositiveDefinite: return "not_positive_definite";
-    case KinkedQPStatus::NoDescent: return "no_descent";
-  }
-  return "unknown";
-}
+// The statuses this QP reports: Converged, MaxIterations, NotPositiveDefinite, RoundOff
+// (qp_result.hpp).
+using KinkedQPStatus = QPStatus;
 
 struct KinkedQPOptions {
   int max_iterations = 100;
@@ -73,24 +60,7 @@ class KinkedQP {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  struct Result {
-    KinkedQPStatus status = KinkedQPStatus::MaxIterations;
-    int iterations = 0;
-    Vec x = Vec::Zero();  // the step k
-    double value = 0.0;   // 0.5 k^T H k + g^T k + phi(u + k)
-    double residual = 0.0;
-    Eigen::Matrix<bool, N, 1> free;
-    int num_free = 0;
-    Eigen::Matrix<int, N, 1> free_index;
-    Vec curvature = Vec::Zero();  // a on each free control's piece
-    Vec slope = Vec::Zero();      // phi' at the solution on each free control (0 when held)
-    Mat factor;                   // Cholesky factor of (H + diag a)_FF in the leading block
-
-    bool ok() const {
-      return status == KinkedQPStatus::Converged || status == KinkedQPStatus::MaxIterations ||
-             status == KinkedQPStatus::NoDescent;
-    }
-  };
+  using Result = QPResult<N>;  // x: the step k; value: 0.5 k^T H k + g^T k + phi(u + k)
 
   explicit KinkedQP(KinkedQPOptions options = {}) : options_(options) {}
 
@@ -122,7 +92,7 @@ class KinkedQP {
       }
       const double slope = d_.dot(grad_);
       if (!(slope < 0.0)) {
-        r.status = KinkedQPStatus::NoDescent;
+        r.status = KinkedQPStatus::RoundOff;
         break;
       }
       // Armijo along the clipped path: accept when F(y_t) <= F(y) + armijo grad . (y_t - y).
@@ -141,7 +111,7 @@ class KinkedQP {
         }
       }
       if (!accepted) {
-        r.status = KinkedQPStatus::NoDescent;
+        r.status = KinkedQPStatus::RoundOff;
         break;
       }
     }

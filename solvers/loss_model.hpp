@@ -1,4 +1,4 @@
-// How the DDP family models a kinked control loss (CostTerm::kinkedPart: L1, SmoothL1,
+// How the DDP family models a kinked control loss (SparseControlPart::kinkedPart: L1, SmoothL1,
 // Huber) in its backward pass: "auto", "exact", "taylor".
 //
 //   exact   the loss is kept exact in the subproblem (solvers/kinked_qp.hpp): controls at the

@@ -32,6 +32,7 @@
 #include "core/error.hpp"
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
+#include "losses/kinked_loss.hpp"
 #include "solvers/nlopt_options.hpp"
 #include "solvers/support_tracker.hpp"
 
@@ -143,8 +144,9 @@ class NloptShootingSolver {
       projected_gradient_ = 0.0;
       for (unsigned k = 0; k < n; ++k) {
         // A bound that the gradient pushes against is optimal for that component.
-        const bool held = (u[k] <= lower[k] && g[k] > 0.0) || (u[k] >= upper[k] && g[k] < 0.0);
-        if (!held) projected_gradient_ = std::max(projected_gradient_, std::abs(g[k]));
+        const double left = u[k] <= lower[k] ? -INFINITY : g[k];
+        const double right = u[k] >= upper[k] ? INFINITY : g[k];
+        projected_gradient_ = std::max(projected_gradient_, subgradientResidual(left, right));
       }
       history_.pop_back();  // the check is not one of NLopt's evaluations
     }

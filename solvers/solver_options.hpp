@@ -30,7 +30,7 @@
 
 namespace jetddp {
 
-// The defaults are the program's (`jetddp solve`, the cart-pole of the spec's section 4);
+// The defaults are the program's (`jetddp solve`, the cart-pole of docs/problems.md, section 4);
 // each built-in problem recommends its own (problems/*: satelliteTrackingSolverOptions(), ...).
 struct SolverOptions {
   // A preset of the algorithm's parts (solver_kind.hpp); `variant`, when set, combines them
@@ -62,13 +62,13 @@ struct SolverOptions {
   int line_search_steps = 10;
   double armijo_fraction = 0.1;
   double negative_step_factor = 2.0;
-  // How a kinked control loss (L1, SmoothL1, Huber: CostTerm::kinkedPart) enters the
+  // How a kinked control loss (L1, SmoothL1, Huber: SparseControlPart::kinkedPart) enters the
   // backward pass: kept exact in the subproblem (solvers/kinked_qp.hpp), or its Taylor model
   // (loss_model.hpp; auto: exact for L1 only).
   LossModel loss_model = LossModel::Auto;
   // Smoothing continuation (beyond the paper): before the problem itself, solve up to
   // smoothing_stages versions of it whose sparsity-inducing losses are smoothed
-  // (CostTerm::smoothed) to widths W rho^k, k = 0, 1, ..., each from where the last ended
+  // (SparseControlPart::smoothed) to widths W rho^k, k = 0, 1, ..., each from where the last ended
   // and stopped early: its cost changes by less than smoothing_tolerance (relative), its
   // expected improvement falls below gradient_tolerance, or after
   // smoothing_stage_iterations. W = smoothing_width, or when 0 a sixth of each control's range

@@ -103,14 +103,14 @@ class SupportTracker {
 };
 
 // The tracker of a ShootingProblem: the zero criterion of its first running term with one
-// (CostTerm::zeroCriterion; none: exact zeros of u), its bounds where the solver keeps the
+// (SparseControlPart::zeroCriterion; none: exact zeros of u), its bounds where the solver keeps the
 // controls within them (`bounded`).
 template <class Problem>
 SupportTracker<Problem::NU> supportTrackerFor(const Problem& problem, bool bounded) {
   using Control = typename Problem::Control;
   Control beta = Control::Zero(), center = Control::Zero();
   for (const auto& term : problem.running)
-    if (term->zeroCriterion(beta, center)) break;
+    if (term->sparsePart() != nullptr && term->sparsePart()->zeroCriterion(beta, center)) break;
   return SupportTracker<Problem::NU>(problem.knots - 1, beta, center, problem.lower, problem.upper,
                                      bounded);
 }

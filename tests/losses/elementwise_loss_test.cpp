@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
+#include "losses/log_cosh.hpp"
 #include "losses/sparsity.hpp"
 
 namespace jetddp {
@@ -99,6 +102,35 @@ TEST(LossKind, ParsesNamesAndRejectsUnknown) {
   EXPECT_EQ(parseLossKind("pseudohuber"), LossKind::PseudoHuber);
   EXPECT_EQ(parseLossKind("smoothl1"), LossKind::SmoothL1);
   EXPECT_THROW(parseLossKind("huber2"), InvalidInput);
+}
+
+TEST(LossKind, EveryRegisteredLossRoundTripsByName) {
+  std::set<std::string> names;
+  for (LossKind k : LossKind::all()) {
+    EXPECT_EQ(parseLossKind(to_string(k)), k);
+    names.insert(to_string(k));
+  }
+  EXPECT_EQ(names.size(), LossKind::all().size());  // no two share a name
+  EXPECT_EQ(parseLossKind("logcosh"), LossKind::of<LogCoshLoss>());
+  try {
+    parseLossKind("cauchy");
+    FAIL() << "no throw";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("expected one of l2, l1, smoothl1, huber, pseudohuber, "
+                                         "l1l2, logcosh"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(LossKind, TraitsOfThePapersLosses) {
+  EXPECT_FALSE(LossKind::L2.sparse());
+  EXPECT_TRUE(LossKind::Huber.sparse());
+  EXPECT_TRUE(LossKind::L1L2.takesLambda2());
+  EXPECT_FALSE(LossKind::L1.takesLambda2());
+  EXPECT_EQ(LossKind::Huber.scale(), LossScale::UnitWell);
+  EXPECT_EQ(LossKind::SmoothL1.scale(), LossScale::UnitSlope);
+  EXPECT_EQ(LossKind::of<LogCoshLoss>().scale(), LossScale::UnitWell);
 }
 
 TEST(Sparsity, CountsZerosByBetaAndByTolerance) {

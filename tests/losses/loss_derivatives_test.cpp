@@ -9,6 +9,8 @@
 #include "losses/huber.hpp"
 #include "losses/l1.hpp"
 #include "losses/l2.hpp"
+#include "losses/log_cosh.hpp"
+#include "losses/loss_kind.hpp"
 #include "losses/pseudo_huber.hpp"
 #include "losses/smooth_l1.hpp"
 
@@ -67,6 +69,43 @@ TEST(LossDerivatives, PseudoHuberMatchesFiniteDifferences) {
   checkDerivatives<PseudoHuberLoss>(false);
 }
 
+TEST(LossDerivatives, LogCoshMatchesFiniteDifferences) { checkDerivatives<LogCoshLoss>(false); }
+
+// Every registered loss, so that a new one is checked without a test of its own: the kink at
+// zero is the one its traits declare (an exact part of width 0).
+TEST(LossDerivatives, EveryRegisteredLossMatchesFiniteDifferences) {
+  for (LossKind kind : LossKind::all()) {
+    SCOPED_TRACE(to_string(kind));
+    kind.visit([](auto loss) {
+      using Loss = decltype(loss);
+      const auto kink = Loss::kink(1.0, 1.0);
+      checkDerivatives<Loss>(kink && kink->width == 0.0);
+    });
+  }
+}
+
+TEST(LossValues, LogCoshKnownValuesAndNoOverflow) {
+  // beta^2 log cosh(x / beta): x^2 / 2 near 0 to full precision, beta |x| - beta^2 log 2 far.
+  EXPECT_NEAR(LogCoshLoss::value(1e-9, 1.0) / 5e-19, 1.0, 1e-12);
+  EXPECT_NEAR(LogCoshLoss::value(1.0, 1.0), std::log(std::cosh(1.0)), 1e-15);
+  EXPECT_NEAR(LogCoshLoss::value(-3.0, 0.5), 0.25 * std::log(std::cosh(6.0)), 1e-14);
+  EXPECT_NEAR(LogCoshLoss::value(1e3, 1e-3), 1e-3 * 1e3 - 1e-6 * std::log(2.0), 1e-15);
+  EXPECT_TRUE(std::isfinite(LogCoshLoss::value(1e300, 1e-3)));
+  // Continuous where the two forms of the value meet (|x / beta| = 20).
+  EXPECT_NEAR(LogCoshLoss::value(20.0 * (1 - 1e-15), 1.0), LogCoshLoss::value(20.0, 1.0), 1e-13);
+  EXPECT_NEAR(LogCoshLoss::gradient(1e3, 0.5), 0.5, 1e-15);
+  EXPECT_EQ(LogCoshLoss::gradient(0.0, 0.5), 0.0);
+  EXPECT_EQ(LogCoshLoss::hessian(0.0, 0.5), 1.0);
+  EXPECT_EQ(LogCoshLoss::hessian(1e3, 1e-3), 0.0);  // sech^2 underflows, never NaN
+  // Symmetric, and both sides of 0 agree to the curvature 1.
+  for (double x : {1e-7, 1e-3, 0.3, 7.0}) {
+    EXPECT_EQ(LogCoshLoss::value(-x, 0.5), LogCoshLoss::value(x, 0.5));
+    EXPECT_EQ(LogCoshLoss::gradient(-x, 0.5), -LogCoshLoss::gradient(x, 0.5));
+  }
+  EXPECT_NEAR(LogCoshLoss::gradient(1e-6, 1.0), 1e-6, 1e-18);
+  EXPECT_NEAR(LogCoshLoss::gradient(-1e-6, 1.0), -1e-6, 1e-18);
+}
+
 TEST(LossValues, KnownValues) {
   EXPECT_DOUBLE_EQ(L2Loss::value(-3.0, 1.0), 9.0);
   EXPECT_DOUBLE_EQ(L1Loss::value(-3.0, 1.0), 3.0);
@@ -78,7 +117,7 @@ TEST(LossValues, KnownValues) {
   // Far from 0 the pseudo-Huber slope tends to beta, its curvature to 0.
   EXPECT_NEAR(PseudoHuberLoss::gradient(1e3, 0.5), 0.5, 1e-6);
   EXPECT_NEAR(PseudoHuberLoss::hessian(0.0, 0.5), 1.0, 1e-15);
-  // The spec's form of the curvature, beta^4 s / (beta^2 + x^2)^2.
+  // The paper's form of the curvature, beta^4 s / (beta^2 + x^2)^2.
   const double b = 0.7, x = 1.3, s = std::sqrt(1 + x * x / (b * b));
   EXPECT_NEAR(PseudoHuberLoss::hessian(x, b), std::pow(b, 4) * s / std::pow(b * b + x * x, 2),
               1e-14);

@@ -1,4 +1,4 @@
-// The cart-pole swing-up of the spec (section 4) with every loss at its default weight.
+// The cart-pole swing-up of the paper (section IV-A) with every loss at its default weight.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,6 +51,16 @@ TEST(CartPoleSwingUp, EveryLossReachesTheGoalWithFddp) {
   // Sparse losses give far more zero controls than L2.
   for (LossKind loss : {LossKind::L1, LossKind::SmoothL1, LossKind::Huber, LossKind::PseudoHuber})
     EXPECT_GT(zeros[loss], zeros[LossKind::L2] + 50) << to_string(loss);
+}
+
+// A loss added in one file (losses/log_cosh.hpp) works in a solve without further code: at its
+// scale's default weight the swing-up is reached, converged and sparse with BoxFDDP.
+TEST(CartPoleSwingUp, LogCoshAddedInOneFileSwingsUpSparsely) {
+  const Outcome l2 = solve(LossKind::L2, SolverKind::BoxFddp);
+  const Outcome o = solve(LossKind::of<LogCoshLoss>(), SolverKind::BoxFddp);
+  expectSwungUp(o, "logcosh");
+  EXPECT_EQ(o.result.status, SolverStatus::Converged) << o.result.message;
+  EXPECT_GT(o.zeros, l2.zeros + 50);
 }
 
 TEST(CartPoleSwingUp, L2ConvergesWithEverySolverToTheSameCost) {

@@ -90,11 +90,11 @@ TEST(GroupQP, RandomInstancesMeetTheOptimalityConditions) {
     const Vec warm = trial % 2 ? Vec::Zero() : Vec(Vec::NullaryExpr([&] { return unit(rng); }));
     const auto& r = qp.solve(H, g, lo, hi, u, loss, warm);
     ASSERT_TRUE(r.ok()) << trial;
-    sweeps += r.sweeps;
+    sweeps += r.iterations;
     EXPECT_TRUE((r.x.array() >= lo.array() - 1e-15).all() &&
                 (r.x.array() <= hi.array() + 1e-15).all());
     EXPECT_LE(kktViolation(H, g, lo, hi, u, loss, r.x), 1e-7)
-        << "trial " << trial << " sweeps " << r.sweeps << " groups " << loss.group.transpose()
+        << "trial " << trial << " sweeps " << r.iterations << " groups " << loss.group.transpose()
         << " y " << (u + r.x - loss.center).transpose();
     const Vec norms = loss.groupNorms(u + r.x);
     for (int k = 0; k < loss.num_groups; ++k) {

@@ -1,0 +1,130 @@
+// The step subproblem of the DDP backward pass at one knot: the feedforward step k and the
+// feedback gain K from the knot's Q blocks (Quu regularised), chosen once per stage
+// (cost_stage.hpp, StepSubproblemKind):
+//
+//   Newton  k = -Quu^-1 Qu,  K = -Quu^-1 Qux                              (Cholesky)
+//   Box     k = argmin 0.5 k'Quu k + Qu'k,  lo - u <= k <= hi - u          (box_qp.hpp)
+//   Kinked  k = argmin 0.5 k'Quu k + Qu'k + phi(u + k)  (and the box)      (kinked_qp.hpp)
+//   Group   k = argmin 0.5 k'Quu k + Qu'k + G(u + k)    (and the box)      (group_qp.hpp)
+//
+// and for the three QPs K_F = -(Quu + C)_FF^-1 Qux_F on the free controls (C: the exact loss's
+// curvature there), K = 0 on the held ones (Tassa, Mansard, Todorov 2014, "Control-limited
+// differential dynamic programming", ICRA). With an exact loss the result also carries its
+// slope at u + k on the free controls (it enters V_x) and its exact change phi(u) - phi(u + k)
+// (the expected decrease). The box QPs warm-start from the knot's previous k. No allocation.
+//
+//   jetddp::StepSubproblem<1, 4> step;
+//   step.setStage(stage, bounded);
+//   if (!step.solve(u, lower, upper, knot)) ...   // Quu (+ the loss) not positive definite
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <cmath>
+
+#include "losses/group_loss.hpp"
+#include "losses/kinked_loss.hpp"
+#include "solvers/box_qp.hpp"
+#include "solvers/cholesky_solve.hpp"
+#include "solvers/cost_stage.hpp"
+#include "solvers/group_qp.hpp"
+#include "solvers/kinked_qp.hpp"
+
+namespace jetddp {
+
+// One knot's Q blocks (inputs) and the step the subproblem chose for them (outputs).
+template <int NU, int NDX>
+struct KnotStep {
+  Eigen::Matrix<double, NU, 1> Qu;
+  Eigen::Matrix<double, NU, NU> Quu;  // regularised, as factorised
+  Eigen::Matrix<double, NU, NDX> Qux;
+  Eigen::Matrix<double, NU, 1> k = Eigen::Matrix<double, NU, 1>::Zero();
+  Eigen::Matrix<double, NU, NDX> K;
+  Eigen::Matrix<double, NU, 1> loss_slope = Eigen::Matrix<double, NU, 1>::Zero();  // exact loss
+  double loss_change = 0.0;  // exact loss: phi(u) - phi(u + k)
+};
+
+template <int NU, int NDX>
+class StepSubproblem {
+ public:
+  using Control = Eigen::Matrix<double, NU, 1>;
+  using Knot = KnotStep<NU, NDX>;
+
+  // The stage's subproblem; `bounded`: the step keeps the control bounds (box variants).
+  template <class Stage>
+  void setStage(const Stage& stage, bool bounded) {
+    kind_ = stage.subproblem;
+    bounded_ = bounded;
+    phi_ = stage.phi;
+    groups_ = stage.groups;
+  }
+
+  // k and K (and the exact loss's slope and change) at control u. False when the free block
+  // is not positive definite.
+  bool solve(const Control& u, const Control& lower, const Control& upper, Knot& d) {
+    switch (kind_) {
+      case StepSubproblemKind::Newton: return newton(d);
+      case StepSubproblemKind::Box: {
+        const auto& qp = box_qp_.solve(d.Quu, d.Qu, lower - u, upper - u, d.k);
+        if (!qp.ok()) return false;
+        d.k = qp.x;
+        freeControlGains(qp, d);
+        return true;
+      }
+      case StepSubproblemKind::Kinked: return exactLoss(u, lower, upper, kinked_qp_, phi_, d);
+      case StepSubproblemKind::Group: return exactLoss(u, lower, upper, group_qp_, groups_, d);
+    }
+    return false;
+  }
+
+ private:
+  bool newton(Knot& d) {
+    llt_.compute(d.Quu);
+    if (llt_.info() != Eigen::Success) return false;
+    rhs_.col(0) = d.Qu;
+    rhs_.template rightCols<NDX>() = d.Qux;
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_);
+    d.k = -rhs_.col(0);
+    d.K = -rhs_.template rightCols<NDX>();
+    return true;
+  }
+
+  // The two QPs that keep a nonsmooth loss exact take the same inputs: the step's box (none
+  // when unbounded), the control and the loss.
+  template <class QP, class Loss>
+  bool exactLoss(const Control& u, const Control& lower, const Control& upper, QP& qp_solver,
+                 const Loss& loss, Knot& d) {
+    const auto& qp = bounded_
+                         ? qp_solver.solve(d.Quu, d.Qu, lower - u, upper - u, u, loss, d.k)
+                         : qp_solver.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, loss, d.k);
+    if (!qp.ok()) return false;
+    d.k = qp.x;
+    d.loss_slope = qp.slope;
+    d.loss_change = loss.value(u) - loss.value(u + d.k);
+    freeControlGains(qp, d);
+    return true;
+  }
+
+  // K = -(factor factor^T)^-1 Qux_F on the QP's free controls, 0 on the held ones.
+  void freeControlGains(const QPResult<NU>& qp, Knot& d) {
+    d.K.setZero();
+    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
+    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+  }
+
+  StepSubproblemKind kind_ = StepSubproblemKind::Newton;
+  bool bounded_ = false;
+  KinkedLoss<NU> phi_;
+  GroupLoss<NU> groups_;
+  Eigen::LLT<Eigen::Matrix<double, NU, NU>> llt_;
+  Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
+  Eigen::Matrix<double, NU, NDX> rhsK_;     // Qux on the free controls
+  BoxQP<NU> box_qp_;
+  KinkedQP<NU> kinked_qp_;
+  GroupQP<NU> group_qp_;
+  const Control unbounded_lo_ = Control::Constant(-INFINITY);
+  const Control unbounded_hi_ = Control::Constant(INFINITY);
+};
+
+}  // namespace jetddp
