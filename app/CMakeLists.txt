@@ -44,6 +44,7 @@ set_target_properties(jetddp_app_parsers jetddp_program jetddp_builtin_problems
 
 add_executable(jetddp_cli
   main.cpp
+  command_table.cpp
   solve_command.cpp
   compare_command.cpp
   grid_command.cpp

@@ -140,7 +140,7 @@ MpcRun closedLoop(const Problem& problem, const Plant& plant, const RunSettings&
   run.goal_reached = final_error <= goal_tolerance;
   JsonWriter w;
   w.field("problem", s.problem)
-      .field("solver", s.solver)
+      .field("solver", s.solver.name)
       .field("loss", to_string(s.control.loss))
       .field("beta", s.control.beta)
       .field("lambda", s.control.lambdaOrDefault())
@@ -190,8 +190,8 @@ MpcRun closedLoop(const Problem& problem, const Plant& plant, const RunSettings&
       "  per cycle      %.2f iterations (budget %d), %zu converged; solve time median %.1f "
       "us, p99 %.1f us, max %.1f us\n"
       "  real time      %.1f x faster than real time (%.3f s of solves for %g s)\n",
-      s.solver.c_str(), s.problem.c_str(), problem.knots, cycles, dt, cycles * dt, m.mass_error,
-      m.noise, m.push.empty() ? -1.0 : m.push_time, to_string(initial.status).c_str(),
+      s.solver.name.c_str(), s.problem.c_str(), problem.knots, cycles, dt, cycles * dt,
+      m.mass_error, m.noise, m.push.empty() ? -1.0 : m.push_time, to_string(initial.status).c_str(),
       initial.iterations, initial_time, final_error, goal_tolerance,
       run.goal_reached ? "reached" : "missed", tracking, zeros,
       static_cast<std::size_t>(cycles) * NU, exact, max_abs, violation,

@@ -90,26 +90,25 @@ bool hasFiniteBound(const RunSettings& s) {
 
 // For each solver, the earlier one it computes identically on this problem (SolverVariant),
 // or "" (NLopt solvers are never the same as a DDP one).
-std::vector<std::string> sameComputations(const std::vector<std::string>& solvers,
+std::vector<std::string> sameComputations(const std::vector<SolverChoice>& solvers,
                                           const RunSettings& s) {
   std::vector<std::string> same(solvers.size());
-  const bool bounded = hasFiniteBound(s), gaps = s.init != "rollout";
+  const bool bounded = hasFiniteBound(s), gaps = s.init.keepsStates();
   for (std::size_t i = 0; i < solvers.size(); ++i) {
-    if (!nloptAlgorithmOf(solvers[i]).empty()) continue;
-    const SolverVariant v = effectiveVariant(parseSolverKind(solvers[i]), bounded, gaps);
+    if (solvers[i].isNlopt()) continue;
+    const SolverVariant v = effectiveVariant(solvers[i].kind, bounded, gaps);
     for (std::size_t j = 0; j < i && same[i].empty(); ++j)
-      if (same[j].empty() && nloptAlgorithmOf(solvers[j]).empty() && solvers[j] != solvers[i] &&
-          effectiveVariant(parseSolverKind(solvers[j]), bounded, gaps) == v)
-        same[i] = solvers[j];
+      if (same[j].empty() && !solvers[j].isNlopt() && solvers[j].name != solvers[i].name &&
+          effectiveVariant(solvers[j].kind, bounded, gaps) == v)
+        same[i] = solvers[j].name;
   }
   return same;
 }
 
-std::string whySame(const std::string& a, const std::string& b, const RunSettings& s) {
-  const SolverKind ka = parseSolverKind(a), kb = parseSolverKind(b);
+std::string whySame(SolverKind ka, SolverKind kb, const RunSettings& s) {
   std::string why;
   if (isMultipleShooting(ka) != isMultipleShooting(kb))
-    why = "a feasible start (--init " + s.init + "): no gaps to close";
+    why = "a feasible start (--init " + s.init.name() + "): no gaps to close";
   if (isBoxConstrained(ka) != isBoxConstrained(kb))
     why += std::string(why.empty() ? "" : "; ") + "no finite control bound";
   return why;
@@ -126,68 +125,67 @@ std::string convergenceCsv(const std::vector<IterationRecord>& history) {
 }  // namespace
 
 int runCompareCommand(int argc, const char* const* argv, int first) {
-  return reportingErrors("compare", [&] {
-    ArgParser args;
-    declareCompareFlags(args);
-    args.parse(argc, argv, first);
-    if (args.has("--help")) {
-      std::cout << compareUsage();
-      return 0;
-    }
-    const ProblemEntry& entry = chosenProblem(args);
-    const RunSettings settings = readRunSettings(args, entry);
-    const std::vector<std::string> solvers =
-        splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs"));
-    if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
-    for (const auto& solver : solvers) checkSolverName(solver);
-    // Every solve runs before any file is touched: a run that fails part way leaves the
-    // previous run's files as they were.
-    std::vector<SolveSummary> rows;
-    std::vector<std::string> convergence;
-    const std::vector<std::string> same = sameComputations(solvers, settings);
-    const PreparedProblem problem = entry.prepare(args, settings);
-    for (std::size_t i = 0; i < solvers.size(); ++i) {
-      if (!same[i].empty()) {  // its twin's result, under its own name
-        const std::size_t twin = static_cast<std::size_t>(
-            std::find(solvers.begin(), solvers.end(), same[i]) - solvers.begin());
-        rows.push_back(rows[twin]);
-        rows.back().solver = solvers[i];
-        convergence.push_back(convergence[twin]);
-        continue;
-      }
-      const ProblemRun run = problem.solve(solvers[i], {}, nullptr);
-      rows.push_back(run.summary);
-      convergence.push_back(convergenceCsv(run.result.history));
-    }
-    const std::filesystem::path dir =
-        makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
-    for (std::size_t i = 0; i < solvers.size(); ++i)
-      writeFileAtomically(dir / ("convergence_" + fileSafe(solvers[i]) + ".csv"), convergence[i]);
-    writeFileAtomically(dir / "compare.csv", compareCsv(rows, same));
-    if (settings.json) {
-      std::cout << "[\n";
-      for (std::size_t i = 0; i < rows.size(); ++i) {
-        std::string json = summaryJson(rows[i]);
-        json.pop_back();  // the trailing newline
-        std::cout << json << (i + 1 < rows.size() ? ",\n" : "\n");
-      }
-      std::cout << "]\n";
-    } else {
-      std::cout << "jetddp compare on " << settings.problem << ", loss "
-                << to_string(settings.control.loss) << "\n"
-                << table(rows);
-    }
-    // With --json the note goes to stderr: stdout stays one JSON document.
-    for (std::size_t i = 0; i < solvers.size(); ++i)
-      if (!same[i].empty())
-        (settings.json ? std::cerr : std::cout)
-            << solvers[i] << " is the same computation as " << same[i] << " on this problem ("
-            << whySame(solvers[i], same[i], settings) << "): solved once\n";
-    // The program's exit-code contract: 0 only when every solver converged.
-    const bool all_converged =
-        std::all_of(rows.begin(), rows.end(), [](const SolveSummary& r) { return r.converged; });
-    return all_converged ? 0 : 3;
-  });
+  return runCommand(
+      "compare", declareCompareFlags, compareUsage, argc, argv, first, [&](const ArgParser& args) {
+        const ProblemEntry& entry = chosenProblem(args);
+        const RunSettings settings = readRunSettings(args, entry);
+        std::vector<SolverChoice> solvers;
+        for (const std::string& name : splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs")))
+          solvers.push_back(SolverChoice::parse(name));
+        if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
+        // Every solve runs before any file is touched: a run that fails part way leaves the
+        // previous run's files as they were.
+        std::vector<SolveSummary> rows;
+        std::vector<std::string> convergence;
+        const std::vector<std::string> same = sameComputations(solvers, settings);
+        const PreparedProblem problem = entry.prepare(args, settings);
+        for (std::size_t i = 0; i < solvers.size(); ++i) {
+          if (!same[i].empty()) {  // its twin's result, under its own name
+            const std::size_t twin = static_cast<std::size_t>(
+                std::find_if(solvers.begin(), solvers.end(),
+                             [&](const SolverChoice& c) { return c.name == same[i]; }) -
+                solvers.begin());
+            rows.push_back(rows[twin]);
+            rows.back().solver = solvers[i].name;
+            convergence.push_back(convergence[twin]);
+            continue;
+          }
+          const ProblemRun run = problem.solve(solvers[i], {}, nullptr);
+          rows.push_back(run.summary);
+          convergence.push_back(convergenceCsv(run.result.history));
+        }
+        const std::filesystem::path dir =
+            makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
+        for (std::size_t i = 0; i < solvers.size(); ++i)
+          writeFileAtomically(dir / ("convergence_" + fileSafe(solvers[i].name) + ".csv"),
+                              convergence[i]);
+        writeFileAtomically(dir / "compare.csv", compareCsv(rows, same));
+        if (settings.json) {
+          std::cout << "[\n";
+          for (std::size_t i = 0; i < rows.size(); ++i) {
+            std::string json = summaryJson(rows[i]);
+            json.pop_back();  // the trailing newline
+            std::cout << json << (i + 1 < rows.size() ? ",\n" : "\n");
+          }
+          std::cout << "]\n";
+        } else {
+          std::cout << "jetddp compare on " << settings.problem << ", loss "
+                    << to_string(settings.control.loss) << "\n"
+                    << table(rows);
+        }
+        // With --json the note goes to stderr: stdout stays one JSON document.
+        for (std::size_t i = 0; i < solvers.size(); ++i)
+          if (!same[i].empty())
+            (settings.json ? std::cerr : std::cout)
+                << solvers[i].name << " is the same computation as " << same[i]
+                << " on this problem ("
+                << whySame(solvers[i].kind, parseSolverKind(same[i]), settings)
+                << "): solved once\n";
+        // The program's exit-code contract: 0 only when every solver converged.
+        const bool all_converged = std::all_of(rows.begin(), rows.end(),
+                                               [](const SolveSummary& r) { return r.converged; });
+        return all_converged ? 0 : 3;
+      });
 }
 
 }  // namespace jetddp

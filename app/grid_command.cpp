@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,7 +19,9 @@
 
 #include "app/grid_axis.hpp"
 #include "app/grid_file.hpp"
+#include "app/ordered_rows.hpp"
 #include "app/run_settings.hpp"
+#include "app/scoped_interrupt.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
 
@@ -63,9 +63,6 @@ code 130). 2 on bad usage (nothing written), 1 on other errors.
 )";
 }
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void onInterrupt(int) { g_interrupted.store(true); }
-
 struct Cell {
   LossKind loss;
   double beta, lambda;
@@ -94,10 +91,10 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   GridConfiguration c;
   c.add("version", JETDDP_VERSION);
   c.add("problem", s.problem);
-  c.add("solver", s.solver);
+  c.add("solver", s.solver.name);
   c.add("T", std::to_string(s.knots));
   c.add("dt", shortest(s.dt));
-  c.add("integrator", s.integrator);
+  c.add("integrator", to_string(s.integrator));
   c.add("umin", joined(s.umin));
   c.add("umax", joined(s.umax));
   c.add("max_iter", std::to_string(s.options.max_iterations));
@@ -113,12 +110,13 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("smoothing_ratio", shortest(s.options.smoothing_ratio));
   c.add("smoothing_tol", shortest(s.options.smoothing_tolerance));
   c.add("smoothing_iter", std::to_string(s.options.smoothing_stage_iterations));
-  c.add("init", s.init);
+  c.add("init", s.init.name());
   c.add("clamp", s.options.clamp_controls ? "1" : "0");
   c.add("zero_tol", shortest(s.zero_tol));
   c.add("nlopt_ftol", shortest(s.nlopt.ftol_rel));
   c.add("lbfgs_memory", std::to_string(s.nlopt.lbfgs_memory));
   c.add("warm_start", warm ? "1" : "0");
+  if (!s.solver_options.empty()) c.add("solver_options", s.solver_options);  // as for groups
   if (!s.groups.empty()) {  // only then: earlier grid files stay resumable
     c.add("groups", s.groups);
     c.add("group_lambda", joined(s.group_lambda));
@@ -172,223 +170,224 @@ class Progress {
   std::chrono::steady_clock::time_point last_ = start_;
 };
 
+// What a grid run solves: its cells in order, those already in the file (--resume), and the
+// tasks the workers take (single cells, or with --warm-start the runs of cells that share loss
+// and beta, solved along lambda from the previous solution).
+struct GridPlan {
+  std::vector<Cell> cells;
+  std::vector<bool> skip;
+  int to_solve = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;  // [begin, end) of cells
+  GridConfiguration configuration;
+  ResumedGrid earlier;
+};
+
+GridPlan planGrid(const ArgParser& args, const ProblemEntry& entry, const RunSettings& settings,
+                  const std::string& out, bool warm) {
+  GridPlan plan;
+  std::vector<LossKind> losses;
+  for (const std::string& name : splitList(args.value("--loss", to_string(entry.default_loss)))) {
+    try {
+      losses.push_back(parseLossKind(name));
+    } catch (const InvalidInput& e) {
+      throw UsageError(e.what());
+    }
+  }
+  if (losses.empty()) throw UsageError("--loss needs at least one loss");
+  const std::vector<double> betas = args.has("--beta")
+                                        ? parseGridAxis(args.value("--beta", ""), "--beta")
+                                        : settings.control.beta;
+  for (LossKind loss : losses) {
+    const std::vector<double> lambdas = args.has("--lambda")
+                                            ? parseGridAxis(args.value("--lambda", ""), "--lambda")
+                                            : entry.defaults(loss).control.lambdaOrDefault();
+    for (double beta : betas)
+      for (double lambda : lambdas) plan.cells.push_back({loss, beta, lambda});
+  }
+  plan.configuration = gridConfiguration(args, entry, settings, warm);
+  if (args.has("--resume")) plan.earlier = readGridForResume(out, plan.configuration);
+  plan.skip.assign(plan.cells.size(), false);
+  for (std::size_t i = 0; i < plan.cells.size(); ++i) {
+    plan.skip[i] = plan.earlier.keys.count(plan.cells[i].key()) > 0;
+    plan.to_solve += plan.skip[i] ? 0 : 1;
+  }
+  for (std::size_t i = 0; i < plan.cells.size();) {
+    std::size_t j = i + 1;
+    while (warm && j < plan.cells.size() && plan.cells[j].loss == plan.cells[i].loss &&
+           plan.cells[j].beta == plan.cells[i].beta)
+      ++j;
+    plan.tasks.push_back({i, j});
+    i = j;
+  }
+  return plan;
+}
+
+// The run's settings for one cell.
+RunSettings cellSettings(const RunSettings& settings, const Cell& cell) {
+  RunSettings s = settings;
+  s.control.loss = cell.loss;
+  s.control.beta = {cell.beta};
+  s.control.lambda = {cell.lambda};
+  return s;
+}
+
+// A temporary file beside `out`, removed at the end of the scope unless committed.
+class GridFile {
+ public:
+  explicit GridFile(const std::string& out)
+      : out_(out),
+        temporary_(out + ".tmp-" + std::to_string(static_cast<long long>(::getpid()))),
+        file_(temporary_, std::ios::trunc) {
+    if (!file_.good()) throw OutputError(concat("cannot write ", out));
+  }
+  ~GridFile() {
+    std::error_code ignored;
+    if (!committed_) std::filesystem::remove(temporary_, ignored);
+  }
+  std::ofstream& stream() { return file_; }
+
+  // The commit step: the temporary file replaces `out` when the grid is complete, or when an
+  // interrupted one loses nothing by it (a new file, or --resume: the earlier rows are in the
+  // temporary file); otherwise an earlier result of another run stays as it was and the rows
+  // go beside it, to `out`.interrupted. Returns the path written.
+  std::string commit(bool complete, bool resume) {
+    file_.close();
+    if (!file_.good()) throw OutputError(concat("cannot write ", out_));
+    std::error_code exists_error;
+    const bool replace = complete || resume || !std::filesystem::exists(out_, exists_error);
+    const std::string target = replace ? out_ : out_ + ".interrupted";
+    std::error_code ec;
+    std::filesystem::rename(temporary_, target, ec);
+    if (ec) throw OutputError(concat("cannot write ", target, ": ", ec.message()));
+    committed_ = true;
+    return target;
+  }
+
+ private:
+  std::string out_, temporary_;
+  std::ofstream file_;
+  bool committed_ = false;
+};
+
 }  // namespace
 
 int runGridCommand(int argc, const char* const* argv, int first) {
-  return reportingErrors("grid", [&] {
-    ArgParser args;
-    declareGridFlags(args);
-    args.parse(argc, argv, first);
-    if (args.has("--help")) {
-      std::cout << gridUsage();
-      return 0;
-    }
-    if (args.has("--json"))
-      throw UsageError("--json does not apply to grid (the rows go to --out as CSV)");
-    if (args.has("--verbose"))
-      throw UsageError(
-          "--verbose does not apply to grid (cells run in parallel; --quiet hides "
-          "the progress)");
-    const ProblemEntry& entry = chosenProblem(args);
-    RunSettings settings = readRunSettings(args, entry, true);
-    checkSolverName(settings.solver);
-    const int jobs = args.integer("--jobs", 1, 1, 256);
-    const std::string out = settings.out.empty() ? "grid.csv" : settings.out;
-    const bool warm = args.has("--warm-start");
+  return runCommand(
+      "grid", declareGridFlags, gridUsage, argc, argv, first, [&](const ArgParser& args) {
+        if (args.has("--json"))
+          throw UsageError("--json does not apply to grid (the rows go to --out as CSV)");
+        if (args.has("--verbose"))
+          throw UsageError(
+              "--verbose does not apply to grid (cells run in parallel; --quiet hides "
+              "the progress)");
+        const ProblemEntry& entry = chosenProblem(args);
+        const RunSettings settings = readRunSettings(args, entry, true);
+        const int jobs = args.integer("--jobs", 1, 1, 256);
+        const std::string out = settings.out.empty() ? "grid.csv" : settings.out;
+        const bool warm = args.has("--warm-start");
+        const GridPlan plan = planGrid(args, entry, settings, out, warm);
+        const std::vector<Cell>& cells = plan.cells;
+        if (!plan.earlier.note.empty()) std::cerr << "jetddp grid: " << plan.earlier.note << "\n";
+        // Nothing is touched before the inputs are known to be good: the first cell's problem is
+        // built here (bad values, a missing URDF fail now). Rows then go to a temporary file
+        // beside `out` (holding the earlier rows with --resume), committed at the end.
+        if (!cells.empty()) entry.prepare(args, cellSettings(settings, cells[0]));
+        GridFile file(out);
+        file.stream() << plan.configuration.line() << '\n'
+                      << kGridHeader << '\n'
+                      << plan.earlier.rows << std::flush;
 
-    std::vector<LossKind> losses;
-    for (const std::string& name : splitList(args.value("--loss", to_string(entry.default_loss)))) {
-      try {
-        losses.push_back(parseLossKind(name));
-      } catch (const InvalidInput& e) {
-        throw UsageError(e.what());
-      }
-    }
-    if (losses.empty()) throw UsageError("--loss needs at least one loss");
-    const std::vector<double> betas = args.has("--beta")
-                                          ? parseGridAxis(args.value("--beta", ""), "--beta")
-                                          : settings.control.beta;
-    std::vector<Cell> cells;
-    for (LossKind loss : losses) {
-      std::vector<double> lambdas;
-      lambdas = args.has("--lambda") ? parseGridAxis(args.value("--lambda", ""), "--lambda")
-                                     : entry.defaults(loss).control.lambdaOrDefault();
-      for (double beta : betas)
-        for (double lambda : lambdas) cells.push_back({loss, beta, lambda});
-    }
+        OrderedRows rows(cells.size());
+        std::atomic<std::size_t> next_task{0};
+        std::atomic<int> converged_cells{0};
+        // Why the workers stop early: Ctrl-C, or another worker's error (kept apart: only the
+        // first is an interruption of the run).
+        const ScopedInterrupt interrupt;
+        std::atomic<bool> failed{false};
+        std::mutex error_mutex;
+        std::string worker_error;
+        const auto stopping = [&] { return interrupt.requested() || failed.load(); };
 
-    const GridConfiguration configuration = gridConfiguration(args, entry, settings, warm);
-    const ResumedGrid earlier =
-        args.has("--resume") ? readGridForResume(out, configuration) : ResumedGrid{};
-    if (!earlier.note.empty()) std::cerr << "jetddp grid: " << earlier.note << "\n";
-    const std::set<std::string>& have = earlier.keys;
-    std::vector<bool> skip(cells.size(), false);
-    int to_solve = 0;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      skip[i] = have.count(cells[i].key()) > 0;
-      to_solve += skip[i] ? 0 : 1;
-    }
-    // Nothing is touched before the inputs are known to be good: the first cell's problem is
-    // built here (bad values, a missing URDF fail now). Rows then go to a temporary file
-    // beside `out` (holding the earlier rows with --resume) that replaces `out` only when the
-    // grid is complete, or, when interrupted, if that loses nothing (see below).
-    if (!cells.empty()) {
-      RunSettings first_cell = settings;
-      first_cell.control.loss = cells[0].loss;
-      first_cell.control.beta = {cells[0].beta};
-      first_cell.control.lambda = {cells[0].lambda};
-      entry.prepare(args, first_cell);
-    }
-    const std::string temporary =
-        out + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-    struct RemoveUnlessKept {
-      std::string path;
-      bool keep = false;
-      ~RemoveUnlessKept() {
-        std::error_code ignored;
-        if (!keep) std::filesystem::remove(path, ignored);
-      }
-    } cleanup{temporary};
-    std::ofstream file(temporary, std::ios::trunc);
-    if (!file.good()) throw OutputError(concat("cannot write ", out));
-    file << configuration.line() << '\n' << kGridHeader << '\n' << earlier.rows << std::flush;
+        // One cell's row, or "" when the solve was stopped (no row for it).
+        auto solveCell = [&](std::size_t i, std::vector<double>& previous) {
+          const RunSettings cell = cellSettings(settings, cells[i]);
+          // Each cell builds its own problem (its loss differs), so cells share nothing mutable.
+          const PreparedProblem problem = entry.prepare(args, cell);
+          const ProblemRun run = problem.solve(cell.solver, warm ? previous : std::vector<double>{},
+                                               [&](const IterationRecord&) { return !stopping(); });
+          if (run.result.status == SolverStatus::StoppedByCallback) return std::string();
+          previous = run.controls;
+          if (run.summary.converged) ++converged_cells;
+          return gridRow(cells[i].loss, cells[i].beta, cells[i].lambda, run.summary);
+        };
 
-    // Tasks: single cells, or with --warm-start the runs of cells that share loss and beta
-    // (solved in order along lambda, each from the previous solution).
-    std::vector<std::pair<std::size_t, std::size_t>> tasks;  // [begin, end) of cells
-    for (std::size_t i = 0; i < cells.size();) {
-      std::size_t j = i + 1;
-      while (warm && j < cells.size() && cells[j].loss == cells[i].loss &&
-             cells[j].beta == cells[i].beta)
-        ++j;
-      tasks.push_back({i, j});
-      i = j;
-    }
-
-    std::vector<std::string> rows(cells.size());
-    std::vector<bool> done(cells.size(), false);
-    std::mutex mutex;
-    std::condition_variable changed;
-    std::atomic<std::size_t> next_task{0};
-    std::atomic<int> converged_cells{0};
-    std::string worker_error;
-
-    auto solveCell = [&](std::size_t i, std::vector<double>& previous) {
-      RunSettings cell = settings;
-      cell.control.loss = cells[i].loss;
-      cell.control.beta = {cells[i].beta};
-      cell.control.lambda = {cells[i].lambda};
-      // Each cell builds its own problem (its loss differs), so cells share nothing mutable.
-      const PreparedProblem problem = entry.prepare(args, cell);
-      const ProblemRun run =
-          problem.solve(cell.solver, warm ? previous : std::vector<double>{},
-                        [](const IterationRecord&) { return !g_interrupted.load(); });
-      if (run.result.status == SolverStatus::StoppedByCallback) return std::string();  // no row
-      previous = run.controls;
-      if (run.summary.converged) ++converged_cells;
-      return gridRow(cells[i].loss, cells[i].beta, cells[i].lambda, run.summary);
-    };
-
-    auto worker = [&] {
-      try {
-        for (std::size_t t; !g_interrupted.load() && (t = next_task++) < tasks.size();) {
-          std::vector<double> previous;
-          // A warm-started run goes from its largest lambda down, like jetddp path: a warm
-          // start stays in its neighbour's basin, and the sparse ones serve the denser problems
-          // well while the dense ones do not (docs/lambda_paths.md). Rows keep the cell order.
-          std::vector<std::size_t> order;
-          for (std::size_t i = tasks[t].first; i < tasks[t].second; ++i) order.push_back(i);
-          std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return cells[a].lambda > cells[b].lambda;
-          });
-          for (std::size_t i : order) {
-            if (g_interrupted.load()) break;
-            const std::string row = skip[i] ? std::string() : solveCell(i, previous);
-            if (!skip[i] && row.empty()) break;  // interrupted mid-cell
-            const std::lock_guard<std::mutex> lock(mutex);
-            rows[i] = row;
-            done[i] = true;
-            changed.notify_all();
+        auto worker = [&] {
+          try {
+            for (std::size_t t; !stopping() && (t = next_task++) < plan.tasks.size();) {
+              std::vector<double> previous;
+              // A warm-started run goes from its largest lambda down, like jetddp path: a warm
+              // start stays in its neighbour's basin, and the sparse ones serve the denser problems
+              // well while the dense ones do not (docs/lambda_paths.md). Rows keep the cell order.
+              std::vector<std::size_t> order;
+              for (std::size_t i = plan.tasks[t].first; i < plan.tasks[t].second; ++i)
+                order.push_back(i);
+              std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+                return cells[a].lambda > cells[b].lambda;
+              });
+              for (std::size_t i : order) {
+                if (stopping()) break;
+                std::string row = plan.skip[i] ? std::string() : solveCell(i, previous);
+                if (!plan.skip[i] && row.empty()) break;  // stopped mid-cell
+                rows.deliver(i, std::move(row));
+              }
+            }
+          } catch (const std::exception& e) {
+            {
+              const std::lock_guard<std::mutex> lock(error_mutex);
+              if (worker_error.empty()) worker_error = e.what();
+            }
+            failed.store(true);
+            rows.wake();
           }
-        }
-      } catch (const std::exception& e) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (worker_error.empty()) worker_error = e.what();
-        g_interrupted.store(true);
-        changed.notify_all();
-      }
-    };
+        };
 
-    g_interrupted.store(false);
-    auto* previous_handler = std::signal(SIGINT, onInterrupt);
-    std::vector<std::thread> pool;
-    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(tasks.size())); ++k)
-      pool.emplace_back(worker);
-
-    // Write rows in cell order as the prefix completes.
-    Progress progress(to_solve, args.has("--quiet"));
-    std::size_t written = 0;
-    int solved = 0;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      while (written < cells.size()) {
-        changed.wait_for(lock, std::chrono::milliseconds(200));
-        while (written < cells.size() && done[written]) {
-          if (!skip[written]) {
-            file << rows[written] << std::flush;
-            ++solved;
-          }
-          ++written;
+        std::vector<std::thread> pool;
+        for (int k = 0; k < std::min<int>(jobs, static_cast<int>(plan.tasks.size())); ++k)
+          pool.emplace_back(worker);
+        // The ordered writer: rows in cell order as the prefix completes.
+        Progress progress(plan.to_solve, args.has("--quiet"));
+        const auto solved_cell = [&](std::size_t i) { return !plan.skip[i]; };
+        int solved = 0;
+        while (!rows.complete() && !stopping()) {
+          solved += rows.waitAndWrite(file.stream(), solved_cell, std::chrono::milliseconds(200));
+          progress.update(solved);
         }
-        progress.update(solved);
-        if (g_interrupted.load()) break;
-      }
-    }
-    for (auto& thread : pool) thread.join();
-    // Cells finished after the interrupt, still in order.
-    while (written < cells.size() && done[written]) {
-      if (!skip[written]) {
-        file << rows[written];
-        ++solved;
-      }
-      ++written;
-    }
-    file.close();
-    std::signal(SIGINT, previous_handler);
-    if (!file.good()) throw OutputError(concat("cannot write ", out));
-    if (!worker_error.empty()) throw InvalidInput(worker_error);
-    progress.update(solved, true);
-    const bool complete = written == cells.size();
-    // An interrupted grid replaces `out` only when that loses nothing (a new file, or
-    // --resume: the earlier rows are in the temporary file); an earlier result of another run
-    // stays as it was and the rows solved go beside it.
-    std::error_code exists_error;
-    const bool replace =
-        complete || args.has("--resume") || !std::filesystem::exists(out, exists_error);
-    const std::string target = replace ? out : out + ".interrupted";
-    std::error_code ec;
-    std::filesystem::rename(temporary, target, ec);
-    if (ec) throw OutputError(concat("cannot write ", target, ": ", ec.message()));
-    cleanup.keep = true;
-    if (!complete) {
-      std::cerr << "jetddp grid: interrupted; " << solved << " of " << to_solve
-                << " cells written to " << target
-                << (replace ? " (rerun with --resume to finish)"
-                            : concat(" (", out, " is unchanged; move ", target,
-                                     " there and rerun with --resume to finish)"))
-                << "\n";
-      return 130;
-    }
-    if (!args.has("--quiet"))
-      std::cerr << "jetddp grid: " << solved << " cells solved (" << converged_cells.load()
-                << " converged)"
-                << (to_solve < static_cast<int>(cells.size())
-                        ? concat(", ", cells.size() - static_cast<std::size_t>(to_solve),
-                                 " already in the file")
-                        : std::string())
-                << "; " << out << "\n";
-    return 0;
-  });
+        for (auto& thread : pool) thread.join();
+        solved += rows.writeReady(file.stream(), solved_cell);  // finished after the interrupt
+        if (failed.load()) throw InvalidInput(worker_error);
+        progress.update(solved, true);
+        const bool complete = rows.complete();
+        const std::string target = file.commit(complete, args.has("--resume"));
+        if (!complete) {
+          const bool replaced = target == out;
+          std::cerr << "jetddp grid: interrupted; " << solved << " of " << plan.to_solve
+                    << " cells written to " << target
+                    << (replaced ? " (rerun with --resume to finish)"
+                                 : concat(" (", out, " is unchanged; move ", target,
+                                          " there and rerun with --resume to finish)"))
+                    << "\n";
+          return 130;
+        }
+        if (!args.has("--quiet"))
+          std::cerr << "jetddp grid: " << solved << " cells solved (" << converged_cells.load()
+                    << " converged)"
+                    << (plan.to_solve < static_cast<int>(cells.size())
+                            ? concat(", ", cells.size() - static_cast<std::size_t>(plan.to_solve),
+                                     " already in the file")
+                            : std::string())
+                    << "; " << out << "\n";
+        return 0;
+      });
 }
 
 }  // namespace jetddp

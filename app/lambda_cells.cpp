@@ -28,7 +28,6 @@ PathSweep pathSweep(const ArgParser& args, const ProblemEntry& entry, std::vecto
   PathSweep sweep;
   RunSettings& settings = sweep.settings;
   settings = readRunSettings(args, entry, true);
-  checkSolverName(settings.solver);
   LossKind loss = entry.default_loss;
   if (args.has("--loss")) {
     try {

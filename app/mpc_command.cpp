@@ -72,55 +72,48 @@ Exit code: 0 goal reached, 3 missed, 2 bad usage, 1 other errors.
 }
 
 int runMpcCommand(int argc, const char* const* argv, int first) {
-  return reportingErrors("mpc", [&] {
-    ArgParser args;
-    declareMpcFlags(args);
-    args.parse(argc, argv, first);
-    if (args.has("--help")) {
-      std::cout << mpcUsage();
-      return 0;
-    }
-    for (const char* flag : {"--T", "--init"})
-      if (args.has(flag))
-        throw UsageError(std::string(flag) +
-                         " does not apply to mpc (the horizon is --horizon; "
-                         "each cycle starts from the last solution)");
-    const ProblemEntry& entry = chosenProblem(args);
-    if (!entry.mpc)
-      throw UsageError("mpc: --problem " + entry.name + " has no closed loop (choose one of " +
-                       problemsWithMpc() + ")");
-    RunSettings settings = readRunSettings(args, entry);
-    if (!settings.groups.empty())
-      throw UsageError("--groups does not apply to mpc (its problems are built per cycle)");
-    checkSolverName(settings.solver);
-    if (!nloptAlgorithmOf(settings.solver).empty())
-      throw UsageError("mpc: --solver " + settings.solver + " is not a DDP-family solver");
-    MpcSettings m;
-    m.horizon = args.integer("--horizon", entry.mpc_horizon, 2, entry.max_knots);
-    settings.knots = m.horizon;
-    // At most 1e4 s: a million control cycles of the cart-pole (dt 0.01 s), minutes of work.
-    m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e4, true});
-    m.iterations = args.integer("--iterations", m.iterations, 1, 100000);
-    m.max_time = args.number("--max-time", m.max_time, {0.0, HUGE_VAL, true});
-    m.mass_error = args.number("--mass-error", 0.0, {-1.0, 100.0, true});
-    m.noise = args.number("--noise", 0.0, nonNegative());
-    m.seed = static_cast<unsigned long long>(args.integer("--seed", 1, 0, INT_MAX));
-    m.push = args.numbers("--push", {});
-    m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0, nonNegative());
-    const std::string reg =
-        args.value("--regularization", entry.mpc_carry_regularization ? "carry" : "restart");
-    if (reg != "carry" && reg != "restart")
-      throw UsageError("--regularization: expected restart or carry, got '" + reg + "'");
-    m.carry_regularization = reg == "carry";
-    const MpcRun run = entry.mpc(args, settings, m);
-    if (!settings.out.empty()) {
-      const std::filesystem::path dir = makeOutputDirectory(settings.out);
-      writeFileAtomically(dir / "closed_loop.csv", run.closed_loop_csv);
-      writeFileAtomically(dir / "summary.json", run.summary_json);
-    }
-    std::cout << (settings.json ? run.summary_json : run.summary_text);
-    return run.goal_reached ? 0 : 3;
-  });
+  return runCommand(
+      "mpc", declareMpcFlags, mpcUsage, argc, argv, first, [&](const ArgParser& args) {
+        for (const char* flag : {"--T", "--init"})
+          if (args.has(flag))
+            throw UsageError(std::string(flag) +
+                             " does not apply to mpc (the horizon is --horizon; "
+                             "each cycle starts from the last solution)");
+        const ProblemEntry& entry = chosenProblem(args);
+        if (!entry.mpc)
+          throw UsageError("mpc: --problem " + entry.name + " has no closed loop (choose one of " +
+                           problemsWithMpc() + ")");
+        RunSettings settings = readRunSettings(args, entry);
+        if (!settings.groups.empty())
+          throw UsageError("--groups does not apply to mpc (its problems are built per cycle)");
+        if (settings.solver.isNlopt())
+          throw UsageError("mpc: --solver " + settings.solver.name + " is not a DDP-family solver");
+        MpcSettings m;
+        m.horizon = args.integer("--horizon", entry.mpc_horizon, 2, entry.max_knots);
+        settings.knots = m.horizon;
+        // At most 1e4 s: a million control cycles of the cart-pole (dt 0.01 s), minutes of work.
+        m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e4, true});
+        m.iterations = args.integer("--iterations", m.iterations, 1, 100000);
+        m.max_time = args.number("--max-time", m.max_time, {0.0, HUGE_VAL, true});
+        m.mass_error = args.number("--mass-error", 0.0, {-1.0, 100.0, true});
+        m.noise = args.number("--noise", 0.0, nonNegative());
+        m.seed = static_cast<unsigned long long>(args.integer("--seed", 1, 0, INT_MAX));
+        m.push = args.numbers("--push", {});
+        m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0, nonNegative());
+        const std::string reg =
+            args.value("--regularization", entry.mpc_carry_regularization ? "carry" : "restart");
+        if (reg != "carry" && reg != "restart")
+          throw UsageError("--regularization: expected restart or carry, got '" + reg + "'");
+        m.carry_regularization = reg == "carry";
+        const MpcRun run = entry.mpc(args, settings, m);
+        if (!settings.out.empty()) {
+          const std::filesystem::path dir = makeOutputDirectory(settings.out);
+          writeFileAtomically(dir / "closed_loop.csv", run.closed_loop_csv);
+          writeFileAtomically(dir / "summary.json", run.summary_json);
+        }
+        std::cout << (settings.json ? run.summary_json : run.summary_text);
+        return run.goal_reached ? 0 : 3;
+      });
 }
 
 }  // namespace jetddp

@@ -63,56 +63,52 @@ std::string shortNumber(double v) {
 }  // namespace
 
 int runPathCommand(int argc, const char* const* argv, int first) {
-  return reportingErrors("path", [&] {
-    ArgParser args;
-    declarePathFlags(args);
-    args.parse(argc, argv, first);
-    if (args.has("--help")) {
-      std::cout << pathUsage();
-      return 0;
-    }
-    if (!args.has("--lambda"))
-      throw UsageError("--lambda is required (a list L1,L2,.. or a log range FIRST:LAST:COUNT)");
-    if (args.has("--json"))
-      throw UsageError("--json does not apply to path (the rows go to DIR/path.csv)");
-    const ProblemEntry& entry = chosenProblem(args);
-    const PathSweep sweep = pathSweep(
-        args, entry, parseGridAxis(args.value("--lambda", ""), "--lambda"), args.has("--upwards"));
-    const RunSettings& settings = sweep.settings;
-    const std::vector<double>& lambdas = sweep.lambdas;
-    const std::string out = settings.out.empty() ? "path" : settings.out;
-    const bool quiet = args.has("--quiet");
+  return runCommand(
+      "path", declarePathFlags, pathUsage, argc, argv, first, [&](const ArgParser& args) {
+        if (!args.has("--lambda"))
+          throw UsageError(
+              "--lambda is required (a list L1,L2,.. or a log range FIRST:LAST:COUNT)");
+        if (args.has("--json"))
+          throw UsageError("--json does not apply to path (the rows go to DIR/path.csv)");
+        const ProblemEntry& entry = chosenProblem(args);
+        const PathSweep sweep =
+            pathSweep(args, entry, parseGridAxis(args.value("--lambda", ""), "--lambda"),
+                      args.has("--upwards"));
+        const RunSettings& settings = sweep.settings;
+        const std::vector<double>& lambdas = sweep.lambdas;
+        const std::string out = settings.out.empty() ? "path" : settings.out;
+        const bool quiet = args.has("--quiet");
 
-    // Nothing is touched before the inputs are known to be good: the first lambda's problem
-    // is built here (bad values, a missing URDF fail now).
-    RunSettings first_cell = settings;
-    first_cell.control.lambda = {lambdas.front()};
-    entry.prepare(args, first_cell);
+        // Nothing is touched before the inputs are known to be good: the first lambda's problem
+        // is built here (bad values, a missing URDF fail now).
+        RunSettings first_cell = settings;
+        first_cell.control.lambda = {lambdas.front()};
+        entry.prepare(args, first_cell);
 
-    PathOptions options;
-    options.both_directions = args.has("--both-directions");
-    if (!quiet)
-      options.progress = [](const PathCell& c, int done, int total) {
-        std::cerr << pathProgressLine("jetddp path", c, done, total) << std::flush;
-      };
-    const PathResult path =
-        solveLambdaPath(lambdas, programPathCells(args, entry, settings), options);
+        PathOptions options;
+        options.both_directions = args.has("--both-directions");
+        if (!quiet)
+          options.progress = [](const PathCell& c, int done, int total) {
+            std::cerr << pathProgressLine("jetddp path", c, done, total) << std::flush;
+          };
+        const PathResult path =
+            solveLambdaPath(lambdas, programPathCells(args, entry, settings), options);
 
-    std::ostringstream csv;
-    csv << kPathHeader << '\n';
-    int converged = 0;
-    for (const PathCell& c : path.cells) {
-      csv << pathCsvRow(c);
-      converged += c.summary.converged ? 1 : 0;
-    }
-    const std::filesystem::path dir = makeOutputDirectory(out);
-    writeFileAtomically(dir / "path.csv", csv.str());
-    if (!quiet)
-      std::cerr << "jetddp path: " << path.cells.size() << " lambdas, " << path.solves
-                << " solves in " << shortNumber(path.time_s) << " s (" << converged
-                << " converged); " << (dir / "path.csv").string() << "\n";
-    return 0;
-  });
+        std::ostringstream csv;
+        csv << kPathHeader << '\n';
+        int converged = 0;
+        for (const PathCell& c : path.cells) {
+          csv << pathCsvRow(c);
+          converged += c.summary.converged ? 1 : 0;
+        }
+        const std::filesystem::path dir = makeOutputDirectory(out);
+        writeFileAtomically(dir / "path.csv", csv.str());
+        if (!quiet)
+          std::cerr << "jetddp path: " << path.cells.size() << " lambdas, " << path.solves
+                    << " solves in " << shortNumber(path.time_s) << " s (" << converged
+                    << " converged); " << (dir / "path.csv").string() << "\n";
+        return 0;
+      });
 }
 
 }  // namespace jetddp

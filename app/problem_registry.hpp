@@ -1,8 +1,8 @@
 // The built-in problems of the program, each registered once by its own file in
 // app/problems/: name, description, its own flags, its recommended settings, and a factory.
 //
-// The commands (solve, compare, grid) know no problem by name: they look the entry up, read
-// the settings with its defaults (app/run_settings.hpp), and call prepare() to build the
+// The commands (solve, compare, grid, path, mpc) know no problem by name: they look the entry up,
+// read the settings with its defaults (app/run_settings.hpp), and call prepare() to build the
 // problem; the returned PreparedProblem solves it with any solver, as often as asked. Each
 // problem's file instantiates the solvers for its model once (app/run_solver.hpp), so adding
 // a problem is one file (plus its line in app/CMakeLists.txt).
@@ -10,7 +10,7 @@
 //   JETDDP_REGISTER_PROBLEM(cartPoleEntry);            // in app/problems/cartpole.cpp
 //   const ProblemEntry& e = jetddp::findProblem("cartpole");
 //   PreparedProblem p = e.prepare(args, settings);
-//   ProblemRun run = p.solve("boxfddp", {}, {});
+//   ProblemRun run = p.solve(SolverChoice::parse("boxfddp"), {}, {});
 #pragma once
 
 #include <functional>
@@ -22,12 +22,14 @@
 #include "core/solver_status.hpp"
 #include "io/run_summary.hpp"
 #include "losses/loss_kind.hpp"
+#include "models/integrators.hpp"
 #include "problems/control_loss_settings.hpp"
 #include "solvers/solver_options.hpp"
 
 namespace jetddp {
 
 struct RunSettings;
+struct SolverChoice;
 
 // What a problem uses when a flag is not given.
 struct ProblemDefaults {
@@ -35,7 +37,7 @@ struct ProblemDefaults {
   ControlLossSettings control;  // loss, beta, lambda (for that loss)
   int knots = 0;
   double dt = 0.0;
-  std::string integrator;  // "euler" | "semi-implicit-euler" | "rk4"
+  Integrator integrator = Integrator::ExplicitEuler;
   std::vector<double> umin, umax;
 };
 
@@ -59,7 +61,7 @@ using IterationCallback = std::function<bool(const IterationRecord&)>;
 struct PreparedProblem {
   // `start`: initial controls, knot-major ((knots - 1) x nu values) or empty (the problem's
   // own initial guess).
-  std::function<ProblemRun(const std::string& solver, const std::vector<double>& start,
+  std::function<ProblemRun(const SolverChoice& solver, const std::vector<double>& start,
                            const IterationCallback& callback)>
       solve;
 };

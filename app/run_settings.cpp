@@ -9,6 +9,7 @@
 
 #include "losses/elementwise_loss.hpp"
 #include "models/integrators.hpp"
+#include "solvers/solver_option_fields.hpp"
 
 namespace jetddp {
 
@@ -51,8 +52,7 @@ std::string defaultOf(const std::function<std::string(const ProblemDefaults&)>& 
 std::string lambdaHelp() {
   return perProblem([](const ProblemEntry& e) {
     std::string out;
-    for (LossKind loss : {LossKind::Huber, LossKind::PseudoHuber, LossKind::SmoothL1, LossKind::L1,
-                          LossKind::L2, LossKind::L1L2})
+    for (LossKind loss : LossKind::all())
       out += (out.empty() ? "" : " ") + to_string(loss) + "=" +
              joined(e.defaults(loss).control.lambdaOrDefault());
     return "(" + out + ")";
@@ -94,10 +94,13 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                   "ddp | ilqr | fddp | boxddp | boxfddp | lbfgs | nlopt:<ALGORITHM> (any "
                   "gradient-based NLopt algorithm, e.g. nlopt:LD_MMA)",
                   defaultOf([](const ProblemDefaults& d) { return to_string(d.options.kind); })});
-  args.declare({"--loss", "L",
-                "control loss: l2 | l1 | smoothl1 | huber | pseudohuber | l1l2 (the elastic net "
-                "lambda |u| + lambda2 u^2)",
-                perProblem([](const ProblemEntry& e) { return to_string(e.default_loss); })});
+  args.declare(
+      {"--solver-options", "NAME=V[,..]",
+       "any SolverOptions field by name, after the flags above (" + solverOptionNames() + ")", ""});
+  args.declare(
+      {"--loss", "L",
+       "control loss: " + lossNames(" | ") + " (l1l2: the elastic net lambda |u| + lambda2 u^2)",
+       perProblem([](const ProblemEntry& e) { return to_string(e.default_loss); })});
   args.declare({"--beta", "B[,B..]", "loss shape, one value or one per control",
                 defaultOf([](const ProblemDefaults& d) { return joined(d.control.beta); })});
   args.declare({"--lambda", "L[,L..]",
@@ -126,7 +129,7 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 defaultOf([](const ProblemDefaults& d) { return format(d.dt); })});
   args.declare({"--integrator", "I",
                 "euler | semi-implicit-euler | rk4 (fixed for the rigid bodies)",
-                defaultOf([](const ProblemDefaults& d) { return d.integrator; })});
+                defaultOf([](const ProblemDefaults& d) { return to_string(d.integrator); })});
   args.declare({"--umin", "U[,U..]", "lower control bounds, one value or one per control",
                 defaultOf([](const ProblemDefaults& d) { return joined(d.umin); })});
   args.declare(
@@ -237,8 +240,8 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
                             ? problem.default_loss
                             : parsed(parseLossKind, args.value("--loss", ""));
   const ProblemDefaults d = problem.defaults(loss);
-  s.solver = args.value("--solver", to_string(d.options.kind));
-  if (args.has("--solver")) checkSolverName(s.solver);
+  s.solver = args.has("--solver") ? SolverChoice::parse(args.value("--solver", ""))
+                                  : SolverChoice::of(d.options.kind);
   s.options = d.options;
   const int max_iter = args.integer("--max-iter", d.options.max_iterations, 1, kMaxIterations);
   s.options.max_iterations = max_iter;
@@ -270,9 +273,9 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
     s.control.beta = args.numbers("--beta", s.control.beta, positive());
     s.control.lambda = args.numbers("--lambda", s.control.lambdaOrDefault(), nonNegative());
   }
-  if (args.has("--lambda2") && loss != LossKind::L1L2 && !loss_from_caller)
+  if (args.has("--lambda2") && !loss.takesLambda2() && !loss_from_caller)
     throw UsageError("--lambda2 applies to --loss l1l2 only, not " + to_string(loss));
-  if (loss == LossKind::L1L2 || loss_from_caller)
+  if (loss.takesLambda2() || loss_from_caller)
     s.control.lambda2 = args.numbers("--lambda2", {kDefaultLambda2}, nonNegative());
   s.control.hessian_floor = args.number("--hessian-floor", kDefaultHessianFloor, nonNegative());
   s.control.curvature = parsed(parseCurvatureModel, args.value("--curvature", "exact"));
@@ -281,8 +284,9 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   s.dt = args.number("--dt", d.dt, positive());
   if (args.has("--integrator") && !problem.integrator_choice)
     throw UsageError("--integrator does not apply to --problem " + problem.name +
-                     " (it integrates with " + d.integrator + ")");
-  s.integrator = to_string(parsed(parseIntegrator, args.value("--integrator", d.integrator)));
+                     " (it integrates with " + to_string(d.integrator) + ")");
+  s.integrator = args.has("--integrator") ? parsed(parseIntegrator, args.value("--integrator", ""))
+                                          : d.integrator;
   s.zero_tol = args.number("--zero-tol", 1e-2, nonNegative());
   s.groups = args.value("--groups", "");
   if (args.has("--groups") && s.groups.empty())
@@ -292,11 +296,7 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   s.group_lambda = args.numbers("--group-lambda", {1.0}, nonNegative());
   s.json = args.has("--json");
   s.out = args.value("--out", "");
-  s.init = args.value("--init", "rollout");
-  if (s.init != "rollout" && s.init != "hold" && s.init != "interpolate" &&
-      !std::filesystem::is_regular_file(s.init))
-    throw UsageError("--init: '" + s.init +
-                     "' is neither rollout, hold, interpolate nor an existing trajectory.csv");
+  s.init = InitChoice::parse(args.value("--init", "rollout"));
   s.umin = boundsFlag(args, "--umin", d.umin);
   s.umax = boundsFlag(args, "--umax", d.umax);
   const std::size_t n = std::max(s.umin.size(), s.umax.size());
@@ -307,29 +307,22 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
     if (lo > hi)
       throw UsageError(concat("--umin ", lo, " is above --umax ", hi, " for control ", i));
   }
-  s.options.validate();
+  // Last: any SolverOptions field by name, over the flags above.
+  s.solver_options = args.value("--solver-options", "");
+  parsed(
+      [&](const std::string& text) {
+        setSolverOptions(s.options, text);
+        return 0;
+      },
+      s.solver_options);
+  try {
+    s.options.validate();
+  } catch (const InvalidInput& e) {
+    if (s.solver_options.empty()) throw;
+    throw UsageError(concat("--solver-options: ", e.what()));
+  }
   s.nlopt.validate();
   return s;
-}
-
-std::string nloptAlgorithmOf(const std::string& solver) {
-  if (solver == "lbfgs") return "LD_LBFGS";
-  if (solver.rfind("nlopt:", 0) == 0) return solver.substr(6);
-  return "";
-}
-
-void checkSolverName(const std::string& solver) {
-  const std::string algorithm = nloptAlgorithmOf(solver);
-  try {
-    if (algorithm.empty()) {
-      parseSolverKind(solver);
-    } else {
-      parseGradientAlgorithm(algorithm);
-    }
-  } catch (const InvalidInput& e) {
-    if (algorithm.empty()) throw UsageError(std::string(e.what()) + ", lbfgs or nlopt:<ALGORITHM>");
-    throw UsageError(e.what());
-  }
 }
 
 }  // namespace jetddp

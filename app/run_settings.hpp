@@ -11,14 +11,17 @@
 //   RunSettings s = readRunSettings(args, problem);
 #pragma once
 
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/arg_parser.hpp"
+#include "app/command_runner.hpp"
+#include "app/init_choice.hpp"
 #include "app/problem_registry.hpp"
+#include "app/solver_choice.hpp"
 #include "core/error.hpp"
 #include "io/output_files.hpp"
+#include "models/integrators.hpp"
 #include "problems/control_loss_settings.hpp"
 #include "solvers/nlopt_options.hpp"
 #include "solvers/solver_options.hpp"
@@ -31,20 +34,21 @@ constexpr int kMaxIterations = 10000000;
 
 struct RunSettings {
   std::string problem = "cartpole";
-  std::string solver = "boxfddp";  // a SolverKind name, "lbfgs" or "nlopt:<ALGORITHM>"
+  SolverChoice solver;
   SolverOptions options;
   NloptOptions nlopt;
   ControlLossSettings control;
   int knots = 0;
   double dt = 0.0;
-  std::string integrator;
+  Integrator integrator = Integrator::ExplicitEuler;
   std::vector<double> umin, umax;  // the problem's bounds unless given
-  std::string init = "rollout";    // rollout | hold | interpolate | a trajectory.csv
+  InitChoice init;
   double zero_tol = 1e-2;
   // --groups / --group-lambda: a group lasso over named controls added to the running costs
   // ("a+b,c+d"; empty: none), one weight per group or one for all.
   std::string groups;
   std::vector<double> group_lambda;
+  std::string solver_options;  // --solver-options NAME=VALUE,.. (solvers/solver_option_fields.hpp)
   bool json = false;
   std::string out;
 };
@@ -60,32 +64,5 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
 
 // The problem named by --problem (default cartpole).
 const ProblemEntry& chosenProblem(const ArgParser& args);
-
-// The NLopt algorithm of a solver name ("lbfgs" -> "LD_LBFGS", "nlopt:LD_MMA" -> "LD_MMA"),
-// or "" for the DDP family.
-std::string nloptAlgorithmOf(const std::string& solver);
-// Throws UsageError unless `solver` names a DDP-family solver or a gradient NLopt algorithm.
-void checkSolverName(const std::string& solver);
-
-// Runs a command's body and turns its errors into the program's exit codes: usage errors
-// and invalid values (the library's validation of the user's input) give 2 and one line on
-// stderr, unwritable output gives 1; otherwise the body's own code.
-template <class Body>
-int reportingErrors(const char* command, Body&& body) {
-  try {
-    return body();
-  } catch (const UsageError& e) {
-    std::cerr << "jetddp " << command << ": " << e.what() << " (see jetddp " << command
-              << " --help)\n";
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "jetddp " << command << ": " << e.what() << "\n";
-    return 1;
-  } catch (const InvalidInput& e) {
-    std::cerr << "jetddp " << command << ": " << e.what() << " (see jetddp " << command
-              << " --help)\n";
-    return 2;
-  }
-}
 
 }  // namespace jetddp

@@ -3,7 +3,7 @@
 // Included only by the problem files in app/problems/, so each model's solvers are compiled
 // once, in its own translation unit.
 //
-//   return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), settings);
+//   return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), settings, NoExtras{});
 #pragma once
 
 #include <algorithm>
@@ -52,18 +52,18 @@ struct HasIntegratorChoice<Settings, std::void_t<decltype(std::declval<Settings&
 }  // namespace detail
 
 // The defaults that a problem's settings struct (control, knots, dt and, where the problem
-// has a choice, an Integrator) gives; `fixed_integrator` names the scheme of the others.
+// has a choice, an Integrator) gives; `fixed_integrator` is the scheme of the others.
 template <class Settings>
 ProblemDefaults defaultsOf(const Settings& s, const SolverOptions& options,
                            std::vector<double> umin, std::vector<double> umax,
-                           const std::string& fixed_integrator = "") {
+                           Integrator fixed_integrator = Integrator::ExplicitEuler) {
   ProblemDefaults d;
   d.options = options;
   d.control = s.control;
   d.knots = s.knots;
   d.dt = s.dt;
   if constexpr (detail::HasIntegratorChoice<Settings>::value) {
-    d.integrator = to_string(s.integrator);
+    d.integrator = s.integrator;
   } else {
     d.integrator = fixed_integrator;
   }
@@ -79,8 +79,7 @@ void takeRunSettings(Settings& s, const RunSettings& run) {
   s.control = run.control;
   s.knots = run.knots;
   s.dt = run.dt;
-  if constexpr (detail::HasIntegratorChoice<Settings>::value)
-    s.integrator = parseIntegrator(run.integrator);
+  if constexpr (detail::HasIntegratorChoice<Settings>::value) s.integrator = run.integrator;
 }
 
 // --umin/--umax applied to a problem (kept where not given).
@@ -139,7 +138,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
   problem.validate();
   auto shared = std::make_shared<const Problem>(std::move(problem));
   PreparedProblem prepared;
-  prepared.solve = [shared, goal, s, extras, guess](const std::string& solver,
+  prepared.solve = [shared, goal, s, extras, guess](const SolverChoice& solver,
                                                     const std::vector<double>& start,
                                                     const IterationCallback& callback) {
     const Problem& p = *shared;
@@ -152,26 +151,25 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     if (!start.empty()) {
       for (std::size_t t = 0; t < controls; ++t)
         for (int i = 0; i < NU; ++i) initial.U[t][i] = start[t * NU + i];
-    } else if (s.init == "rollout") {
+    } else if (s.init.kind == InitChoice::Rollout) {
       if (guess.size() == controls) initial.U = guess;
-    } else if (s.init == "hold" || s.init == "interpolate") {
-      initial = s.init == "hold" ? holdGuess(p) : interpolatedGuess(p, goal);
+    } else if (s.init.kind != InitChoice::File) {
+      initial = s.init.kind == InitChoice::Hold ? holdGuess(p) : interpolatedGuess(p, goal);
       if (guess.size() == controls) initial.U = guess;
       use_states = true;
     } else {
-      initial = readTrajectoryCsv<Problem::NX, NU>(s.init, p.knots, stateNamesOf(p.model),
+      initial = readTrajectoryCsv<Problem::NX, NU>(s.init.file, p.knots, stateNamesOf(p.model),
                                                    controlNamesOf(p.model));
       use_states = true;
       use_states_from_file = true;
     }
     ProblemRun run;
     auto trajectory = std::make_shared<Trajectory<Problem::NX, NU>>();
-    const std::string algorithm = nloptAlgorithmOf(solver);
-    if (algorithm.empty()) {
+    if (!solver.isNlopt()) {
       // A warm start (grid --warm-start, --init FILE) already lies in a basin: no smoothing.
       SolverOptions options =
           !start.empty() || use_states_from_file ? warmStartOptions(s.options) : s.options;
-      options.kind = parseSolverKind(solver);
+      options.kind = solver.kind;
       DdpSolver<Model> ddp(p, options);
       if (callback) ddp.setCallback(callback);
       run.result = ddp.solve(initial, use_states);
@@ -184,7 +182,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
       }
     } else {
       NloptOptions options = s.nlopt;
-      options.algorithm = algorithm;
+      options.algorithm = solver.nlopt_algorithm;
       NloptShootingSolver<Model> nlopt(p, options);
       if (callback) nlopt.setCallback(callback);
       run.result = nlopt.solve(initial);
@@ -192,12 +190,12 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     }
     RunLabels labels;
     labels.problem = s.problem;
-    labels.solver = solver;
-    labels.integrator = s.integrator;
+    labels.solver = solver.name;
+    labels.integrator = to_string(s.integrator);
     labels.zero_tolerance = s.zero_tol;
     labels.clamp = s.options.clamp_controls;
     run.summary = summarize(p, run.result, *trajectory, goal, labels);
-    run.summary.init = start.empty() ? s.init : "warm-start";
+    run.summary.init = start.empty() ? s.init.name() : "warm-start";
     SummaryExtras more = extras(p, *trajectory);
     run.summary.extras = std::move(more.numbers);
     run.summary.name_extras = std::move(more.names);

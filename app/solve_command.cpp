@@ -83,7 +83,7 @@ std::string solveUsage() {
   return R"(usage: jetddp solve [flags]
 
 Solves a reference optimal control problem with a sparsity-inducing control loss.
-With no flags: the cart-pole swing-up of the spec (200 knots, dt 0.01 s, |u| <= 30 N) with
+With no flags: the cart-pole swing-up of the paper (200 knots, dt 0.01 s, |u| <= 30 N) with
 BoxFDDP, Huber loss beta 1e-3, lambda 25.
 
 )" + args.help() +
@@ -136,43 +136,38 @@ int solveForTarget(const ArgParser& args, const ProblemEntry& entry, const RunSe
 }  // namespace
 
 int runSolveCommand(int argc, const char* const* argv, int first) {
-  return reportingErrors("solve", [&] {
-    ArgParser args;
-    declareSolveFlags(args);
-    args.parse(argc, argv, first);
-    if (args.has("--help")) {
-      std::cout << solveUsage();
-      return 0;
-    }
-    const ProblemEntry& entry = chosenProblem(args);
-    const RunSettings settings = readRunSettings(args, entry);
-    checkSolverName(settings.solver);
-    const bool select = args.has("--select-joints") || args.has("--select-controls");
-    if (select && (args.has("--target-zeros") || args.has("--max-task-cost")))
-      throw UsageError("--select-joints and a lambda target exclude each other");
-    if (select) return solveWithSelection(args, entry, settings);
-    for (const char* flag : {"--select-rounds", "--select-groups"})
-      if (args.has(flag)) throw UsageError(std::string(flag) + " applies to --select-joints only");
-    if (args.has("--target-zeros") || args.has("--max-task-cost"))
-      return solveForTarget(args, entry, settings);
-    for (const char* flag : {"--exact", "--max-solves"})
-      if (args.has(flag))
-        throw UsageError(std::string(flag) + " applies to --target-zeros or --max-task-cost only");
-    const PreparedProblem problem = entry.prepare(args, settings);
-    const ProblemRun run = problem.solve(settings.solver, {}, nullptr);
-    if (!settings.out.empty()) {
-      // Everything is formatted before the first file is replaced.
-      const std::string json = summaryJson(run.summary);
-      const std::string trajectory = run.trajectory_csv();
-      const std::string iterations = iterationsCsv(run.result.history);
-      const std::filesystem::path dir = makeOutputDirectory(settings.out);
-      writeFileAtomically(dir / "trajectory.csv", trajectory);
-      writeFileAtomically(dir / "iterations.csv", iterations);
-      writeFileAtomically(dir / "summary.json", json);
-    }
-    std::cout << (settings.json ? summaryJson(run.summary) : summaryText(run.summary));
-    return run.summary.converged ? 0 : 3;
-  });
+  return runCommand(
+      "solve", declareSolveFlags, solveUsage, argc, argv, first, [&](const ArgParser& args) {
+        const ProblemEntry& entry = chosenProblem(args);
+        const RunSettings settings = readRunSettings(args, entry);
+        const bool select = args.has("--select-joints") || args.has("--select-controls");
+        if (select && (args.has("--target-zeros") || args.has("--max-task-cost")))
+          throw UsageError("--select-joints and a lambda target exclude each other");
+        if (select) return solveWithSelection(args, entry, settings);
+        for (const char* flag : {"--select-rounds", "--select-groups"})
+          if (args.has(flag))
+            throw UsageError(std::string(flag) + " applies to --select-joints only");
+        if (args.has("--target-zeros") || args.has("--max-task-cost"))
+          return solveForTarget(args, entry, settings);
+        for (const char* flag : {"--exact", "--max-solves"})
+          if (args.has(flag))
+            throw UsageError(std::string(flag) +
+                             " applies to --target-zeros or --max-task-cost only");
+        const PreparedProblem problem = entry.prepare(args, settings);
+        const ProblemRun run = problem.solve(settings.solver, {}, nullptr);
+        if (!settings.out.empty()) {
+          // Everything is formatted before the first file is replaced.
+          const std::string json = summaryJson(run.summary);
+          const std::string trajectory = run.trajectory_csv();
+          const std::string iterations = iterationsCsv(run.result.history);
+          const std::filesystem::path dir = makeOutputDirectory(settings.out);
+          writeFileAtomically(dir / "trajectory.csv", trajectory);
+          writeFileAtomically(dir / "iterations.csv", iterations);
+          writeFileAtomically(dir / "summary.json", json);
+        }
+        std::cout << (settings.json ? summaryJson(run.summary) : summaryText(run.summary));
+        return run.summary.converged ? 0 : 3;
+      });
 }
 
 }  // namespace jetddp

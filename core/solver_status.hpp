@@ -58,6 +58,25 @@ struct IterationRecord {
   int support_changes = 0;
 };
 
+// f(name, &IterationRecord::member) for the per-iteration columns, in their order: the one
+// list behind iterations.csv (io/run_summary.cpp) and the Python history and callback records.
+template <class F>
+void forEachIterationField(F&& f) {
+  f("iteration", &IterationRecord::iteration);
+  f("cost", &IterationRecord::cost);
+  f("gap", &IterationRecord::gap);
+  f("regularization", &IterationRecord::regularization);
+  f("step_length", &IterationRecord::step_length);
+  f("expected_improvement", &IterationRecord::expected_improvement);
+  f("stop_measure", &IterationRecord::stop_measure);
+  f("time_s", &IterationRecord::time_s);
+  f("stationarity", &IterationRecord::stationarity);
+  f("zeros_within_beta", &IterationRecord::zeros_within_beta);
+  f("zeros_exact", &IterationRecord::zeros_exact);
+  f("at_bound", &IterationRecord::at_bound);
+  f("support_changes", &IterationRecord::support_changes);
+}
+
 struct SolverResult {
   SolverStatus status = SolverStatus::MaxIterations;
   std::string message;

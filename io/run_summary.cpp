@@ -128,13 +128,20 @@ std::string summaryText(const SolveSummary& s) {
 std::string iterationsCsv(const std::vector<IterationRecord>& history) {
   std::ostringstream out;
   out.precision(17);
-  out << "iteration,cost,gap,regularization,step_length,expected_improvement,stop_measure,"
-         "time_s,stationarity,zeros_within_beta,zeros_exact,at_bound,support_changes\n";
-  for (const auto& r : history)
-    out << r.iteration << ',' << r.cost << ',' << r.gap << ',' << r.regularization << ','
-        << r.step_length << ',' << r.expected_improvement << ',' << r.stop_measure << ','
-        << r.time_s << ',' << r.stationarity << ',' << r.zeros_within_beta << ',' << r.zeros_exact
-        << ',' << r.at_bound << ',' << r.support_changes << '\n';
+  const char* separator = "";
+  forEachIterationField([&](const char* name, auto) {
+    out << separator << name;
+    separator = ",";
+  });
+  out << '\n';
+  for (const auto& r : history) {
+    separator = "";
+    forEachIterationField([&](const char*, auto field) {
+      out << separator << r.*field;
+      separator = ",";
+    });
+    out << '\n';
+  }
   return out.str();
 }
 

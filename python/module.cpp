@@ -48,28 +48,9 @@ ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& fl
   return args;
 }
 
-// f(name, &IterationRecord::member) for the columns of iterations.csv, in its order: the
-// callback's record and the history's columns.
-template <class F>
-void forEachRecordField(F&& f) {
-  f("iteration", &IterationRecord::iteration);
-  f("cost", &IterationRecord::cost);
-  f("gap", &IterationRecord::gap);
-  f("regularization", &IterationRecord::regularization);
-  f("step_length", &IterationRecord::step_length);
-  f("expected_improvement", &IterationRecord::expected_improvement);
-  f("stop_measure", &IterationRecord::stop_measure);
-  f("time_s", &IterationRecord::time_s);
-  f("stationarity", &IterationRecord::stationarity);
-  f("zeros_within_beta", &IterationRecord::zeros_within_beta);
-  f("zeros_exact", &IterationRecord::zeros_exact);
-  f("at_bound", &IterationRecord::at_bound);
-  f("support_changes", &IterationRecord::support_changes);
-}
-
 // Solves with the GIL released. The callback, if any, and Python's signal check run between
 // iterations with the GIL held; a Python error there stops the solve and is raised after it.
-ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solver,
+ProblemRun solveReleased(const PreparedProblem& problem, const SolverChoice& solver,
                          const std::vector<double>& start, const py::object& callback) {
   std::unique_ptr<py::error_already_set> error;
   const bool watched = !callback.is_none();
@@ -87,7 +68,7 @@ ProblemRun solveReleased(const PreparedProblem& problem, const std::string& solv
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       if (!watched) return true;
       py::dict record;
-      forEachRecordField([&](const char* name, auto field) { record[name] = r.*field; });
+      forEachIterationField([&](const char* name, auto field) { record[name] = r.*field; });
       // scipy's convention: a callback returning True stops the solve.
       return !py::bool_(callback(record));
     } catch (py::error_already_set& e) {
@@ -112,7 +93,7 @@ py::array_t<double> matrix(const std::vector<double>& values, std::size_t rows, 
 
 py::dict historyOf(const std::vector<IterationRecord>& h) {
   py::dict out;
-  forEachRecordField([&](const char* name, auto field) {
+  forEachIterationField([&](const char* name, auto field) {
     // Counts as int64, the rest float64.
     using Value = std::decay_t<decltype(h.front().*field)>;
     using Column = std::conditional_t<std::is_integral_v<Value>, std::int64_t, double>;
@@ -144,7 +125,6 @@ py::dict solve(const ProblemHandle& h, const std::vector<std::string>& flags,
                const py::object& init, const py::object& callback) {
   const ArgParser args = parsedFlags(h, flags);
   const RunSettings settings = readRunSettings(args, h.entry);
-  checkSolverName(settings.solver);
   const std::vector<double> start = startOf(init, settings.knots);
   const PreparedProblem problem = h.entry.prepare(args, settings);
   const ProblemRun run = solveReleased(problem, settings.solver, start, callback);
@@ -173,7 +153,6 @@ py::dict solve(const ProblemHandle& h, const std::vector<std::string>& flags,
 RunSettings cellSettings(const ProblemHandle& h, const ArgParser& args, const std::string& loss,
                          double beta, double lambda) {
   RunSettings cell = readRunSettings(args, h.entry, true);
-  checkSolverName(cell.solver);
   cell.control.loss = parseLossKind(loss);
   if (!(beta > 0.0) || !std::isfinite(beta))
     throw UsageError(concat("betas: each must be finite and > 0, got ", beta));
@@ -238,7 +217,6 @@ py::list path(const ProblemHandle& h, const std::vector<std::string>& flags,
 void check(const ProblemHandle& h, const std::vector<std::string>& flags) {
   const ArgParser args = parsedFlags(h, flags);
   const RunSettings settings = readRunSettings(args, h.entry);
-  checkSolverName(settings.solver);
   h.entry.prepare(args, settings);
 }
 

@@ -1,4 +1,4 @@
-// --problem cartpole: the spec's experiment A (problems/cart_pole_swingup.hpp).
+// --problem cartpole: the paper's experiment A (problems/cart_pole_swingup.hpp).
 #include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/cart_pole_swingup.hpp"
@@ -9,7 +9,7 @@ namespace {
 ProblemEntry cartPoleEntry() {
   ProblemEntry e;
   e.name = "cartpole";
-  e.description = "swing-up, 200 knots, |u| <= 30 N (spec section 4)";
+  e.description = "swing-up, 200 knots, |u| <= 30 N (the paper's experiment A)";
   e.defaults = [](LossKind loss) {
     CartPoleSwingUpSettings s;
     s.control.loss = loss;

@@ -17,7 +17,7 @@ ProblemEntry quadrotorEntry() {
     QuadrotorFlightSettings s;
     s.control.loss = loss;
     return defaultsOf(s, quadrotorFlightSolverOptions(), {0.0},
-                      {s.max_thrust_factor * s.model.hoverThrust()}, "semi-implicit-euler");
+                      {s.max_thrust_factor * s.model.hoverThrust()}, Integrator::SemiImplicitEuler);
   };
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     QuadrotorFlightSettings s;

@@ -1,4 +1,4 @@
-// --problem satellite: the spec's experiment B (problems/satellite_tracking.hpp), with the
+// --problem satellite: the paper's experiment B (problems/satellite_tracking.hpp), with the
 // per-thruster impulses and the stage-end tracking errors in the summary.
 #include <cmath>
 
@@ -42,7 +42,7 @@ SummaryExtras satelliteExtras(const SatelliteProblem& problem,
 ProblemEntry satelliteEntry() {
   ProblemEntry e;
   e.name = "satellite";
-  e.description = "18 thrusters tracking 4 stages on SE(3), 1400 knots (spec section 5)";
+  e.description = "18 thrusters tracking 4 stages on SE(3), 1400 knots (the paper's experiment B)";
   e.integrator_choice = false;
   e.flags = {{"--urdf", "PATH",
               "the model (default: the shipped numbers, as in data/satellite/satellite.urdf)", ""},
@@ -55,7 +55,8 @@ ProblemEntry satelliteEntry() {
     s.control.loss = loss;
     std::vector<double> umax = {s.main_thrust_limit, s.main_thrust_limit};
     for (int i = 2; i < kSatelliteThrusters; ++i) umax.push_back(s.steering_thrust_limit);
-    return defaultsOf(s, satelliteTrackingSolverOptions(), {0.0}, umax, "semi-implicit-euler");
+    return defaultsOf(s, satelliteTrackingSolverOptions(), {0.0}, umax,
+                      Integrator::SemiImplicitEuler);
   };
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     SatelliteTrackingSettings s;

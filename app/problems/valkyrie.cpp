@@ -1,4 +1,4 @@
-// --problem valkyrie: the spec's experiment C (problems/valkyrie_reach.hpp) on the shipped
+// --problem valkyrie: the paper's experiment C (problems/valkyrie_reach.hpp) on the shipped
 // robot (data/valkyrie) or any 38-coordinate URDF, with the reach report in the summary.
 #include "app/run_solver.hpp"
 #include "problems/tree_reach_report.hpp"
@@ -28,7 +28,7 @@ ProblemEntry valkyrieEntry() {
   ProblemEntry e;
   e.name = "valkyrie";
   e.max_knots = 5000;  // 76 states: about 0.5 MB of derivative blocks per knot
-  e.description = "38-DoF humanoid reach, 21 knots (spec section 6)";
+  e.description = "38-DoF humanoid reach, 21 knots (the paper's experiment C)";
   e.default_loss = LossKind::L2;
   e.integrator_choice = false;
   e.flags = {
@@ -39,7 +39,7 @@ ProblemEntry valkyrieEntry() {
   e.defaults = [](LossKind loss) {
     const TreeReachSettings s = valkyrieReachSettings(loss);
     return defaultsOf(s, valkyrieReachSolverOptions(), {-s.control_limit}, {s.control_limit},
-                      "euler");
+                      Integrator::ExplicitEuler);
   };
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     TreeReachSettings s = valkyrieReachSettings(run.control.loss);

@@ -74,7 +74,7 @@ jetddp::ProblemEntry boatEntry() {
     s.control.lambda = {0.5};
     jetddp::SolverOptions options;
     options.max_iterations = 500;
-    return jetddp::defaultsOf(s, options, {-3.0}, {3.0}, "euler");
+    return jetddp::defaultsOf(s, options, {-3.0}, {3.0}, jetddp::Integrator::ExplicitEuler);
   };
   e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
     BoatSettings s;

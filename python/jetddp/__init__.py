@@ -70,7 +70,8 @@ def solve(problem, solver=None, max_iter=None, init=None, callback=None, **optio
         stationarity, zeros_exact, ...); returning True stops the solve (status
         stopped_by_callback); an exception in it stops the solve and is raised;
     options: any further setting (cost_tol=1e-8, reg_init=0.1, verbose=True, ...), over the
-        problem's own.
+        problem's own; solver_options={"armijo_fraction": 0.2, ...} sets any SolverOptions
+        field by name, flag or not.
     """
     if not isinstance(problem, Problem):
         raise TypeError("solve: expected a jetddp.Problem (e.g. jetddp.cartpole()), got %r"

@@ -7,8 +7,10 @@ python/jetddp_python.hpp) with its settings as keyword arguments.
 
 A setting is a flag of `jetddp solve` without its dashes, '-' as '_' (`max_iter` for
 --max-iter, `reg_init`, `umin`), `lam` for --lambda (lambda is a Python keyword); lists give
-one value per control; True is a switch (`clamp=True`). Settings are checked when the problem
-is made: a bad one raises ValueError with the program's message.
+one value per control; True is a switch (`clamp=True`); `solver_options` a dict of any
+SolverOptions fields by name (`solver_options={"line_search_steps": 20}`, --solver-options).
+Settings are checked when the problem is made: a bad one raises ValueError with the program's
+message.
 """
 import functools
 import math
@@ -25,6 +27,10 @@ def flag_of(name):
 
 
 def _text(name, value):
+    if isinstance(value, dict):
+        # solver_options={"armijo_fraction": 0.2, "settle_support": False}: NAME=VALUE pairs.
+        return ",".join("%s=%s" % (key, int(v) if isinstance(v, bool) else _text(key, v))
+                        for key, v in value.items())
     if isinstance(value, bool):
         raise ValueError("%s: a switch takes True or False, not a value" % name)
     if isinstance(value, numbers.Real):

@@ -204,3 +204,27 @@ def test_result_save_writes_a_run_folder(tmp_path):
     assert sorted(os.listdir(tmp_path / "run")) == ["iterations.csv", "summary.json",
                                                    "trajectory.csv"]
     assert "converged" in str(r) and "cartpole" in repr(r)
+
+
+def test_solver_options_sets_any_field_by_name_like_the_program(program_json):
+    # Fields without a flag of their own: the same result as the program's --solver-options.
+    options = {"line_search_steps": 4, "armijo_fraction": 0.2, "settle_support": False}
+    r = jetddp.solve(jetddp.cartpole(), solver_options=options)
+    ref = program_json("--solver-options",
+                       "line_search_steps=4,armijo_fraction=0.2,settle_support=0")
+    assert (r.cost, r.iterations, r.zero_controls) == (ref["cost"], ref["iterations"],
+                                                       ref["zero_controls"])
+    default = jetddp.solve(jetddp.cartpole())
+    assert r.iterations != default.iterations  # the options took effect
+    with pytest.raises(ValueError, match="unknown solver option 'no_such_field'"):
+        jetddp.solve(jetddp.cartpole(), solver_options={"no_such_field": 1})
+    with pytest.raises(ValueError, match="armijo_fraction must be in"):
+        jetddp.solve(jetddp.cartpole(), solver_options={"armijo_fraction": 2.0})
+
+
+def test_a_loss_added_in_one_file_is_a_setting_too(program_json):
+    r = jetddp.solve(jetddp.cartpole(loss="logcosh"))
+    ref = program_json("--loss", "logcosh")
+    assert (r.cost, r.zero_controls, r.status) == (ref["cost"], ref["zero_controls"],
+                                                   ref["status"])
+    assert r.loss == "logcosh"

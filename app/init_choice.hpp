@@ -1,0 +1,42 @@
+// The initial guess of a run (--init), parsed once: the problem's controls rolled out from
+// x0, x0 held at every knot, x0 interpolated to the goal on the manifold, or a trajectory.csv
+// of an earlier run (FDDP and BoxFDDP keep a guess's states and close the gaps).
+//
+//   InitChoice g = InitChoice::parse("hold");   // UsageError unless a choice or a regular file
+//   g.kind == InitChoice::Hold;  g.name();  // "hold", or the file's path
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace jetddp {
+
+struct InitChoice {
+  enum Kind { Rollout, Hold, Interpolate, File } kind = Rollout;
+  std::string file;  // File only
+
+  bool keepsStates() const { return kind != Rollout; }
+  std::string name() const {
+    switch (kind) {
+      case Rollout: return "rollout";
+      case Hold: return "hold";
+      case Interpolate: return "interpolate";
+      case File: return file;
+    }
+    return "rollout";
+  }
+
+  static InitChoice parse(const std::string& text) {
+    if (text == "rollout") return {Rollout, ""};
+    if (text == "hold") return {Hold, ""};
+    if (text == "interpolate") return {Interpolate, ""};
+    if (!std::filesystem::is_regular_file(text))
+      throw UsageError("--init: '" + text +
+                       "' is neither rollout, hold, interpolate nor an existing trajectory.csv");
+    return {File, text};
+  }
+};
+
+}  // namespace jetddp
