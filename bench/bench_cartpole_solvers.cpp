@@ -1,4 +1,4 @@
-// Time per solver iteration on the spec's cart-pole (T = 200 knots, |u| <= 30 N, Huber
+// Time per solver iteration on the paper's cart-pole (T = 200 knots, |u| <= 30 N, Huber
 // beta 1e-3, lambda 25; and L2). Each benchmark run solves from zero controls for a fixed number of
 // iterations (stopping rules off); the `per_iteration` counter is wall time per solver
 // iteration, derivatives, backward pass and line search included.

@@ -1,6 +1,6 @@
 // BoxFDDP time per iteration on the satellite tracking problem (T = 1400 knots, 18 thrusters,
-// Huber beta 1, lambda 1e-3; spec section 5), derivatives, box QPs and line search included;
-// and one tangent-space step Jacobian (12 x 30) with Jets.
+// Huber beta 1, lambda 1e-3; docs/problems.md, section 5), derivatives, box QPs and line search
+// included; and one tangent-space step Jacobian (12 x 30) with Jets.
 //
 //   build/bench/bench_satellite --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>

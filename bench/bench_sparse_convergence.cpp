@@ -1,10 +1,11 @@
 // Whole sparse solves with the default settings, against the best known cost of each setting
 // (bench/best_known_costs.csv, made by scripts/best_known.py): the cart-pole swing-up of the
-// spec (T = 200, beta 1e-3, |u| <= 30 N) with Huber 25 and 7, SmoothL1 0.023 and 0.01,
-// PseudoHuber 25 and 9, L1 0.025; the satellite (spec section 5) with Huber at lambda 1e-5,
-// 1e-3, 1e-1. Each benchmark iteration is one solve from zero controls with the problem's
-// recommended options (as `jetddp solve` runs it). Counters: iterations, cost, gap_percent
-// (100 (cost / best - 1)), zeros (|u| <= beta), exact_zeros (u == 0.0), converged (1/0).
+// paper (docs/problems.md, section 4: T = 200, beta 1e-3, |u| <= 30 N) with Huber 25 and 7,
+// SmoothL1 0.023 and 0.01, PseudoHuber 25 and 9, L1 0.025; the satellite (docs/problems.md, section
+// 5) with Huber at lambda 1e-5, 1e-3, 1e-1. Each benchmark iteration is one solve from zero
+// controls with the problem's recommended options (as `jetddp solve` runs it). Counters:
+// iterations, cost, gap_percent (100 (cost / best - 1)), zeros (|u| <= beta), exact_zeros (u ==
+// 0.0), converged (1/0).
 //
 //   build/bench/bench_sparse_convergence --benchmark_repetitions=5
 //   (add --benchmark_report_aggregates_only for medians only)

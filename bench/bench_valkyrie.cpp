@@ -1,8 +1,8 @@
-// Valkyrie reach (spec section 6; 38 coordinates, 76 states, 21 knots): BoxFDDP time per
-// iteration with L2 and PseudoHuber, and the structured derivatives behind it: the palm's
-// 3 x 38 Jacobian with Jets over its 16 chain coordinates in Jet<double, 8> chunks against
-// one dense Jet<double, 38> pass, and one foot pose-hold term's derivatives.
-// The shipped robot (data/valkyrie).
+// Valkyrie reach (docs/problems.md, section 6; 38 coordinates, 76 states, 21 knots): BoxFDDP time
+// per iteration with L2 and PseudoHuber, and the structured derivatives behind it: the palm's 3 x
+// 38 Jacobian with Jets over its 16 chain coordinates in Jet<double, 8> chunks against one dense
+// Jet<double, 38> pass, and one foot pose-hold term's derivatives. The shipped robot
+// (data/valkyrie).
 //
 //   build/bench/bench_valkyrie --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>

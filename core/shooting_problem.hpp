@@ -4,7 +4,7 @@
 //   s.t.   x_0 = x0,  x_{t+1} = model.step(x_t, u_t, dt),  lo <= u_t <= hi (optional)
 //
 // N knots (x_0 .. x_{N-1}), N-1 controls. Running terms are integrated over the step
-// (multiplied by dt), the terminal terms are not (spec section 1). Per-knot references
+// (multiplied by dt), the terminal terms are not (docs/problems.md, section 1). Per-knot references
 // live in the cost terms that use them (costs/state_tracking_cost.hpp).
 //
 //   jetddp::ShootingProblem<Cart> p(model, 200, 0.01, x0);

@@ -1,5 +1,5 @@
 // Soft joint limits of a kinematic tree: a quadratic penalty outside the limits shrunk by a
-// safety fraction of the range on each side (spec section 6: 1%).
+// safety fraction of the range on each side (docs/problems.md, section 6: 1%).
 //
 //   lo' = lo + s (hi - lo),  hi' = hi - s (hi - lo)          (coordinates with finite limits)
 //   c(x) = w sum_i [ max(0, q_i - hi'_i)^2 + max(0, lo'_i - q_i)^2 ]

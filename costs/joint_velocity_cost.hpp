@@ -1,5 +1,5 @@
 // Quadratic cost on the generalised velocities: c(x) = w |qd|^2, x = [q (NQ), qd (NQ)].
-// Used as a terminal term ("come to rest", spec section 6). Exact derivatives:
+// Used as a terminal term ("come to rest", docs/problems.md, section 6). Exact derivatives:
 //   dc/dqd = 2 w qd,  d2c/dqd2 = 2 w I. Kind: task cost.
 //
 //   problem.terminal.push_back(std::make_shared<jetddp::JointVelocityCost<38>>(1e3));

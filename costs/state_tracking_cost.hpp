@@ -1,8 +1,9 @@
 // Quadratic tracking of per-knot state references, on the state's manifold.
 //
 //   l(t, x) = r^T W r,   r = difference(x*_t, x)   (NDX),   W = diag(weights) >= 0
-//   (no factor 1/2, spec section 1). Gradient 2 J^T W r, Hessian 2 J^T W J (Gauss-Newton;
-//   exact on vector spaces), with J = dr/ddx from one Jet pass through the state space.
+//   (no factor 1/2, docs/problems.md, section 1). Gradient 2 J^T W r, Hessian 2 J^T W J
+//   (Gauss-Newton; exact on vector spaces), with J = dr/ddx from one Jet pass through the state
+//   space.
 // References: one state for every knot, or one per knot (N of them, for tracking).
 // Used as a running term (weight Q, multiplied by dt by the problem) or a terminal one (Qf).
 // setReference() moves a reference in place (receding-horizon tracking).

@@ -17,14 +17,15 @@
 
 int main(int argc, char** argv) {
   // 1. The problem: 200 knots of 0.01 s, explicit Euler, terminal cost 100 |x_N - goal|^2,
-  //    control cost lambda * Huber(u; beta) with beta = 1e-3, lambda = 25 (spec section 4).
+  //    control cost lambda * Huber(u; beta) with beta = 1e-3, lambda = 25 (docs/problems.md,
+  //    section 4).
   jetddp::CartPoleSwingUpSettings settings;
   settings.control.loss = jetddp::LossKind::Huber;
   settings.control.beta = {1e-3};
   settings.control.lambda = {25.0};
   const jetddp::CartPoleProblem problem = jetddp::makeCartPoleSwingUp(settings);
 
-  // 2. The solver: FDDP, the spec's initial regularisation, stopping tolerances.
+  // 2. The solver: FDDP, the paper's initial regularisation, stopping tolerances.
   jetddp::SolverOptions options;
   options.kind = jetddp::SolverKind::Fddp;
   options.reg_init = 0.1;

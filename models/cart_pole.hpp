@@ -1,4 +1,5 @@
-// Cart-pole on a frictionless track (spec section 4; underactuated.mit.edu derivation).
+// Cart-pole on a frictionless track (docs/problems.md, section 4; underactuated.mit.edu
+// derivation).
 //
 // State x = [p, theta, pdot, thetadot] (NX = 4); theta = 0 hangs down, pi is upright.
 // Control u = horizontal force on the cart (NU = 1), in N.

@@ -1,7 +1,7 @@
 // Double integrator over the NQ generalised coordinates of a kinematic tree: q_dd = u.
 //
 // State x = [q (NQ), qd (NQ)] (NX = 2 NQ), control u = joint accelerations (NU = NQ),
-// explicit Euler (spec section 6):
+// explicit Euler (docs/problems.md, section 6):
 //   q+ = q + dt qd,   qd+ = qd + dt u
 // Linear, so its Jacobians are constant:
 //   Fx = [[I, dt I], [0, I]],   Fu = [[0], [dt I]]

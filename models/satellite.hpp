@@ -1,9 +1,10 @@
 // The satellite of the paper's experiment B: 5000 kg, inertia diag(12500, 12500, 32000) kg m^2,
 // 18 thrusters, each pushing along the -z axis of its own frame (no gravity).
 //
-// Control order (spec section 5): bot_0, top_0 (main thrusters, [0, 200] N), then bot_1..bot_8,
-// top_1..top_8 (steering thrusters, [0, 50] N). A thruster frame is given as in URDF: position
-// xyz and roll-pitch-yaw of its fixed joint to the base; its push direction is R(rpy) (0, 0, -1).
+// Control order (docs/problems.md, section 5): bot_0, top_0 (main thrusters, [0, 200] N), then
+// bot_1..bot_8, top_1..top_8 (steering thrusters, [0, 50] N). A thruster frame is given as in URDF:
+// position xyz and roll-pitch-yaw of its fixed joint to the base; its push direction is R(rpy) (0,
+// 0, -1).
 //
 //   jetddp::SatelliteModel sat = jetddp::defaultSatellite();      // shipped numbers
 //   // or jetddp::loadSatelliteUrdf(path) (models/satellite_urdf.hpp)
@@ -21,7 +22,7 @@ namespace jetddp {
 inline constexpr int kSatelliteThrusters = 18;
 using SatelliteModel = ThrusterRigidBody<kSatelliteThrusters>;
 
-// Frame names of the thrusters in the spec's control order (URDF links "thruster_<name>").
+// Frame names of the thrusters in the paper's control order (URDF links "thruster_<name>").
 inline std::vector<std::string> satelliteThrusterOrder() {
   std::vector<std::string> names = {"bot_0", "top_0"};
   for (const char* side : {"bot", "top"})
@@ -38,7 +39,7 @@ inline Thruster thrusterFromFrame(const Eigen::Vector3d& xyz, const Eigen::Vecto
   return Thruster{xyz, (R * Eigen::Vector3d(0.0, 0.0, -1.0)).normalized()};
 }
 
-// The shipped satellite: the spec's mass and inertia, thruster frames of the public model
+// The shipped satellite: the paper's mass and inertia, thruster frames of the public model
 // (main thrusters on the z axis, steering thrusters on two rings at z = -2 and z = 1.5).
 inline SatelliteModel defaultSatellite() {
   struct Frame {

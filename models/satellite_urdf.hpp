@@ -3,7 +3,7 @@
 // The base link's <inertial> gives mass and inertia; each thruster is the child link of a
 // fixed joint "base_to_thruster_<name>" whose origin (xyz, rpy) places its frame in the base
 // frame; it pushes along that frame's -z axis. `thrusters` chooses which frames and in what
-// order (default: satelliteThrusterOrder(), the spec's). Errors (InvalidInput) name the file
+// order (default: satelliteThrusterOrder(), the paper's). Errors (InvalidInput) name the file
 // and the culprit: a missing file, malformed XML, a missing thruster joint, a joint that is not
 // fixed, a zero or negative mass, a non-positive-definite inertia.
 //

@@ -1,4 +1,4 @@
-// Experiment A of the paper: the cart-pole swing-up (spec section 4).
+// Experiment A of the paper: the cart-pole swing-up (docs/problems.md, section 4).
 //
 //   T = 200 knots, dt = 0.01 s, explicit Euler, x0 = [0, 0, 0, 0], goal [0, pi, 0, 0],
 //   Q = 0 on running knots, Qf = 100 I, |u| <= 30 N, control cost lambda * sum l(u; beta)
@@ -38,11 +38,11 @@ using CartPoleProblem = ShootingProblem<CartPoleModel>;
 
 inline Eigen::Vector4d cartPoleGoal() { return Eigen::Vector4d(0.0, M_PI, 0.0, 0.0); }
 
-// The solver settings of the spec's public cart-pole configuration (section 4): BoxFDDP, up
-// to 1000 iterations, gradient tolerance 1e-5 (also the pendulum's and the double
+// The solver settings of the paper's public cart-pole configuration (docs/problems.md, section 4):
+// BoxFDDP, up to 1000 iterations, gradient tolerance 1e-5 (also the pendulum's and the double
 // integrator's, and SolverOptions' own defaults), and beyond the paper: 5 smoothing stages
 // (widths 10, 3, 0.9, 0.27, 0.081 N), each to a relative cost change of 1e-6, regularisation
-// 1e-3 instead of the spec's 0.1, and a cost tolerance of 1e-7 instead of 1e-6 (at 1e-6 the
+// 1e-3 instead of the paper's 0.1, and a cost tolerance of 1e-7 instead of 1e-6 (at 1e-6 the
 // last stage stops while the small controls of the off phases are still on their way to zero:
 // Huber 25 ends with 6 zeros instead of 110, 0.1% above its best cost). Measured on the
 // seven sparse settings of docs/sparse_convergence.md: every cost within 0.15% of the best
@@ -62,7 +62,7 @@ inline SolverOptions cartPoleSwingUpSolverOptions() {
   return o;
 }
 
-// The spec's settings as the paper ran them: cost tolerance 1e-6, regularisation 0.1, no
+// The paper's settings as the paper ran them: cost tolerance 1e-6, regularisation 0.1, no
 // smoothing continuation, Taylor models of every loss.
 inline SolverOptions paperCartPoleSwingUpSolverOptions() {
   SolverOptions o = cartPoleSwingUpSolverOptions();

@@ -1,4 +1,5 @@
-// Experiment B of the paper: the satellite tracking a 4-stage reference (spec section 5).
+// Experiment B of the paper: the satellite tracking a 4-stage reference (docs/problems.md, section
+// 5).
 //
 //   T = 1400 knots, dt = 0.1 s, semi-implicit Euler on SE(3); 18 thrusters with limits
 //   [0, 200] N (bot_0, top_0) and [0, 50] N (the 16 steering thrusters); running tracking cost
@@ -58,8 +59,8 @@ inline std::vector<RigidBodyState> defaultSatelliteReference(int knots) {
   return stagedReference(start, stages, 50, 300, knots);
 }
 
-// The spec's solver settings (section 5): BoxFDDP, 200 iterations, initial regularisation 10,
-// function and gradient tolerance 1e-5.
+// The paper's solver settings (docs/problems.md, section 5): BoxFDDP, 200 iterations, initial
+// regularisation 10, function and gradient tolerance 1e-5.
 inline SolverOptions satelliteTrackingSolverOptions() {
   SolverOptions o;
   o.kind = SolverKind::BoxFddp;

@@ -1,5 +1,6 @@
 // Reaching with one link of a kinematic tree while others hold their pose: the problem of
-// the Valkyrie experiment (spec section 6) for any tree with NQ generalised coordinates.
+// the Valkyrie experiment (docs/problems.md, section 6) for any tree with NQ generalised
+// coordinates.
 //
 //   model: JointSpaceDoubleIntegrator<NQ> (q_dd = u, explicit Euler), x0 = [q0, 0]
 //   running (times dt):  sum_h w_hold c_hold(h)  +  w_limit c_limits  +  control loss

@@ -1,4 +1,4 @@
-// What a tree-reach solution did (spec section 6's measures), from the problem's own terms.
+// What a tree-reach solution did (docs/problems.md, section 6), from the problem's own terms.
 //
 //   coordinate_names     the NQ generalised coordinates, in state order
 //   active_joints        coordinates whose speed |qd_i| exceeds 1e-3 at some knot, by name
@@ -21,7 +21,7 @@
 
 namespace jetddp {
 
-// Speed above which a coordinate counts as moving (spec section 6).
+// Speed above which a coordinate counts as moving (docs/problems.md, section 6).
 constexpr double kActiveJointSpeed = 1e-3;
 
 struct TreeReachReport {

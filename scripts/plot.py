@@ -29,7 +29,7 @@ def note(text):
 
 
 def loss_value(name, x, beta):
-    """The spec's losses (section 2)."""
+    """The paper's losses (docs/problems.md, section 2)."""
     a = np.abs(x)
     if name == "l2":
         return x * x

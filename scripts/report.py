@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes REPRODUCTION.md: each claim of the paper listed in the spec, what we measured, and
+"""Writes REPRODUCTION.md: each claim of the paper (docs/problems.md), what we measured, and
 whether it holds, computed from the outputs of scripts/reproduce.
 
     /usr/bin/python3 scripts/report.py DATA_DIR OUT_DIR --mode quick|full --seconds S --jobs N
@@ -150,8 +150,8 @@ def cartpole_claims(data):
                      "fewer reversals and more zeros at the larger lambda: %s; small-lambda task cost < 1e-5: %s; "
                      "tuned task cost < 1e-4: %s" % (verdict(all_ok), verdict(all(a < 1e-5 for a, _ in levels)),
                                                      verdict(all(b < 1e-4 for _, b in levels)))))
-        notes.append("Our tuned cart-pole task costs (%s to %s) lie in the range the spec reports for Crocoddyl's "
-                     "BoxFDDP on the same problem (3e-5 to 4e-4), above the paper's 1e-4; the small-lambda ones (%s to "
+        notes.append("Our tuned cart-pole task costs (%s to %s) lie in the range Crocoddyl's "
+                     "BoxFDDP reaches on the same problem (3e-5 to 4e-4), above the paper's 1e-4; the small-lambda ones (%s to "
                      "%s) sit %s the paper's 1e-5 level." % (g(min(b for _, b in levels), 2), g(max(b for _, b in levels), 2),
                                                             g(min(a for a, _ in levels), 2), g(max(a for a, _ in levels), 2),
                                                             "below" if max(a for a, _ in levels) < 3e-6 else "at"))
@@ -202,7 +202,7 @@ def satellite_claims(data):
             notes.append("Satellite at lambda 1e-1: a 100 times larger L1 weight makes our optimum use less steering "
                          "impulse, in shorter bursts, with more zeros, which is what the loss predicts at a fixed task "
                          "weight; we do not know what produced the paper's longer bursts (its figure may come from a "
-                         "run with other settings than the public configuration the spec restates).")
+                         "run with other settings than the public configuration).")
     timing = read_grid(os.path.join(data, "satellite_timing.csv"))
     if timing:
         mean = {}
@@ -293,7 +293,7 @@ def main():
     if a.mode == "quick":
         lines += ["**Quick mode**: coarse grids and a 350-knot satellite horizon (one stage); the verdicts are "
                   "indicative only. The committed report comes from the full mode.", ""]
-    lines += ["## Claims", "", "| claim (spec) | measured | holds? |", "|---|---|---|"]
+    lines += ["## Claims", "", "| claim (paper) | measured | holds? |", "|---|---|---|"]
     for claim, measured, holds in rows:
         lines.append("| %s | %s | %s |" % (claim, measured.replace("|", "/"), holds))
     if notes:

@@ -1,7 +1,7 @@
 // The kinked loss kept exact in the backward pass (LossModel, kinked_qp.hpp) on full solves:
-// the cart-pole swing-up with L1 (spec section 4, lambda 0.025, |u| <= 30 N). Zeros are exact
-// (u == 0.0) and survive the forward pass, the solve converges honestly (stationarity with
-// the minimum-norm subgradient), and it beats the Taylor model of the same loss.
+// the cart-pole swing-up with L1 (docs/problems.md, section 4, lambda 0.025, |u| <= 30 N). Zeros
+// are exact (u == 0.0) and survive the forward pass, the solve converges honestly (stationarity
+// with the minimum-norm subgradient), and it beats the Taylor model of the same loss.
 #include <gtest/gtest.h>
 
 #include <cmath>

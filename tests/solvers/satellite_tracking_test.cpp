@@ -1,4 +1,5 @@
-// The full 1400-knot satellite tracking solve of the spec (section 5) with BoxFDDP.
+// The full 1400-knot satellite tracking solve of the paper (docs/problems.md, section 5) with
+// BoxFDDP.
 #include "problems/satellite_tracking.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Experiment C (spec section 6): Valkyrie reaching with L2 and PseudoHuber control costs
-// (the shipped data/valkyrie model), and the same problem on the shipped test robot.
+// Experiment C (docs/problems.md, section 6): Valkyrie reaching with L2 and PseudoHuber control
+// costs (the shipped data/valkyrie model), and the same problem on the shipped test robot.
 #include "problems/valkyrie_reach.hpp"
 
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ template <int NQ>
 ReachRun solveReach(const std::shared_ptr<const KinematicTree>& tree, const TreeReachSettings& s) {
   const TreeReachProblem<NQ> problem = makeTreeReach<NQ>(tree, s);
   SolverOptions o =
-      tightOptions();  // the spec's: BoxFDDP, up to 500 iterations, gradient tol 1e-4, reg 1e-3
+      tightOptions();  // the paper's: BoxFDDP, up to 500 iterations, gradient tol 1e-4, reg 1e-3
   o.kind = SolverKind::BoxFddp;
   o.max_iterations = 500;
   o.gradient_tolerance = 1e-4;
@@ -56,7 +56,7 @@ TEST(ValkyrieReach, L2ReachesWithFeetHeldAndPseudoHuberMovesFarFewerJoints) {
     EXPECT_LT(run->report.hold_rotation_drift[0], 1e-3);
     EXPECT_LT(run->report.hold_rotation_drift[1], 1e-3);
   }
-  // L2 (R = 1e-3 I, weight 1000) leaves the right foot 1.2 mm off at worst: the spec's
+  // L2 (R = 1e-3 I, weight 1000) leaves the right foot 1.2 mm off at worst: the paper's
   // weights trade that drift against acceleration cost (1e-3 I alone gives 0.1 mm).
   EXPECT_LT(std::max(l2.report.hold_drift[0], l2.report.hold_drift[1]), 1.5e-3);
   EXPECT_LT(std::max(ph.report.hold_drift[0], ph.report.hold_drift[1]), 1e-3);
