@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "core/state_space.hpp"
+#include "core/trajectory.hpp"
 
 namespace jetddp {
 
@@ -55,5 +56,16 @@ struct ModelTraits {
   using MatUX = Eigen::Matrix<double, NU, NDX>;
   using MatUU = Eigen::Matrix<double, NU, NU>;
 };
+
+// A model's vectors without the traits struct, for code templated on the model:
+//   jetddp::StateOf<Model> x;  jetddp::TangentOf<Model> dx;  jetddp::ControlOf<Model> u;
+template <class Model>
+using StateOf = typename ModelTraits<Model>::State;
+template <class Model>
+using TangentOf = typename ModelTraits<Model>::Tangent;
+template <class Model>
+using ControlOf = typename ModelTraits<Model>::Control;
+template <class Model>
+using TrajectoryOf = Trajectory<ModelTraits<Model>::NX, ModelTraits<Model>::NU>;
 
 }  // namespace jetddp

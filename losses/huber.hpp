@@ -13,9 +13,8 @@
 
 namespace jetddp {
 
-struct HuberLoss : LossTraits {
+struct HuberLoss : UnitWellLossTraits<HuberLoss> {
   static constexpr const char* kName = "huber";
-  static constexpr LossScale kScale = LossScale::UnitWell;
   static double value(double x, double beta) {
     const double a = x < 0.0 ? -x : x;
     return a <= beta ? 0.5 * x * x : beta * (a - 0.5 * beta);
@@ -28,9 +27,6 @@ struct HuberLoss : LossTraits {
   static double hessian(double x, double beta) { return (x <= beta && x >= -beta) ? 1.0 : 0.0; }
   static std::optional<KinkShape> kink(double lambda, double beta) {
     return KinkShape{lambda * beta, beta};
-  }
-  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
-    return widenedWell(kName, lambda, beta, width);
   }
 };
 

@@ -17,9 +17,8 @@
 
 namespace jetddp {
 
-struct LogCoshLoss : LossTraits {
+struct LogCoshLoss : UnitWellLossTraits<LogCoshLoss> {
   static constexpr const char* kName = "logcosh";
-  static constexpr LossScale kScale = LossScale::UnitWell;
   static double value(double x, double beta) {
     const double a = std::abs(x / beta);
     // cosh(a) - 1 = 2 sinh(a / 2)^2 keeps the x^2 / 2 of small a exact; for large a cosh would
@@ -34,9 +33,6 @@ struct LogCoshLoss : LossTraits {
   static double hessian(double x, double beta) {
     const double t = std::tanh(x / beta);
     return 1.0 - t * t;
-  }
-  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
-    return widenedWell(kName, lambda, beta, width);
   }
 
  private:

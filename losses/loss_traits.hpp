@@ -14,7 +14,7 @@
 //                                well widened to at least w with its slope far from zero kept
 //                                (SmoothedShape), or none
 //
-//   struct MyLoss : jetddp::LossTraits {
+//   struct MyLoss : jetddp::LossTraits {      // or UnitWellLossTraits<MyLoss>
 //     static constexpr const char* kName = "myloss";
 //     static double value(double x, double beta);  ...
 //   };
@@ -57,11 +57,17 @@ struct LossTraits {
   }
 };
 
-// The smoothed version of a loss with a quadratic well and slope lambda beta far from it:
-// beta widened to at least the width, lambda scaled by beta / beta' so the slope stays.
-inline SmoothedShape widenedWell(const char* loss, double lambda, double beta, double width) {
-  const double wide = std::max(beta, width);
-  return {loss, wide, lambda * beta / wide};
-}
+// The traits of a loss with a quadratic well x^2 / 2 and slope beta far from 0 (Huber,
+// pseudo-Huber, log-cosh; CRTP on the loss for its name): lambda beta is its L1 weight, and
+// its smoothed version widens beta to at least the width with lambda scaled by beta / beta', so
+// that the slope lambda beta far from 0 stays.
+template <class Loss>
+struct UnitWellLossTraits : LossTraits {
+  static constexpr LossScale kScale = LossScale::UnitWell;
+  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
+    const double wide = std::max(beta, width);
+    return SmoothedShape{Loss::kName, wide, lambda * beta / wide};
+  }
+};
 
 }  // namespace jetddp

@@ -14,9 +14,8 @@
 
 namespace jetddp {
 
-struct PseudoHuberLoss : LossTraits {
+struct PseudoHuberLoss : UnitWellLossTraits<PseudoHuberLoss> {
   static constexpr const char* kName = "pseudohuber";
-  static constexpr LossScale kScale = LossScale::UnitWell;
   static double value(double x, double beta) {
     const double r = x / beta;
     // beta^2 (sqrt(1 + r^2) - 1) written as beta^2 r^2 / (sqrt(1 + r^2) + 1): no cancellation
@@ -31,9 +30,6 @@ struct PseudoHuberLoss : LossTraits {
     const double r = x / beta;
     const double s = std::sqrt(1.0 + r * r);
     return 1.0 / (s * s * s);
-  }
-  static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
-    return widenedWell(kName, lambda, beta, width);
   }
 };
 

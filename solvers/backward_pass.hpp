@@ -31,15 +31,8 @@ namespace jetddp {
 template <class Model>
 class BackwardPass {
  public:
-  using Derivatives = TrajectoryDerivatives<Model>;
-  using Problem = typename Derivatives::Problem;
   using Traits = ModelTraits<Model>;
-  static constexpr int NDX = Traits::NDX;
-  static constexpr int NU = Traits::NU;
-  using Tangent = typename Traits::Tangent;
-  using Control = typename Traits::Control;
-  using MatXX = typename Traits::MatXX;
-  using Knot = KnotStep<NU, NDX>;
+  using Knot = KnotStep<Traits::NU, Traits::NDX>;
 
   explicit BackwardPass(int knots)
       : steps_(static_cast<std::size_t>(knots - 1)),
@@ -53,9 +46,10 @@ class BackwardPass {
 
   // The recursion above with regularisation mu. False when the step subproblem finds Q_uu
   // (+ the loss) not positive definite or V blows up.
-  JETDDP_FLATTEN bool run(const Problem& problem, const Derivatives& derivatives,
-                          const std::vector<Control>& U, double mu, bool feasible,
-                          StepSubproblem<NU, NDX>& subproblem, bool exact_loss) {
+  JETDDP_FLATTEN bool run(const ShootingProblem<Model>& problem,
+                          const TrajectoryDerivatives<Model>& derivatives,
+                          const std::vector<typename Traits::Control>& U, double mu, bool feasible,
+                          StepSubproblem<Traits::NU, Traits::NDX>& subproblem, bool exact_loss) {
     const int last = problem.knots - 1;
     Vxx_[last] = derivatives.terminal().Lxx;
     Vx_[last] = derivatives.terminal().Lx;
@@ -63,8 +57,8 @@ class BackwardPass {
     for (int t = last - 1; t >= 0; --t) {
       const auto& f = derivatives.knot(t);
       Knot& d = steps_[static_cast<std::size_t>(t)];
-      const Tangent& Vx_next = Vx_[t + 1];
-      const MatXX& Vxx_next = Vxx_[t + 1];
+      const auto& Vx_next = Vx_[t + 1];
+      const auto& Vxx_next = Vxx_[t + 1];
       Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_next);
       d.Qu.noalias() = f.L.Lu + f.Fu.transpose().lazyProduct(Vx_next);
       multiply(VxxFx_, Vxx_next, f.Fx);
@@ -72,15 +66,15 @@ class BackwardPass {
       sumProduct(Qxx_, f.L.Lxx, f.Fx.transpose(), VxxFx_);
       sumProduct(d.Qux, f.L.Lux, f.Fu.transpose(), VxxFx_);
       sumProduct(d.Quu, f.L.Luu, f.Fu.transpose(), VxxFu_);
-      if constexpr (Derivatives::Dynamics::kSecondOrderAvailable) {
+      if constexpr (DynamicsDerivatives<Model>::kSecondOrderAvailable) {
         if (derivatives.secondOrder())
-          Derivatives::Dynamics::contract(derivatives.tensor(t), Vx_next, Qxx_, d.Qux, d.Quu);
+          DynamicsDerivatives<Model>::contract(derivatives.tensor(t), Vx_next, Qxx_, d.Qux, d.Quu);
       }
       d.Quu.diagonal().array() += mu;
       if (!subproblem.solve(U[static_cast<std::size_t>(t)], problem.lower, problem.upper, d))
         return false;
-      Tangent& Vx = Vx_[t];
-      MatXX& Vxx = Vxx_[t];
+      auto& Vx = Vx_[t];
+      auto& Vxx = Vxx_[t];
       // The gradient of the step's model at k: Quu k + Qu, plus phi' on an exact loss's free
       // controls (zero on the free controls when the subproblem is solved exactly).
       Quuk_.noalias() = d.Quu * d.k + d.Qu;
@@ -100,8 +94,8 @@ class BackwardPass {
   }
 
   // dg and dq of the model m(alpha) above, after run().
-  void expectedImprovement(const Derivatives& derivatives, bool feasible, bool exact_loss,
-                           int knots, double& dg, double& dq) const {
+  void expectedImprovement(const TrajectoryDerivatives<Model>& derivatives, bool feasible,
+                           bool exact_loss, int knots, double& dg, double& dq) const {
     dg = 0.0;
     dq = 0.0;
     const int last = knots - 1;
@@ -120,13 +114,13 @@ class BackwardPass {
   }
 
   const Knot& step(int t) const { return steps_[static_cast<std::size_t>(t)]; }
-  const MatXX& Vxx(int t) const { return Vxx_[static_cast<std::size_t>(t)]; }
+  const typename Traits::MatXX& Vxx(int t) const { return Vxx_[static_cast<std::size_t>(t)]; }
 
  private:
   // Up to ~48 tangent coordinates coefficient-based (lazy) products win: Eigen's blocked GEMM
   // kernel packs its operands, which costs more than the arithmetic at cart-pole or satellite
   // sizes; beyond, the blocked kernel is faster.
-  static constexpr bool kBlockedProducts = NDX >= 48;
+  static constexpr bool kBlockedProducts = Traits::NDX >= 48;
   template <class Out, class A, class B>
   static void multiply(Out& out, const A& a, const B& b) {
     if constexpr (kBlockedProducts)
@@ -146,11 +140,11 @@ class BackwardPass {
   }
 
   std::vector<Knot> steps_;
-  std::vector<Tangent> Vx_;
-  std::vector<MatXX> Vxx_;
-  Control Quuk_;
-  Tangent Qx_;
-  MatXX Qxx_, VxxFx_;
+  std::vector<typename Traits::Tangent> Vx_;
+  std::vector<typename Traits::MatXX> Vxx_;
+  typename Traits::Control Quuk_;
+  typename Traits::Tangent Qx_;
+  typename Traits::MatXX Qxx_, VxxFx_;
   typename Traits::MatXU VxxFu_;
 };
 

@@ -45,17 +45,14 @@ struct BoxQPOptions {
 template <int N>
 class BoxQP {
  public:
-  using Vec = Eigen::Matrix<double, N, 1>;
-  using Mat = Eigen::Matrix<double, N, N>;
-
   using Result = QPResult<N>;
 
   explicit BoxQP(BoxQPOptions options = {}) : options_(options) {}
 
   // Solves from `warm_start` (projected onto the box first). The returned reference stays
   // valid until the next call.
-  const Result& solve(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi,
-                      const Vec& warm_start) {
+  const Result& solve(const QPMatrix<N>& H, const QPVector<N>& g, const QPVector<N>& lo,
+                      const QPVector<N>& hi, const QPVector<N>& warm_start) {
     Result& r = result_;
     r.x = warm_start.cwiseMax(lo).cwiseMin(hi);
     r.value = r.x.dot(g + 0.5 * H * r.x);
@@ -156,14 +153,14 @@ class BoxQP {
     }
   }
 
-  static void gatherFreeBlock(const Mat& H, Result& r) {
+  static void gatherFreeBlock(const QPMatrix<N>& H, Result& r) {
     for (int a = 0; a < r.num_free; ++a)
       for (int b = 0; b < r.num_free; ++b) r.factor(a, b) = H(r.free_index[a], r.free_index[b]);
   }
 
   BoxQPOptions options_;
   Result result_;
-  Vec grad_, x_clamped_, grad_clamped_, search_, candidate_;
+  QPVector<N> grad_, x_clamped_, grad_clamped_, search_, candidate_;
   Eigen::Matrix<double, N, 1> rhs_;
 };
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/cost_term.hpp"
+#include "core/model_traits.hpp"
 #include "losses/group_loss.hpp"
 #include "losses/kinked_loss.hpp"
 
@@ -43,6 +44,11 @@ struct CostStage {
     return subproblem == StepSubproblemKind::Kinked || subproblem == StepSubproblemKind::Group;
   }
 };
+
+// The stage type of a model's problem.
+template <class Model>
+using CostStageOf =
+    CostStage<ModelTraits<Model>::NX, ModelTraits<Model>::NDX, ModelTraits<Model>::NU>;
 
 // dt sum_i l_i(t, x, u) over the stage's running terms.
 template <class Problem, class Stage>

@@ -45,18 +45,16 @@ struct GroupQPOptions {
 template <int N>
 class GroupQP {
  public:
-  using Vec = Eigen::Matrix<double, N, 1>;
-  using Mat = Eigen::Matrix<double, N, N>;
+  explicit GroupQP(GroupQPOptions options = {}) : options_(options) {}
 
   // x: the step k; iterations: the sweeps; slope: the loss's gradient at u + k on the free
   // controls, 0 elsewhere; status Converged, MaxIterations (no sweep settled), NotFinite or
   // NotPositiveDefinite.
   using Result = QPResult<N>;
 
-  explicit GroupQP(GroupQPOptions options = {}) : options_(options) {}
-
-  const Result& solve(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, const Vec& u,
-                      const GroupLoss<N>& loss, const Vec& warm_start) {
+  const Result& solve(const QPMatrix<N>& H, const QPVector<N>& g, const QPVector<N>& lo,
+                      const QPVector<N>& hi, const QPVector<N>& u, const GroupLoss<N>& loss,
+                      const QPVector<N>& warm_start) {
     Result& r = result_;
     r.status = QPStatus::MaxIterations;
     y0_ = u - loss.center;
@@ -90,7 +88,7 @@ class GroupQP {
     }
     // k = y - y0, with the bound itself where y sits on one (y0 + lo - y0 may miss lo by an
     // ulp, which would read as free) and -y0 on the zero groups (u + k = c exactly for c = 0).
-    const Vec norms = groupNormsOfY(loss);
+    const QPVector<N> norms = groupNormsOfY(loss);
     for (int i = 0; i < N; ++i) {
       const int k = loss.group[i];
       r.x[i] = y_[i] <= ylo_[i]            ? lo[i]
@@ -107,17 +105,17 @@ class GroupQP {
   static constexpr int kSweepsPerRound = 4;
 
   // ||y_g|| per group.
-  Vec groupNormsOfY(const GroupLoss<N>& loss) const {
-    Vec squares = Vec::Zero();
+  QPVector<N> groupNormsOfY(const GroupLoss<N>& loss) const {
+    QPVector<N> squares = QPVector<N>::Zero();
     for (int i = 0; i < N; ++i)
       if (loss.group[i] >= 0) squares[loss.group[i]] += y_[i] * y_[i];
     return squares.cwiseSqrt();
   }
   // The subproblem's objective at y: 0.5 d^T H d + g^T d + sum lambda ||y_g||, d = y - y0.
-  double objective(const Mat& H, const GroupLoss<N>& loss, const Vec& y) const {
-    const Vec d = y - y0_;
+  double objective(const QPMatrix<N>& H, const GroupLoss<N>& loss, const QPVector<N>& y) const {
+    const QPVector<N> d = y - y0_;
     double v = 0.5 * d.dot(H * d) + g_.dot(d);
-    Vec squares = Vec::Zero();
+    QPVector<N> squares = QPVector<N>::Zero();
     for (int i = 0; i < N; ++i)
       if (loss.group[i] >= 0) squares[loss.group[i]] += y[i] * y[i];
     for (int k = 0; k < loss.num_groups; ++k) v += loss.weight[k] * std::sqrt(squares[k]);
@@ -126,9 +124,9 @@ class GroupQP {
 
   // Damped Newton steps on the free controls (in no zero group, at no bound), the others held,
   // each projected onto the box and accepted only when it lowers the objective.
-  void polish(const Mat& H, const GroupLoss<N>& loss) {
+  void polish(const QPMatrix<N>& H, const GroupLoss<N>& loss) {
     for (int it = 0; it < 30; ++it) {
-      const Vec norms = groupNormsOfY(loss);
+      const QPVector<N> norms = groupNormsOfY(loss);
       int m = 0;
       double largest = 0.0;
       for (int i = 0; i < N; ++i) {
@@ -162,8 +160,8 @@ class GroupQP {
   }
 
   // (H + C) on the m controls of index_: C = lambda / ||y_g|| (I - y^ y^T) within each group.
-  void curvatureMatrix(const Mat& H, const GroupLoss<N>& loss, const Vec& norms, int m,
-                       Mat& out) const {
+  void curvatureMatrix(const QPMatrix<N>& H, const GroupLoss<N>& loss, const QPVector<N>& norms,
+                       int m, QPMatrix<N>& out) const {
     for (int a = 0; a < m; ++a) {
       const int i = index_[a];
       for (int c = 0; c < m; ++c) {
@@ -180,7 +178,7 @@ class GroupQP {
   }
 
   // Sets y_i = z, updating the smooth gradient; returns |change|.
-  double move(const Mat& H, int i, double z) {
+  double move(const QPMatrix<N>& H, int i, double z) {
     const double d = z - y_[i];
     if (d == 0.0) return 0.0;
     y_[i] = z;
@@ -189,7 +187,7 @@ class GroupQP {
   }
 
   // One group's block: the soft-threshold test, else projected gradient away from 0.
-  double solveGroup(const Mat& H, const GroupLoss<N>& loss, int k) {
+  double solveGroup(const QPMatrix<N>& H, const GroupLoss<N>& loss, int k) {
     const double lambda = loss.weight[k];
     int m = 0;
     for (int i = 0; i < N; ++i)
@@ -255,8 +253,8 @@ class GroupQP {
     const int i = index_[a];
     return std::min(std::max(v, ylo_[i]), yhi_[i]);
   }
-  static double blockNorm(const Vec& z, int m) { return z.head(m).norm(); }
-  double blockScale(const Mat& H, int m) const {
+  static double blockNorm(const QPVector<N>& z, int m) { return z.head(m).norm(); }
+  double blockScale(const QPMatrix<N>& H, int m) const {
     double s = 0.0;  // the infinity norm of A: an upper bound of its largest eigenvalue
     for (int a = 0; a < m; ++a) {
       double row = 0.0;
@@ -265,7 +263,7 @@ class GroupQP {
     }
     return s;
   }
-  double blockValue(const Mat& H, double lambda, const Vec& z, int m) const {
+  double blockValue(const QPMatrix<N>& H, double lambda, const QPVector<N>& z, int m) const {
     double v = lambda * blockNorm(z, m);
     for (int a = 0; a < m; ++a) {
       double Az = 0.0;
@@ -281,9 +279,9 @@ class GroupQP {
     return result_;
   }
 
-  const Result& finishResult(const Mat& H, const GroupLoss<N>& loss, bool settled) {
+  const Result& finishResult(const QPMatrix<N>& H, const GroupLoss<N>& loss, bool settled) {
     Result& r = result_;
-    const Vec norms = groupNormsOfY(loss);
+    const QPVector<N> norms = groupNormsOfY(loss);
     r.num_free = 0;
     r.slope.setZero();
     for (int i = 0; i < N; ++i) {
@@ -306,8 +304,8 @@ class GroupQP {
 
   GroupQPOptions options_;
   Result result_;
-  Vec y0_, ylo_, yhi_, y_, g_, grad_, b_, z_, gz_, trial_;
-  Mat newton_;
+  QPVector<N> y0_, ylo_, yhi_, y_, g_, grad_, b_, z_, gz_, trial_;
+  QPMatrix<N> newton_;
   Eigen::Matrix<int, N, 1> index_;
 };
 

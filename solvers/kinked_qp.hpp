@@ -57,15 +57,13 @@ struct KinkedQPOptions {
 template <int N>
 class KinkedQP {
  public:
-  using Vec = Eigen::Matrix<double, N, 1>;
-  using Mat = Eigen::Matrix<double, N, N>;
-
   using Result = QPResult<N>;  // x: the step k; value: 0.5 k^T H k + g^T k + phi(u + k)
 
   explicit KinkedQP(KinkedQPOptions options = {}) : options_(options) {}
 
-  const Result& solve(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, const Vec& u,
-                      const KinkedLoss<N>& phi, const Vec& warm_start) {
+  const Result& solve(const QPMatrix<N>& H, const QPVector<N>& g, const QPVector<N>& lo,
+                      const QPVector<N>& hi, const QPVector<N>& u, const KinkedLoss<N>& phi,
+                      const QPVector<N>& warm_start) {
     Result& r = result_;
     // Shift to y = u + k - z: the kink at 0, the quadratic's linear term g - H (u - z).
     offset_ = u - phi.center;
@@ -121,7 +119,7 @@ class KinkedQP {
 
  private:
   // 0.5 y^T H y + g_y^T y + phi(y), up to the constant of the shift.
-  double objective(const Mat& H, const KinkedLoss<N>& phi, const Vec& y) const {
+  double objective(const QPMatrix<N>& H, const KinkedLoss<N>& phi, const QPVector<N>& y) const {
     double sum = y.dot(gy_ + 0.5 * H * y);
     for (int i = 0; i < N; ++i) sum += phi.value(i, y[i]);
     return sum;
@@ -159,7 +157,7 @@ class KinkedQP {
 
   // Step 2: the Newton direction d_ on the free set; free controls on the edge of their
   // piece whose step would leave it are held instead. False when not positive definite.
-  bool newtonDirection(const Mat& H, Result& r) {
+  bool newtonDirection(const QPMatrix<N>& H, Result& r) {
     for (int pass = 0; pass <= N; ++pass) {
       indexFree(r);
       if (!factorFree(H, r)) return false;
@@ -199,7 +197,7 @@ class KinkedQP {
       if (r.free[i]) r.free_index[r.num_free++] = i;
   }
 
-  bool factorFree(const Mat& H, Result& r) const {
+  bool factorFree(const QPMatrix<N>& H, Result& r) const {
     for (int a = 0; a < r.num_free; ++a)
       for (int b = 0; b < r.num_free; ++b) {
         const int i = r.free_index[a], c = r.free_index[b];
@@ -209,8 +207,8 @@ class KinkedQP {
   }
 
   // The step, the value and, on the final free set, curvature, slope and factor.
-  const Result& finish(const Mat& H, const Vec& g, const Vec& u, const KinkedLoss<N>& phi,
-                       Result& r) {
+  const Result& finish(const QPMatrix<N>& H, const QPVector<N>& g, const QPVector<N>& u,
+                       const KinkedLoss<N>& phi, Result& r) {
     q_.noalias() = gy_ + H * y_;
     classify(phi, r);
     indexFree(r);
@@ -237,8 +235,8 @@ class KinkedQP {
 
   KinkedQPOptions options_;
   Result result_;
-  Vec offset_, gy_, lo_, hi_, box_lo_, box_hi_, y_, q_, grad_, d_, trial_;
-  Vec curvature_, offset_piece_, piece_lo_, piece_hi_;
+  QPVector<N> offset_, gy_, lo_, hi_, box_lo_, box_hi_, y_, q_, grad_, d_, trial_;
+  QPVector<N> curvature_, offset_piece_, piece_lo_, piece_hi_;
   Eigen::Matrix<double, N, 1> rhs_;
 };
 

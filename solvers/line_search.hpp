@@ -40,24 +40,17 @@ struct LineSearchStep {
 template <class Model>
 class LineSearch {
  public:
-  using Pass = BackwardPass<Model>;
-  using Derivatives = typename Pass::Derivatives;
-  using Problem = typename Derivatives::Problem;
-  using Stage = typename Derivatives::Stage;
-  using Space = typename Derivatives::Space;
-  using State = typename Derivatives::State;
-  using Tangent = typename Derivatives::Tangent;
-  using Control = typename Derivatives::Control;
-  using TrajectoryType = Trajectory<Derivatives::NX, Derivatives::NU>;
+  using TrajectoryType = TrajectoryOf<Model>;
 
   explicit LineSearch(int knots) : trial_(knots) {}
 
   // Backtracks from alpha = 1 for line_search_steps trials. On acceptance `traj`, `cost` (and
   // `feasible` after a full step) are the trial's.
-  LineSearchStep search(const Problem& problem, const Stage& stage, const Pass& backward,
-                        const Derivatives& derivatives, TrajectoryType& traj, double& cost,
-                        bool& feasible, bool clamp, bool nonnegative_cost, double dg, double dq,
-                        const SolverOptions& options) {
+  LineSearchStep search(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                        const BackwardPass<Model>& backward,
+                        const TrajectoryDerivatives<Model>& derivatives, TrajectoryType& traj,
+                        double& cost, bool& feasible, bool clamp, bool nonnegative_cost, double dg,
+                        double dq, const SolverOptions& options) {
     LineSearchStep step;
     double alpha = 1.0;
     for (int i = 0; i < options.line_search_steps; ++i, alpha *= 0.5) {
@@ -107,8 +100,10 @@ class LineSearch {
 
   // Rolls out the step of length alpha into trial_; returns its cost, or infinity on a
   // blow-up or once the partial cost exceeds reject_above. Sets dv_.
-  JETDDP_FLATTEN double forwardPass(const Problem& problem, const Stage& stage,
-                                    const Pass& backward, const Derivatives& derivatives,
+  JETDDP_FLATTEN double forwardPass(const ShootingProblem<Model>& problem,
+                                    const CostStageOf<Model>& stage,
+                                    const BackwardPass<Model>& backward,
+                                    const TrajectoryDerivatives<Model>& derivatives,
                                     const TrajectoryType& traj, bool feasible, bool clamp,
                                     double alpha, double reject_above) {
     const int last = problem.knots - 1;
@@ -117,16 +112,17 @@ class LineSearch {
     ++evaluations_;
     double cost = 0.0;
     dv_ = 0.0;
-    State x_next = problem.x0;
+    using Space = typename ModelTraits<Model>::StateSpace;
+    StateOf<Model> x_next = problem.x0;
     for (int t = 0; t <= last; ++t) {
-      trial_.X[t] =
-          close_gaps ? x_next
-                     : State(Space::integrate(x_next, Tangent((alpha - 1.0) * derivatives.gap(t))));
-      const Tangent dx = Space::difference(traj.X[t], trial_.X[t]);
+      trial_.X[t] = close_gaps ? x_next
+                               : StateOf<Model>(Space::integrate(
+                                     x_next, TangentOf<Model>((alpha - 1.0) * derivatives.gap(t))));
+      const TangentOf<Model> dx = Space::difference(traj.X[t], trial_.X[t]);
       if (!feasible) dv_ += derivatives.gap(t).dot(backward.Vxx(t) * dx);
       if (t == last) break;
       const auto& d = backward.step(t);
-      Control u = traj.U[t] + alpha * d.k + d.K * dx;
+      ControlOf<Model> u = traj.U[t] + alpha * d.k + d.K * dx;
       if (clamp) u = problem.clamp(u);
       trial_.U[t] = u;
       cost += stageRunningCost(problem, stage, t, trial_.X[t], u);

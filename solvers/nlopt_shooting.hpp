@@ -42,11 +42,9 @@ template <class Model>
 class NloptShootingSolver {
  public:
   using Problem = ShootingProblem<Model>;
+  static constexpr int NU = ModelTraits<Model>::NU;
+  using TrajectoryType = TrajectoryOf<Model>;
   using Traits = ModelTraits<Model>;
-  static constexpr int NX = Traits::NX;
-  static constexpr int NDX = Traits::NDX;
-  static constexpr int NU = Traits::NU;
-  using TrajectoryType = Trajectory<NX, NU>;
 
   NloptShootingSolver(const Problem& problem, const NloptOptions& options = NloptOptions())
       : problem_(problem),
@@ -238,7 +236,7 @@ class NloptShootingSolver {
     cost += problem_.terminalCost(traj_.X[last]);
     if (grad != nullptr) {
       // Adjoint (reverse) recursion.
-      CostDerivatives<NX, NDX, NU> L;
+      CostDerivatives<Traits::NX, Traits::NDX, NU> L;
       L.setZero();
       const typename Traits::Control zero = Traits::Control::Zero();
       for (const auto& term : problem_.terminal)

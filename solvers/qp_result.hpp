@@ -47,9 +47,15 @@ inline std::string to_string(QPStatus s) {
   return "unknown";
 }
 
+// The vectors and matrices of an N-variable QP.
+template <int N>
+using QPVector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using QPMatrix = Eigen::Matrix<double, N, N>;
+
 template <int N>
 struct QPResult {
-  using Vec = Eigen::Matrix<double, N, 1>;
+  using Vec = QPVector<N>;
   QPStatus status = QPStatus::MaxIterations;
   int iterations = 0;
   Vec x = Vec::Zero();

@@ -97,20 +97,18 @@ struct SolverOptions {
   std::ostream* log = nullptr;
 
   void validate() const {
+    const auto finiteNonNegative = [](double value, const char* name) {
+      require(std::isfinite(value) && value >= 0.0, "SolverOptions: ", name,
+              " must be finite and >= 0, got ", value);
+    };
     require(max_iterations >= 0, "SolverOptions: max_iterations must be >= 0, got ",
             max_iterations);
     // Converged means a measure fell below a finite tolerance: an infinite one would call the
     // first iteration converged.
-    require(std::isfinite(gradient_tolerance) && gradient_tolerance >= 0.0,
-            "SolverOptions: gradient_tolerance must be finite and >= 0, got ", gradient_tolerance);
-    require(std::isfinite(cost_tolerance) && cost_tolerance >= 0.0,
-            "SolverOptions: cost_tolerance must be finite and >= 0, got ", cost_tolerance);
-    require(std::isfinite(stationarity_tolerance) && stationarity_tolerance >= 0.0,
-            "SolverOptions: stationarity_tolerance must be finite and >= 0, got ",
-            stationarity_tolerance);
-    require(std::isfinite(stationarity_absolute) && stationarity_absolute >= 0.0,
-            "SolverOptions: stationarity_absolute must be finite and >= 0, got ",
-            stationarity_absolute);
+    finiteNonNegative(gradient_tolerance, "gradient_tolerance");
+    finiteNonNegative(cost_tolerance, "cost_tolerance");
+    finiteNonNegative(stationarity_tolerance, "stationarity_tolerance");
+    finiteNonNegative(stationarity_absolute, "stationarity_absolute");
     require(reg_min > 0.0 && reg_min <= reg_max,
             "SolverOptions: need 0 < reg_min <= reg_max, got reg_min ", reg_min, ", reg_max ",
             reg_max);
@@ -124,11 +122,8 @@ struct SolverOptions {
             "SolverOptions: smoothing_stages must be in [0, 100], got ", smoothing_stages);
     require(smoothing_ratio > 0.0 && smoothing_ratio < 1.0,
             "SolverOptions: smoothing_ratio must be in (0, 1), got ", smoothing_ratio);
-    require(std::isfinite(smoothing_width) && smoothing_width >= 0.0,
-            "SolverOptions: smoothing_width must be finite and >= 0, got ", smoothing_width);
-    require(std::isfinite(smoothing_tolerance) && smoothing_tolerance >= 0.0,
-            "SolverOptions: smoothing_tolerance must be finite and >= 0, got ",
-            smoothing_tolerance);
+    finiteNonNegative(smoothing_width, "smoothing_width");
+    finiteNonNegative(smoothing_tolerance, "smoothing_tolerance");
     require(smoothing_stage_iterations >= 1,
             "SolverOptions: smoothing_stage_iterations must be >= 1, got ",
             smoothing_stage_iterations);

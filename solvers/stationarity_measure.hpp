@@ -39,13 +39,8 @@ namespace jetddp {
 template <class Model>
 class StationarityMeasure {
  public:
+  static constexpr int NU = ModelTraits<Model>::NU;
   using Derivatives = TrajectoryDerivatives<Model>;
-  using Problem = typename Derivatives::Problem;
-  using Stage = typename Derivatives::Stage;
-  using Control = typename Derivatives::Control;
-  using Tangent = typename Derivatives::Tangent;
-  using State = typename Derivatives::State;
-  static constexpr int NU = Derivatives::NU;
 
   StationarityMeasure(int knots, double absolute) : absolute_(absolute), reference_traj_(knots) {}
 
@@ -62,9 +57,9 @@ class StationarityMeasure {
   // |g(U)|_inf / |g(U_ref)|_inf at a feasible trajectory whose derivatives (for `stage`, the
   // problem itself) are `derivatives`; U_ref = reference_controls, rolled out when the
   // reference is not known yet. Sets gradientNorm().
-  double relative(const Problem& problem, const Stage& stage, const Derivatives& derivatives,
-                  const std::vector<Control>& U, bool bounded,
-                  const std::vector<Control>& reference_controls) {
+  double relative(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                  const Derivatives& derivatives, const std::vector<ControlOf<Model>>& U,
+                  bool bounded, const std::vector<ControlOf<Model>>& reference_controls) {
     gradient_norm_ = projectedGradientNorm(problem, stage, derivatives, U, bounded);
     if (gradient_norm_ <= absolute_) return 0.0;
     if (!hasReference()) reference_ = gradientAt(problem, stage, reference_controls, bounded);
@@ -74,17 +69,17 @@ class StationarityMeasure {
   double gradientNorm() const { return gradient_norm_; }
 
   // |g(U)|_inf from the derivatives along U's (feasible) trajectory.
-  double projectedGradientNorm(const Problem& problem, const Stage& stage,
-                               const Derivatives& derivatives, const std::vector<Control>& U,
-                               bool bounded) {
+  double projectedGradientNorm(const ShootingProblem<Model>& problem,
+                               const CostStageOf<Model>& stage, const Derivatives& derivatives,
+                               const std::vector<ControlOf<Model>>& U, bool bounded) {
     return norm(problem, stage, derivatives.terminal(), U, bounded,
                 [&](int t) { return &derivatives.knot(t); });
   }
 
   // |g(U)|_inf at `controls` rolled out from x0, in this class's own workspace; infinity when
   // a derivative is not finite.
-  double gradientAt(const Problem& problem, const Stage& stage,
-                    const std::vector<Control>& controls, bool bounded) {
+  double gradientAt(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                    const std::vector<ControlOf<Model>>& controls, bool bounded) {
     reference_traj_.U = controls;  // same size: no allocation
     problem.rollout(reference_traj_);
     const int last = problem.knots - 1;
@@ -93,7 +88,7 @@ class StationarityMeasure {
     return norm(problem, stage, terminal_, controls, bounded,
                 [&](int t) -> const typename Derivatives::Knot* {
                   const std::size_t k = static_cast<std::size_t>(t);
-                  State x_next;
+                  StateOf<Model> x_next;
                   return Derivatives::atKnot(problem, stage, dt, t, reference_traj_.X[k],
                                              controls[k], knot_, x_next)
                              ? &knot_
@@ -104,8 +99,8 @@ class StationarityMeasure {
  private:
   // The recursion above; knotAt(t) gives knot t's derivatives (nullptr: not finite).
   template <class KnotAt>
-  double norm(const Problem& problem, const Stage& stage,
-              const typename Derivatives::Blocks& terminal, const std::vector<Control>& U,
+  double norm(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+              const typename Derivatives::Blocks& terminal, const std::vector<ControlOf<Model>>& U,
               bool bounded, KnotAt knotAt) {
     const bool kinked = stage.subproblem == StepSubproblemKind::Kinked;
     const bool grouped = stage.subproblem == StepSubproblemKind::Group;
@@ -117,7 +112,7 @@ class StationarityMeasure {
       gradient_.noalias() = d->L.Lu + d->Fu.transpose().lazyProduct(costate_);
       next_costate_.noalias() = d->L.Lx + d->Fx.transpose().lazyProduct(costate_);
       costate_ = next_costate_;
-      const Control& u = U[static_cast<std::size_t>(t)];
+      const ControlOf<Model>& u = U[static_cast<std::size_t>(t)];
       if (grouped) largest = std::max(largest, addGroupSlopes(problem, stage.groups, u, bounded));
       for (int i = 0; i < NU; ++i) {
         const double g = gradient_[i];
@@ -143,8 +138,8 @@ class StationarityMeasure {
   // and returns the largest residual of a zero group, max(0, ||r_g|| - lambda_g) with r the
   // gradient less what a bound at the group's centre absorbs (its minimum-norm subgradient's
   // distance from zero). Leaves the group norms in group_norms_.
-  double addGroupSlopes(const Problem& problem, const GroupLoss<NU>& groups, const Control& u,
-                        bool bounded) {
+  double addGroupSlopes(const ShootingProblem<Model>& problem, const GroupLoss<NU>& groups,
+                        const ControlOf<Model>& u, bool bounded) {
     group_norms_ = groups.groupNorms(u);
     zero_residual_.setZero();
     for (int i = 0; i < NU; ++i) {
@@ -168,11 +163,11 @@ class StationarityMeasure {
 
   double absolute_;
   double reference_ = NAN, gradient_norm_ = NAN;
-  Trajectory<Derivatives::NX, NU> reference_traj_;  // U_ref's rollout
-  typename Derivatives::Knot knot_;                 // one knot of it at a time
+  TrajectoryOf<Model> reference_traj_;  // U_ref's rollout
+  typename Derivatives::Knot knot_;     // one knot of it at a time
   typename Derivatives::Blocks terminal_;
-  Control gradient_, group_norms_, zero_residual_;
-  Tangent costate_, next_costate_;
+  ControlOf<Model> gradient_, group_norms_, zero_residual_;
+  TangentOf<Model> costate_, next_costate_;
 };
 
 }  // namespace jetddp

@@ -27,18 +27,9 @@ namespace jetddp {
 template <class Model>
 class TrajectoryDerivatives {
  public:
-  using Traits = ModelTraits<Model>;
-  using Space = typename Traits::StateSpace;
-  static constexpr int NX = Traits::NX;
-  static constexpr int NDX = Traits::NDX;
-  static constexpr int NU = Traits::NU;
-  using State = typename Traits::State;
-  using Tangent = typename Traits::Tangent;
-  using Control = typename Traits::Control;
-  using Problem = ShootingProblem<Model>;
-  using Stage = CostStage<NX, NDX, NU>;
+  using Traits = ModelTraits<Model>;  // the model's sizes and types (core/model_traits.hpp)
   using Dynamics = DynamicsDerivatives<Model>;
-  using Blocks = CostDerivatives<NX, NDX, NU>;
+  using Blocks = CostDerivatives<Traits::NX, Traits::NDX, Traits::NU>;
 
   struct Knot {
     typename Traits::MatXX Fx;
@@ -49,14 +40,15 @@ class TrajectoryDerivatives {
   // second_order: also the tensors f_zz of full DDP.
   TrajectoryDerivatives(int knots, bool second_order)
       : knots_(static_cast<std::size_t>(knots - 1)),
-        gaps_(static_cast<std::size_t>(knots), Tangent::Zero()) {
+        gaps_(static_cast<std::size_t>(knots), Traits::Tangent::Zero()) {
     if (second_order) tensors_.resize(static_cast<std::size_t>(knots - 1));
   }
 
   // Fx, Fu and the stage's running blocks at knot t, weighted by dt (the problem's step, passed
   // as a value: the caller reads it once); x_next = f(x, u). False on a non-finite value.
-  static bool atKnot(const Problem& problem, const Stage& stage, double dt, int t, const State& x,
-                     const Control& u, Knot& d, State& x_next) {
+  static bool atKnot(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                     double dt, int t, const StateOf<Model>& x, const ControlOf<Model>& u, Knot& d,
+                     StateOf<Model>& x_next) {
     Dynamics::firstOrder(problem.model, x, u, dt, x_next, d.Fx, d.Fu);
     d.L.setZero();
     for (std::size_t i = 0; i < stage.running.size(); ++i) {
@@ -71,23 +63,25 @@ class TrajectoryDerivatives {
   }
 
   // The terminal blocks at x (terminal terms take u = 0, weight 1). False when not finite.
-  static bool atTerminal(const Problem& problem, const State& x, Blocks& out) {
+  static bool atTerminal(const ShootingProblem<Model>& problem, const StateOf<Model>& x,
+                         Blocks& out) {
     out.setZero();
-    const Control zero = Control::Zero();
+    const ControlOf<Model> zero = ControlOf<Model>::Zero();
     for (const auto& term : problem.terminal)
       term->addDerivatives(problem.knots - 1, x, zero, 1.0, out);
     return out.Lx.allFinite() && out.Lxx.allFinite();
   }
 
   // Every knot along `traj`, and its gaps unless `feasible` (then they are zero).
-  bool compute(const Problem& problem, const Stage& stage, const Trajectory<NX, NU>& traj,
-               bool feasible) {
+  bool compute(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+               const TrajectoryOf<Model>& traj, bool feasible) {
     const int last = problem.knots - 1;
     const double dt = problem.dt;
+    using Space = typename Traits::StateSpace;
     if (!feasible) gaps_[0] = Space::difference(traj.X[0], problem.x0);
     for (int t = 0; t < last; ++t) {
       const std::size_t k = static_cast<std::size_t>(t);
-      State x_next;
+      StateOf<Model> x_next;
       if (!atKnot(problem, stage, dt, t, traj.X[k], traj.U[k], knots_[k], x_next)) return false;
       if (!feasible) gaps_[k + 1] = Space::difference(traj.X[k + 1], x_next);
       if constexpr (Dynamics::kSecondOrderAvailable) {
@@ -102,7 +96,7 @@ class TrajectoryDerivatives {
 
   const Knot& knot(int t) const { return knots_[static_cast<std::size_t>(t)]; }
   const Blocks& terminal() const { return terminal_; }
-  const Tangent& gap(int t) const { return gaps_[static_cast<std::size_t>(t)]; }
+  const typename Traits::Tangent& gap(int t) const { return gaps_[static_cast<std::size_t>(t)]; }
   bool secondOrder() const { return !tensors_.empty(); }
   const typename Dynamics::Tensor& tensor(int t) const {
     return tensors_[static_cast<std::size_t>(t)];
@@ -116,7 +110,7 @@ class TrajectoryDerivatives {
 
  private:
   std::vector<Knot> knots_;
-  std::vector<Tangent> gaps_;
+  std::vector<typename Traits::Tangent> gaps_;
   std::vector<typename Dynamics::Tensor> tensors_;
   Blocks terminal_;
 };
