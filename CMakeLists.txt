@@ -108,8 +108,29 @@ add_library(jetddp INTERFACE)
 add_library(jetddp::jetddp ALIAS jetddp)
 target_link_libraries(jetddp INTERFACE jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems)
 
+# --- compiled solvers: the DDP solvers of the built-in problems' models, compiled once for
+# JetDDP's own targets (tests, benchmarks, examples, the program, the Python module) instead of
+# in each of their translation units; a target linking jetddp_compiled_solvers sees them
+# declared `extern template` (JETDDP_COMPILED_SOLVERS, in the problems' headers). Not installed:
+# a consumer's objects may be built with other flags, so it instantiates what it uses.
+add_library(jetddp_solver_instances STATIC
+  problems/instances/cart_pole.cpp
+  problems/instances/pendulum.cpp
+  problems/instances/double_integrator.cpp
+  problems/instances/satellite.cpp
+  problems/instances/quadrotor.cpp
+  problems/instances/tree_38.cpp
+  problems/instances/tree_10.cpp)
+target_link_libraries(jetddp_solver_instances PUBLIC jetddp_problems
+  PRIVATE jetddp_warnings)
+target_compile_definitions(jetddp_solver_instances PRIVATE JETDDP_COMPILED_SOLVERS)
+add_library(jetddp_compiled_solvers INTERFACE)
+target_compile_definitions(jetddp_compiled_solvers INTERFACE JETDDP_COMPILED_SOLVERS)
+target_link_libraries(jetddp_compiled_solvers INTERFACE jetddp_solver_instances)
+
 # The Python module links these libraries into a shared object.
-set_target_properties(jetddp_core jetddp_urdf PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(jetddp_core jetddp_urdf jetddp_solver_instances PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(app)
 

@@ -37,13 +37,15 @@ add_library(jetddp_builtin_problems OBJECT
   problems/satellite.cpp
   problems/valkyrie.cpp
   problems/quadrotor.cpp)
-target_link_libraries(jetddp_builtin_problems PUBLIC jetddp_program PRIVATE jetddp_warnings)
+target_link_libraries(jetddp_builtin_problems PUBLIC jetddp_program jetddp_compiled_solvers
+  PRIVATE jetddp_warnings)
 
 set_target_properties(jetddp_app_parsers jetddp_program jetddp_builtin_problems
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(jetddp_cli
-  main.cpp
+# The commands (app/command_table.cpp lists them), apart from main.cpp so that the tests of the
+# program layer link them.
+add_library(jetddp_commands STATIC
   command_table.cpp
   solve_command.cpp
   compare_command.cpp
@@ -51,7 +53,12 @@ add_executable(jetddp_cli
   path_command.cpp
   selection_run.cpp
   mpc_command.cpp)
+target_compile_definitions(jetddp_commands PRIVATE JETDDP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(jetddp_commands PUBLIC jetddp_program PRIVATE jetddp_warnings)
+
+add_executable(jetddp_cli main.cpp)
 set_target_properties(jetddp_cli PROPERTIES OUTPUT_NAME jetddp
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(jetddp_cli PRIVATE JETDDP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(jetddp_cli PRIVATE jetddp_builtin_problems jetddp_program jetddp_warnings)
+target_link_libraries(jetddp_cli PRIVATE jetddp_commands jetddp_builtin_problems jetddp_program
+  jetddp_warnings)

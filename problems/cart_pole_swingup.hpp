@@ -88,3 +88,12 @@ inline CartPoleProblem makeCartPoleSwingUp(const CartPoleSwingUpSettings& s = {}
 }
 
 }  // namespace jetddp
+
+// Inside JetDDP's own build the solvers of this model are compiled once
+// (problems/instances/); elsewhere every translation unit instantiates what it uses.
+#ifdef JETDDP_COMPILED_SOLVERS
+#include "solvers/ddp_solver.hpp"
+namespace jetddp {
+extern template class DdpSolver<CartPoleModel>;
+}  // namespace jetddp
+#endif

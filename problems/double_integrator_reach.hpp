@@ -54,3 +54,12 @@ inline DoubleIntegratorProblem makeDoubleIntegratorReach(
 }
 
 }  // namespace jetddp
+
+// Inside JetDDP's own build the solvers of this model are compiled once
+// (problems/instances/); elsewhere every translation unit instantiates what it uses.
+#ifdef JETDDP_COMPILED_SOLVERS
+#include "solvers/ddp_solver.hpp"
+namespace jetddp {
+extern template class DdpSolver<DoubleIntegratorModel>;
+}  // namespace jetddp
+#endif

@@ -90,3 +90,12 @@ inline QuadrotorProblem makeQuadrotorFlight(const QuadrotorFlightSettings& s = {
 }
 
 }  // namespace jetddp
+
+// Inside JetDDP's own build the solvers of this model are compiled once
+// (problems/instances/); elsewhere every translation unit instantiates what it uses.
+#ifdef JETDDP_COMPILED_SOLVERS
+#include "solvers/ddp_solver.hpp"
+namespace jetddp {
+extern template class DdpSolver<Quadrotor>;
+}  // namespace jetddp
+#endif

@@ -90,3 +90,13 @@ TreeReachProblem<NQ> makeTreeReach(const std::shared_ptr<const KinematicTree>& t
 }
 
 }  // namespace jetddp
+
+// Inside JetDDP's own build the solvers of this model are compiled once
+// (problems/instances/); elsewhere every translation unit instantiates what it uses.
+#ifdef JETDDP_COMPILED_SOLVERS
+#include "solvers/ddp_solver.hpp"
+namespace jetddp {
+extern template class DdpSolver<JointSpaceDoubleIntegrator<38>>;
+extern template class DdpSolver<JointSpaceDoubleIntegrator<10>>;
+}  // namespace jetddp
+#endif

@@ -126,30 +126,7 @@ class DdpSolver {
   // Reuses every buffer: a solve from a guess of the problem's size allocates nothing (a
   // receding-horizon loop can call it every control cycle). The result stays valid until
   // the next solve.
-  const SolverResult& solve(const TrajectoryType& guess, bool use_states = false) {
-    problem_.validateTrajectory(guess, "DdpSolver::solve");
-    start_ = Clock::now();
-    history_.clear();
-    writeIterationLogHeader(options_.log);
-    if (!initialize(guess, use_states)) {
-      finish(SolverStatus::NonFinite, "the initial guess gives a non-finite cost or rollout");
-      return result_;
-    }
-    const StageOutcome outcome = runStages(
-        stages_.size(), [this](std::size_t k, int first) { return iterateStage(k, first); });
-    if (outcome.end == StageOutcome::OutOfIterations) {
-      const int changes = support_.counts().structural_changes;
-      if (changes > 0 && options_.settle_support)
-        finish(SolverStatus::MaxIterations,
-               "reached the iteration limit %d with the support still changing (%d "
-               "controls entered or left a zero or a bound in the last iteration)",
-               options_.max_iterations, changes);
-      else
-        finish(SolverStatus::MaxIterations, "reached the iteration limit %d",
-               options_.max_iterations);
-    }
-    return result_;
-  }
+  const SolverResult& solve(const TrajectoryType& guess, bool use_states = false);
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -435,5 +412,33 @@ class DdpSolver {
   Clock::time_point start_;  // of the current solve
   char message_[256] = {};
 };
+
+// Out of the class (not inline), so that a build can compile a model's solver once and declare
+// it `extern template` elsewhere (problems/instances/, JETDDP_COMPILED_SOLVERS).
+template <class Model>
+const SolverResult& DdpSolver<Model>::solve(const TrajectoryType& guess, bool use_states) {
+  problem_.validateTrajectory(guess, "DdpSolver::solve");
+  start_ = Clock::now();
+  history_.clear();
+  writeIterationLogHeader(options_.log);
+  if (!initialize(guess, use_states)) {
+    finish(SolverStatus::NonFinite, "the initial guess gives a non-finite cost or rollout");
+    return result_;
+  }
+  const StageOutcome outcome = runStages(
+      stages_.size(), [this](std::size_t k, int first) { return iterateStage(k, first); });
+  if (outcome.end == StageOutcome::OutOfIterations) {
+    const int changes = support_.counts().structural_changes;
+    if (changes > 0 && options_.settle_support)
+      finish(SolverStatus::MaxIterations,
+             "reached the iteration limit %d with the support still changing (%d "
+             "controls entered or left a zero or a bound in the last iteration)",
+             options_.max_iterations, changes);
+    else
+      finish(SolverStatus::MaxIterations, "reached the iteration limit %d",
+             options_.max_iterations);
+  }
+  return result_;
+}
 
 }  // namespace jetddp

@@ -6,7 +6,8 @@ include(GoogleTest)
 # itself is tested in core/data_files_test.cpp.
 function(jetddp_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE jetddp::jetddp GTest::gtest_main jetddp_warnings)
+  target_link_libraries(${name} PRIVATE jetddp::jetddp jetddp_compiled_solvers GTest::gtest_main
+    jetddp_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE JETDDP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -36,6 +37,8 @@ jetddp_add_test(test_solvers
   solvers/cartpole_swingup_test.cpp
   solvers/fddp_infeasible_test.cpp
   solvers/solver_status_test.cpp
+  solvers/solver_option_fields_test.cpp
+  solvers/stationarity_measure_test.cpp
   solvers/box_qp_test.cpp
   solvers/kinked_qp_test.cpp
   solvers/group_qp_test.cpp
@@ -59,8 +62,9 @@ jetddp_add_test(test_app
   app/cli_test.cpp
   app/grid_file_test.cpp
   app/arg_parser_test.cpp
+  app/program_layer_test.cpp
   app/bad_input_test.cpp)
-target_link_libraries(test_app PRIVATE jetddp_app_parsers)
+target_link_libraries(test_app PRIVATE jetddp_app_parsers jetddp_commands)
 # One test per table line, discovered after linking: an edited table relinks test_app.
 set_source_files_properties(app/bad_input_test.cpp PROPERTIES
   OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.tsv)

@@ -1,0 +1,10 @@
+// The DDP solver of JointSpaceDoubleIntegrator<10>, compiled once for JetDDP's own build
+// (declared extern in problems/tree_reach.hpp).
+#include "problems/tree_reach.hpp"
+#include "solvers/ddp_solver.hpp"
+
+namespace jetddp {
+
+template class DdpSolver<JointSpaceDoubleIntegrator<10>>;
+
+}  // namespace jetddp
