@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/arg_parser.hpp"
 #include "core/error.hpp"
 
 namespace jetddp {

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "app/arg_parser.hpp"
 #include "core/error.hpp"
 #include "solvers/nlopt_options.hpp"
 #include "solvers/solver_kind.hpp"
@@ -26,7 +27,8 @@ struct SolverChoice {
   static SolverChoice parse(const std::string& name) {
     SolverChoice c;
     c.name = name;
-    if (name == "lbfgs" || name.rfind("nlopt:", 0) == 0) {
+    // "nlopt:" alone names no algorithm: it is reported as an unknown solver.
+    if (name == "lbfgs" || (name.rfind("nlopt:", 0) == 0 && name.size() > 6)) {
       c.nlopt_algorithm = name == "lbfgs" ? "LD_LBFGS" : name.substr(6);
       try {
         parseGradientAlgorithm(c.nlopt_algorithm);
