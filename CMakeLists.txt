@@ -108,11 +108,15 @@ add_library(jetddp INTERFACE)
 add_library(jetddp::jetddp ALIAS jetddp)
 target_link_libraries(jetddp INTERFACE jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems)
 
-# --- compiled solvers: the DDP solvers of the built-in problems' models, compiled once for
-# JetDDP's own targets (tests, benchmarks, examples, the program, the Python module) instead of
-# in each of their translation units; a target linking jetddp_compiled_solvers sees them
-# declared `extern template` (JETDDP_COMPILED_SOLVERS, in the problems' headers). Not installed:
-# a consumer's objects may be built with other flags, so it instantiates what it uses.
+# --- compiled solvers: the DDP solvers of the built-in problems' models, compiled once for the
+# tests, benchmarks and examples instead of in each of their translation units (a test file
+# with DdpSolver<CartPoleModel> compiles in 8 s instead of 34 s): a target linking
+# jetddp_compiled_solvers sees them declared `extern template` (JETDDP_COMPILED_SOLVERS, in the
+# problems' headers). The program and the Python module keep instantiating them in their own
+# problem files (app/problems/): with FMA contraction the compiler's inlining, and so the last
+# bits of a solve, depend on the translation unit, and their results stay bitwise those of
+# earlier releases (scripts/solve_fingerprints.py). Not installed: a consumer's objects may be
+# built with other flags, so it instantiates what it uses.
 add_library(jetddp_solver_instances STATIC
   problems/instances/cart_pole.cpp
   problems/instances/pendulum.cpp

@@ -37,8 +37,7 @@ add_library(jetddp_builtin_problems OBJECT
   problems/satellite.cpp
   problems/valkyrie.cpp
   problems/quadrotor.cpp)
-target_link_libraries(jetddp_builtin_problems PUBLIC jetddp_program jetddp_compiled_solvers
-  PRIVATE jetddp_warnings)
+target_link_libraries(jetddp_builtin_problems PUBLIC jetddp_program PRIVATE jetddp_warnings)
 
 set_target_properties(jetddp_app_parsers jetddp_program jetddp_builtin_problems
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
