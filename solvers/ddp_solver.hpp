@@ -10,14 +10,12 @@
 //   smoothing_continuation.hpp     the stages (smoothed problems, then the problem itself) and
 //                                  the driver that runs the iteration loop once per stage
 //   regularization_schedule.hpp    mu and its schedule
+//   solve_record.hpp               the history, the result and its message
 //   support_tracker.hpp            exact zeros and bound contacts per iteration
 //
-// One iteration (iterateStage): derivatives after an accepted step or a new stage; the
-// backward pass, raising the regularisation until it succeeds; the stopping test on the model's
-// decrease (in a smoothing stage: on to the next stage); the line search; the regularisation
-// schedule; the stopping test on the cost change, which waits for the
-// support to settle (SolverOptions::settle_support). `converged` needs the stationarity measure
-// at most stationarity_tolerance; otherwise `stalled`.
+// An iteration (iterateStage): derivatives; the backward pass, raising mu until it succeeds; the
+// stop on the model's decrease; the line search; mu's schedule; the stop on the cost change once
+// the support has settled (settle_support). `converged` needs stationarity <= its tolerance.
 // All buffers are fixed-size Eigen objects allocated once in the constructor; an iteration
 // allocates nothing (tests/solvers/no_allocation_test.cpp checks it).
 //
@@ -28,19 +26,17 @@
 #pragma once
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <vector>
 
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
 #include "solvers/backward_pass.hpp"
-#include "solvers/iteration_log.hpp"
 #include "solvers/line_search.hpp"
 #include "solvers/regularization_schedule.hpp"
 #include "solvers/smoothing_continuation.hpp"
+#include "solvers/solve_record.hpp"
 #include "solvers/solver_options.hpp"
 #include "solvers/stationarity_measure.hpp"
 #include "solvers/step_subproblem.hpp"
@@ -72,22 +68,17 @@ class DdpSolver {
         stages_(buildCostStages(problem_, options_, box_)),
         traj_(problem_.knots),
         zero_guess_(problem_.knots),
-        derivatives_(problem_.knots, secondOrder(variant_)),
+        derivatives_(problem_.knots, variant_.second_order),
         backward_(problem_.knots),
         line_search_(problem_.knots),
         measure_(problem_.knots, options_.stationarity_absolute),
         support_(supportTrackerFor(problem_, clamp())),
         start_controls_(static_cast<std::size_t>(problem_.knots - 1)),
         zero_controls_(static_cast<std::size_t>(problem_.knots - 1), Control::Zero()),
-        nonnegative_cost_(problem_.costIsNonNegative()) {
+        nonnegative_cost_(problem_.costIsNonNegative()),
+        record_(options_.max_iterations) {
     if (problem_.has_bounds)
       for (auto& u : zero_controls_) u = problem_.clamp(u);
-    // Histories grow with the iterations done; the first few thousand need no reallocation.
-    const std::size_t reserve =
-        static_cast<std::size_t>(std::min(options_.max_iterations, 4096)) + 1;
-    history_.reserve(reserve);
-    result_.history.reserve(reserve);
-    result_.message.reserve(sizeof message_);
   }
 
   void setCallback(Callback callback) { callback_ = std::move(callback); }
@@ -129,24 +120,13 @@ class DdpSolver {
   const SolverResult& solve(const TrajectoryType& guess, bool use_states = false);
 
  private:
-  using Clock = std::chrono::steady_clock;
   using Stage = CostStage<NX, NDX, NU>;
 
-  static const Problem& validated(const Problem& problem) {
-    problem.validate();
-    return problem;
-  }
-  static const SolverOptions& validated(const SolverOptions& options) {
-    options.validate();
-    return options;
-  }
-  static bool secondOrder(const SolverVariant& variant) {
-    using Dynamics = DynamicsDerivatives<Model>;
-    require(!variant.second_order || Dynamics::kSecondOrderAvailable,
-            "DdpSolver: full DDP differentiates the step twice with nested Jets of ", NDX + NU,
-            " variables; this model has more than ", Dynamics::kMaxSecondOrderVariables,
-            " (use ilqr, fddp, boxddp or boxfddp)");
-    return variant.second_order;
+  // The problem and the options, validated before any buffer is sized from them.
+  template <class T>
+  static const T& validated(const T& input) {
+    input.validate();
+    return input;
   }
 
   // The start of a solve: the guess's controls (projected onto the bounds where the solver
@@ -283,14 +263,13 @@ class DdpSolver {
     record.cost = cost_;
     record.step_length = alpha;
     record.gap = feasible_ ? 0.0 : (1.0 - alpha) * derivatives_.gapNorm();
-    record.time_s = seconds();
+    record.time_s = record_.seconds();
     const SupportCounts& c = support_.update(traj_.U);
     record.zeros_exact = c.exact_zero;
     record.zeros_within_beta = c.within_beta;
     record.at_bound = c.at_bound;
     record.support_changes = c.changed;
-    history_.push_back(record);
-    writeIterationLogRow(options_.log, record);
+    record_.add(record, options_.log);
   }
 
   // Step 3: the model predicts (almost) no decrease. Convergence only where the gradient is
@@ -347,7 +326,6 @@ class DdpSolver {
   }
 
   bool clamp() const { return (options_.clamp_controls || box_) && problem_.has_bounds; }
-  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   static bool allFinite(const TrajectoryType& traj) {
     for (const auto& x : traj.X)
       if (!x.allFinite()) return false;
@@ -356,33 +334,22 @@ class DdpSolver {
     return true;
   }
 
-  // Records the outcome in result_. The message is formatted into a fixed buffer and copied
-  // into a string reserved in the constructor: finishing a solve allocates nothing.
+  // Records the outcome (solve_record.hpp).
   template <class... Args>
   StageOutcome finish(SolverStatus status, const char* format, Args... args) {
     // A stop inside a smoothing stage reports the cost of the problem itself.
     if (!finalStage()) enterStage(stages_.size() - 1);
+    SolveOutcome outcome;
+    outcome.evaluations = line_search_.evaluations();
+    outcome.cost = cost_;
+    outcome.gap_without_history = feasible_ ? 0.0 : derivatives_.gapNorm();
+    outcome.stationarity = stationarity_;
+    outcome.gradient_norm = measure_.gradientNorm();
     // Never claim success on a non-finite solution.
-    if (status == SolverStatus::Converged && (!std::isfinite(cost_) || !allFinite(traj_))) {
-      status = SolverStatus::NonFinite;
-      format = "the solution holds non-finite values";
-    }
-    if constexpr (sizeof...(Args) == 0) {
-      std::snprintf(message_, sizeof message_, "%s", format);
-    } else {
-      std::snprintf(message_, sizeof message_, format, args...);
-    }
-    result_.status = status;
-    result_.message.assign(message_);
-    result_.iterations = static_cast<int>(history_.size());
-    result_.evaluations = line_search_.evaluations();
-    result_.cost = cost_;
-    result_.gap =
-        history_.empty() ? (feasible_ ? 0.0 : derivatives_.gapNorm()) : history_.back().gap;
-    result_.stationarity = stationarity_;
-    result_.gradient_norm = measure_.gradientNorm();
-    result_.history.assign(history_.begin(), history_.end());
-    result_.wall_time_s = seconds();
+    if (status == SolverStatus::Converged && (!std::isfinite(cost_) || !allFinite(traj_)))
+      record_.finish(outcome, SolverStatus::NonFinite, "the solution holds non-finite values");
+    else
+      record_.finish(outcome, status, format, args...);
     return {StageOutcome::Stopped, 0};
   }
 
@@ -402,15 +369,12 @@ class DdpSolver {
   std::vector<Control> zero_controls_;   // the cold start: zero projected onto the bounds
   bool nonnegative_cost_;
   Callback callback_;
-  std::vector<IterationRecord> history_;
-  SolverResult result_;
+  SolveRecord record_;  // the history and the result
   std::size_t stage_ = 0;
   RegularizationSchedule mu_;
   double cost_ = 0.0, dg_ = 0.0, dq_ = 0.0;
   double stationarity_ = NAN;  // the measure at the last derivative evaluation
   bool feasible_ = true;
-  Clock::time_point start_;  // of the current solve
-  char message_[256] = {};
 };
 
 // Out of the class (not inline), so that a build can compile a model's solver once and declare
@@ -418,12 +382,10 @@ class DdpSolver {
 template <class Model>
 const SolverResult& DdpSolver<Model>::solve(const TrajectoryType& guess, bool use_states) {
   problem_.validateTrajectory(guess, "DdpSolver::solve");
-  start_ = Clock::now();
-  history_.clear();
-  writeIterationLogHeader(options_.log);
+  record_.start(options_.log);
   if (!initialize(guess, use_states)) {
     finish(SolverStatus::NonFinite, "the initial guess gives a non-finite cost or rollout");
-    return result_;
+    return record_.result();
   }
   const StageOutcome outcome = runStages(
       stages_.size(), [this](std::size_t k, int first) { return iterateStage(k, first); });
@@ -438,7 +400,7 @@ const SolverResult& DdpSolver<Model>::solve(const TrajectoryType& guess, bool us
       finish(SolverStatus::MaxIterations, "reached the iteration limit %d",
              options_.max_iterations);
   }
-  return result_;
+  return record_.result();
 }
 
 }  // namespace jetddp

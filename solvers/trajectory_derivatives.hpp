@@ -18,6 +18,7 @@
 
 #include "autodiff/dynamics_derivatives.hpp"
 #include "core/cost_term.hpp"
+#include "core/error.hpp"
 #include "core/model_traits.hpp"
 #include "core/shooting_problem.hpp"
 #include "solvers/cost_stage.hpp"
@@ -37,10 +38,14 @@ class TrajectoryDerivatives {
     Blocks L;
   };
 
-  // second_order: also the tensors f_zz of full DDP.
+  // second_order: also the tensors f_zz of full DDP (InvalidInput for a model too large for them).
   TrajectoryDerivatives(int knots, bool second_order)
       : knots_(static_cast<std::size_t>(knots - 1)),
         gaps_(static_cast<std::size_t>(knots), Traits::Tangent::Zero()) {
+    require(!second_order || Dynamics::kSecondOrderAvailable,
+            "DdpSolver: full DDP differentiates the step twice with nested Jets of ",
+            Traits::NDX + Traits::NU, " variables; this model has more than ",
+            Dynamics::kMaxSecondOrderVariables, " (use ilqr, fddp, boxddp or boxfddp)");
     if (second_order) tensors_.resize(static_cast<std::size_t>(knots - 1));
   }
 
