@@ -39,6 +39,8 @@ std::string summaryJson(const SolveSummary& s) {
       .field("zero_tolerance", s.zero_tolerance)
       .field("num_controls", s.num_controls)
       .field("max_abs_control", s.max_abs_control)
+      .field("support_changes_last_10", s.support_changes_recent)
+      .field("support_unchanged_iterations", s.support_unchanged_iterations)
       .field("bounds_violation", s.bounds_violation)
       .field("umin", s.umin)
       .field("umax", s.umax)
@@ -101,6 +103,9 @@ std::string summaryText(const SolveSummary& s) {
       << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " (" << pct
       << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= " << s.zero_tolerance
       << "; " << s.exact_zero_controls << " exactly 0\n"
+      << "  pattern        " << s.support_changes_recent << " zero or bound changes in the last "
+      << SolveSummary::kRecentIterations << " iterations; unchanged for the last "
+      << s.support_unchanged_iterations << "\n"
       << "  max |u|        " << s.max_abs_control;
   if (!s.umin.empty())
     out << " within [" << list(s.umin) << "] .. [" << list(s.umax) << "], bounds violation "

@@ -4,7 +4,8 @@
 // JSON field names are a public contract: problem, solver, loss, beta, lambda, status,
 // converged, iterations, stationarity, gradient_norm, cost, task_cost, control_cost,
 // final_state_error, zero_controls, zero_controls_tol, exact_zero_controls, num_controls,
-// max_abs_control, solve_time_s, state_names, control_names, and more (summaryJson lists them all).
+// max_abs_control, support_changes_last_10, support_unchanged_iterations, solve_time_s,
+// state_names, control_names, and more (summaryJson lists them all).
 //
 //   jetddp::SolveSummary s = jetddp::summarize(problem, result, solver.solution(), goal, labels);
 //   std::cout << jetddp::summaryText(s);
@@ -39,6 +40,12 @@ struct SolveSummary {
   std::vector<double> final_state, goal;
   std::size_t zero_controls = 0, zero_controls_tol = 0, exact_zero_controls = 0, num_controls = 0;
   double zero_tolerance = 1e-2;
+  // How settled the sparsity pattern was at the end (solvers/support_tracker.hpp; from the
+  // history): controls that changed their zero or bound state in the last kRecentIterations
+  // iterations (summed), and the iterations at the end in which none did.
+  static constexpr int kRecentIterations = 10;
+  int support_changes_recent = 0;
+  int support_unchanged_iterations = 0;
   double max_abs_control = 0.0;
   double bounds_violation = 0.0;  // largest amount by which a control leaves its box
   std::vector<double> umin, umax;

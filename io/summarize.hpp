@@ -8,6 +8,8 @@
 //                                   loss's reference, 0 unless set), zero_controls_tol with
 //                                   the fixed tolerance, exact_zero_controls u - u_ref == 0.0
 //   bounds                          max |u|, largest bound violation, the box
+//   support_changes_last_10, support_unchanged_iterations
+//                                   from the result's history (IterationRecord::support_changes)
 //   state_names, control_names      from the model (core/model_names.hpp)
 // Problem-specific fields go into `extras` / `name_extras` afterwards.
 //
@@ -113,6 +115,14 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
     s.umin.push_back(problem.lower[i]);
     s.umax.push_back(problem.upper[i]);
   }
+  const auto& history = result.history;
+  for (std::size_t k = history.size(); k-- > 0;) {
+    if (history[k].support_changes != 0) break;
+    ++s.support_unchanged_iterations;
+  }
+  for (std::size_t k = history.size(), n = 0;
+       k-- > 0 && n < static_cast<std::size_t>(SolveSummary::kRecentIterations); ++n)
+    s.support_changes_recent += history[k].support_changes;
   s.solve_time_s = result.wall_time_s;
   s.time_per_iteration_s = result.iterations ? result.wall_time_s / result.iterations : 0.0;
   s.state_names = stateNamesOf(problem.model);

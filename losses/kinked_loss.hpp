@@ -79,6 +79,27 @@ struct KinkedLoss {
     if (above) return {0.0, s, b, INFINITY};
     return {s / b, 0.0, -b, b};  // only reached with b > 0
   }
+  // The interval [lower, upper] of u_i that the pieces touching u_i span: the closure of the
+  // piece that contains u_i, or of the two that meet where u_i sits on a breakpoint (the kink,
+  // or -b and b). No loss on the control: the whole line.
+  void touchingPieces(int i, double u, double& lower, double& upper) const {
+    lower = -INFINITY;
+    upper = INFINITY;
+    if (slope[i] == 0.0) return;
+    const double y = u - center[i], b = width[i];
+    // The breakpoints in y: 0 (b == 0), or -b and b.
+    const double left = b > 0.0 ? -b : 0.0, right = b > 0.0 ? b : 0.0;
+    if (y > right)
+      lower = right;
+    else if (y > left)
+      lower = left;
+    if (y < left)
+      upper = left;
+    else if (y < right)
+      upper = right;
+    lower += center[i];
+    upper += center[i];
+  }
   bool any() const { return (slope.array() > 0.0).any(); }
 };
 

@@ -15,9 +15,9 @@
 //
 // An iteration (iterateStage): derivatives; the backward pass, raising mu until it succeeds; the
 // stop on the model's decrease; the line search; mu's schedule; the stop on the cost change once
-// the support has settled (settle_support). `converged` needs stationarity <= its tolerance.
-// All buffers are fixed-size Eigen objects allocated once in the constructor; an iteration
-// allocates nothing (tests/solvers/no_allocation_test.cpp checks it).
+// the sparsity pattern has held for settle_iterations iterations (settle_support). `converged`
+// needs stationarity <= its tolerance. All buffers are fixed-size Eigen objects allocated once in
+// the constructor; an iteration allocates nothing (tests/solvers/no_allocation_test.cpp checks it).
 //
 //   jetddp::SolverOptions o;  o.kind = jetddp::SolverKind::Fddp;
 //   jetddp::DdpSolver<Model> solver(problem, o);
@@ -76,7 +76,8 @@ class DdpSolver {
         start_controls_(static_cast<std::size_t>(problem_.knots - 1)),
         zero_controls_(static_cast<std::size_t>(problem_.knots - 1), Control::Zero()),
         nonnegative_cost_(problem_.costIsNonNegative()),
-        record_(options_.max_iterations) {
+        record_(options_.max_iterations),
+        settle_changes_(static_cast<int>(options_.settle_fraction * (problem_.knots - 1) * NU)) {
     if (problem_.has_bounds)
       for (auto& u : zero_controls_) u = problem_.clamp(u);
   }
@@ -158,7 +159,9 @@ class DdpSolver {
   // regularisation and the subproblems' warm starts carry over from the last stage.
   void enterStage(std::size_t k) {
     stage_ = k;
-    subproblem_.setStage(stages_[k], box_);
+    pattern_held_ = 0;  // a new stage moves the pattern
+    quiet_ = 0;
+    subproblem_.setStage(stages_[k], box_, options_.steps_within_pieces);
     cost_ = stageCost(problem_, stages_[k], traj_);
   }
   bool finalStage() const { return stage_ + 1 == stages_.size(); }
@@ -180,10 +183,20 @@ class DdpSolver {
                       "Q_uu is not positive definite even with regularisation %g (iteration %d)",
                       mu_.value(), iter);
       IterationRecord record = startRecord(iter);
-      // 3. Stopping test on the model's decrease.
-      if (feasible_ && record.stop_measure < options_.gradient_tolerance)
-        return finalStage() ? stopOnModelDecrease(record)
-                            : StageOutcome{StageOutcome::NextStage, iter + 1};
+      // 3. Stopping test on the model's decrease, once the sparsity pattern has settled (the
+      // regularised model underestimates the decrease that moving the last controls to their
+      // zero or bound still brings).
+      // After settle_iterations iterations in a row whose predicted decrease the cost cannot
+      // resolve, the model is believed, pattern or not: what still changes then moves by
+      // round-off (an L1 control dithering around 1e-9).
+      quiet_ = feasible_ && record.stop_measure < kUnresolvable * std::max(1.0, std::abs(cost_))
+                   ? quiet_ + 1
+                   : 0;
+      if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
+        if (!finalStage()) return {StageOutcome::NextStage, iter + 1};
+        if (supportSettled() || quiet_ >= options_.settle_iterations)
+          return stopOnModelDecrease(record);
+      }
       // 4. Line search.
       const LineSearchStep step =
           line_search_.search(problem_, stage(), backward_, derivatives_, traj_, cost_, feasible_,
@@ -269,6 +282,7 @@ class DdpSolver {
     record.zeros_within_beta = c.within_beta;
     record.at_bound = c.at_bound;
     record.support_changes = c.changed;
+    pattern_held_ = c.changed <= settle_changes_ ? pattern_held_ + 1 : 0;
     record_.add(record, options_.log);
   }
 
@@ -280,9 +294,9 @@ class DdpSolver {
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "expected improvement %g below gradient tolerance %g, stationarity %.3g "
-                    "<= %g (projected gradient %.3g)",
+                    "<= %g (projected gradient %.3g), sparsity pattern held for %d iterations",
                     record.stop_measure, options_.gradient_tolerance, stationarity_,
-                    options_.stationarity_tolerance, measure_.gradientNorm());
+                    options_.stationarity_tolerance, measure_.gradientNorm(), pattern_held_);
     return finish(SolverStatus::Stalled,
                   "expected improvement %g below gradient tolerance %g but stationarity %.3g "
                   "> %g (projected gradient %.3g): the steps are frozen (regularisation %g)",
@@ -301,10 +315,12 @@ class DdpSolver {
     return smallCostChange(step, options_.smoothing_tolerance) ||
            iterations_in_stage >= options_.smoothing_stage_iterations;
   }
-  // Whether the cost-change rule may stop here: the iteration left the structural support
-  // (exact zeros, bounds) as it was (SolverOptions::settle_support).
+  // Whether the stopping rules may stop here: the sparsity pattern (zeros, bound contacts) has
+  // held for settle_iterations iterations (SolverOptions::settle_support, settle_fraction), or
+  // the problem has no loss that makes zeros.
   bool supportSettled() const {
-    return !options_.settle_support || support_.counts().structural_changes == 0;
+    return !options_.settle_support || !support_.sparse() ||
+           pattern_held_ >= options_.settle_iterations;
   }
 
   // A small cost change alone may be slow progress: the gradient where the step landed decides.
@@ -315,9 +331,9 @@ class DdpSolver {
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
-                    "%g (projected gradient %.3g)",
+                    "%g (projected gradient %.3g), sparsity pattern held for %d iterations",
                     std::abs(decrease), options_.cost_tolerance, stationarity_,
-                    options_.stationarity_tolerance, measure_.gradientNorm());
+                    options_.stationarity_tolerance, measure_.gradientNorm(), pattern_held_);
     return finish(SolverStatus::Stalled,
                   "cost change %g below cost tolerance %g (relative) but stationarity %.3g > "
                   "%g (projected gradient %.3g)",
@@ -371,6 +387,11 @@ class DdpSolver {
   Callback callback_;
   SolveRecord record_;  // the history and the result
   std::size_t stage_ = 0;
+  int settle_changes_;    // changes of the pattern an iteration may make and leave it held
+  int pattern_held_ = 0;  // iterations the sparsity pattern has held
+  int quiet_ = 0;         // iterations in a row whose predicted decrease is below kUnresolvable
+  // A decrease, relative to the cost, that a sum of double-precision terms cannot confirm.
+  static constexpr double kUnresolvable = 1e-11;
   RegularizationSchedule mu_;
   double cost_ = 0.0, dg_ = 0.0, dq_ = 0.0;
   double stationarity_ = NAN;  // the measure at the last derivative evaluation
@@ -390,12 +411,12 @@ const SolverResult& DdpSolver<Model>::solve(const TrajectoryType& guess, bool us
   const StageOutcome outcome = runStages(
       stages_.size(), [this](std::size_t k, int first) { return iterateStage(k, first); });
   if (outcome.end == StageOutcome::OutOfIterations) {
-    const int changes = support_.counts().structural_changes;
-    if (changes > 0 && options_.settle_support)
+    if (!supportSettled())
       finish(SolverStatus::MaxIterations,
-             "reached the iteration limit %d with the support still changing (%d "
-             "controls entered or left a zero or a bound in the last iteration)",
-             options_.max_iterations, changes);
+             "reached the iteration limit %d with the sparsity pattern still changing (%d "
+             "controls changed their zero or bound state in the last iteration, held for %d "
+             "iterations)",
+             options_.max_iterations, support_.counts().changed, pattern_held_);
     else
       finish(SolverStatus::MaxIterations, "reached the iteration limit %d",
              options_.max_iterations);

@@ -53,6 +53,10 @@ class LineSearch {
                         double dq, const SolverOptions& options) {
     LineSearchStep step;
     double alpha = 1.0;
+    // A kinked step kept within its pieces (step_subproblem.hpp): the feedback may not carry a
+    // control across a breakpoint either.
+    const bool within_pieces =
+        stage.subproblem == StepSubproblemKind::Kinked && options.steps_within_pieces;
     for (int i = 0; i < options.line_search_steps; ++i, alpha *= 0.5) {
       // On a feasible trajectory the expected decrease is known before the rollout, and
       // with a non-negative cost a partial sum above the acceptance bound rejects the step.
@@ -61,7 +65,7 @@ class LineSearch {
                                       ? cost - options.armijo_fraction * model_decrease
                                       : INFINITY;
       const double trial_cost = forwardPass(problem, stage, backward, derivatives, traj, feasible,
-                                            clamp, alpha, reject_above);
+                                            clamp, within_pieces, alpha, reject_above);
       if (!std::isfinite(trial_cost)) continue;
       const double d1 = dg + dv_, d2 = dq - 2.0 * dv_;
       const double expected = alpha * (d1 + 0.5 * alpha * d2);
@@ -105,7 +109,7 @@ class LineSearch {
                                     const BackwardPass<Model>& backward,
                                     const TrajectoryDerivatives<Model>& derivatives,
                                     const TrajectoryType& traj, bool feasible, bool clamp,
-                                    double alpha, double reject_above) {
+                                    bool within_pieces, double alpha, double reject_above) {
     const int last = problem.knots - 1;
     const double dt = problem.dt;
     const bool close_gaps = feasible || alpha == 1.0;
@@ -124,6 +128,7 @@ class LineSearch {
       const auto& d = backward.step(t);
       ControlOf<Model> u = traj.U[t] + alpha * d.k + d.K * dx;
       if (clamp) u = problem.clamp(u);
+      if (within_pieces) u = u.cwiseMax(d.step_lower).cwiseMin(d.step_upper);
       trial_.U[t] = u;
       cost += stageRunningCost(problem, stage, t, trial_.X[t], u);
       x_next = problem.model.step(trial_.X[t], u, dt);

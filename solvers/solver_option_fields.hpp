@@ -39,7 +39,10 @@ void forEachSolverOption(F&& f) {
   f("smoothing_width", &SolverOptions::smoothing_width);
   f("smoothing_tolerance", &SolverOptions::smoothing_tolerance);
   f("smoothing_stage_iterations", &SolverOptions::smoothing_stage_iterations);
+  f("steps_within_pieces", &SolverOptions::steps_within_pieces);
   f("settle_support", &SolverOptions::settle_support);
+  f("settle_iterations", &SolverOptions::settle_iterations);
+  f("settle_fraction", &SolverOptions::settle_fraction);
   f("clamp_controls", &SolverOptions::clamp_controls);
   f("max_time_s", &SolverOptions::max_time_s);
 }

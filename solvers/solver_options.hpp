@@ -12,9 +12,9 @@
 // gradient_tolerance, or when an accepted step changes the cost by less than
 // cost_tolerance * max(1, |J|), the solve is converged if the projected gradient has fallen
 // to stationarity_tolerance times its value at the initial controls (ddp_solver.hpp,
-// relativeStationarity), stalled otherwise; the cost-change rule waits for an iteration that
-// leaves the support unchanged (settle_support). Else max_iterations, or time_limit past
-// max_time_s.
+// relativeStationarity), stalled otherwise; on a sparse problem both rules wait until the
+// sparsity pattern has held for settle_iterations iterations (settle_support). Else
+// max_iterations, or time_limit past max_time_s.
 //
 //   jetddp::SolverOptions o;  o.max_iterations = 1000;  o.reg_init = 0.1;
 //   o.validate();   // the solver calls it; throws InvalidInput naming the field
@@ -66,6 +66,13 @@ struct SolverOptions {
   // backward pass: kept exact in the subproblem (solvers/kinked_qp.hpp), or its Taylor model
   // (loss_model.hpp; auto: exact for L1 only).
   LossModel loss_model = LossModel::Auto;
+  // With a kinked loss kept exact, each step keeps every control on the pieces of the loss
+  // that touch it (a control reaches a breakpoint in one iteration and crosses it in the next;
+  // step_subproblem.hpp, pieceBox). Why: the backward pass's quadratic value function is
+  // exact for the loss only while no later control leaves its piece; measured on the cart-pole
+  // swing-up to tight tolerances, 531 -> 337 iterations (Huber 25), 627 -> 396 (SmoothL1 0.023),
+  // 5000 (the limit) -> 461 (SmoothL1 0.01) (docs/sparse_convergence.md).
+  bool steps_within_pieces = true;
   // Smoothing continuation (beyond the paper): before the problem itself, solve up to
   // smoothing_stages versions of it whose sparsity-inducing losses are smoothed
   // (SparseControlPart::smoothed) to widths W rho^k, k = 0, 1, ..., each from where the last ended
@@ -80,13 +87,18 @@ struct SolverOptions {
   double smoothing_width = 0.0;
   double smoothing_tolerance = 1e-3;
   int smoothing_stage_iterations = 30;
-  // A small cost change (cost_tolerance) stops the solve only once an iteration left the
-  // structural support unchanged: no control entered or left an exact zero or a bound
-  // (solvers/support_tracker.hpp; crossing a Huber-type beta is smooth and does not count).
-  // Why: exact zeros and bound contacts of a sparse solve settle last, at cost changes below
-  // any useful tolerance. The budget still applies (a
-  // max_iterations stop then says the support was still changing).
+  // Neither stopping rule (gradient_tolerance, cost_tolerance) stops a sparse solve before its
+  // sparsity pattern (each control zero, at a bound, or free: solvers/support_tracker.hpp) has
+  // held for settle_iterations consecutive iterations, each changing the state of at most
+  // settle_fraction of the controls (rounded down: none of the cart-pole's 199; 25 of the
+  // satellite's 25200, whose off thrusters cross beta = 1 N back and forth). Why: the last
+  // controls of a sparse solve reach their zero or bound at cost changes below any useful
+  // tolerance, and the regularised model underestimates that decrease; stopped without it, the
+  // cart-pole swing-up reported 61-92% of its optimum's zeros. The budget still applies (a
+  // max_iterations stop then says the pattern was still changing).
   bool settle_support = true;
+  int settle_iterations = 7;
+  double settle_fraction = 1e-3;
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
@@ -127,6 +139,10 @@ struct SolverOptions {
     require(smoothing_stage_iterations >= 1,
             "SolverOptions: smoothing_stage_iterations must be >= 1, got ",
             smoothing_stage_iterations);
+    require(settle_iterations >= 1 && settle_iterations <= 1000,
+            "SolverOptions: settle_iterations must be in [1, 1000], got ", settle_iterations);
+    require(settle_fraction >= 0.0 && settle_fraction < 1.0,
+            "SolverOptions: settle_fraction must be in [0, 1), got ", settle_fraction);
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
             line_search_steps);
     require(armijo_fraction > 0.0 && armijo_fraction < 1.0,
@@ -137,8 +153,8 @@ struct SolverOptions {
 // The options for a solve that starts from a solution of the same or a nearby problem (a
 // warm start, a receding-horizon cycle): no smoothing continuation, which would lead the
 // guess out of its basin again, the loss model of a cold solve's last stage (auto after
-// smoothing keeps every kinked loss exact there), and the stationarity measure relative to
-// the cold start's gradient.
+// smoothing keeps every kinked loss exact there), and the stationarity measure relative to the
+// cold start's gradient.
 inline SolverOptions warmStartOptions(SolverOptions options) {
   if (options.loss_model == LossModel::Auto && options.smoothing_stages > 0)
     options.loss_model = LossModel::Exact;

@@ -11,15 +11,17 @@
 // curvature there), K = 0 on the held ones (Tassa, Mansard, Todorov 2014, "Control-limited
 // differential dynamic programming", ICRA). With an exact loss the result also carries its
 // slope at u + k on the free controls (it enters V_x) and its exact change phi(u) - phi(u + k)
-// (the expected decrease). The box QPs warm-start from the knot's previous k. No allocation.
+// (the expected decrease). The box QPs warm-start from the knot's previous k. A kinked step
+// may be kept within the pieces of phi that touch u (pieceBox below). No allocation.
 //
 //   jetddp::StepSubproblem<1, 4> step;
-//   step.setStage(stage, bounded);
+//   step.setStage(stage, bounded, options.steps_within_pieces);
 //   if (!step.solve(u, lower, upper, knot)) ...   // Quu (+ the loss) not positive definite
 #pragma once
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "losses/group_loss.hpp"
@@ -42,6 +44,9 @@ struct KnotStep {
   Eigen::Matrix<double, NU, NDX> K;
   Eigen::Matrix<double, NU, 1> loss_slope = Eigen::Matrix<double, NU, 1>::Zero();  // exact loss
   double loss_change = 0.0;  // exact loss: phi(u) - phi(u + k)
+  // Kinked within pieces: the box the forward pass keeps the control in (the bounds and the
+  // pieces of phi that touch u).
+  Eigen::Matrix<double, NU, 1> step_lower, step_upper;
 };
 
 template <int NU, int NDX>
@@ -51,10 +56,13 @@ class StepSubproblem {
   using Knot = KnotStep<NU, NDX>;
 
   // The stage's subproblem; `bounded`: the step keeps the control bounds (box variants).
+  // `within_pieces`: a kinked step stays on the pieces of phi that touch u (SolverOptions::
+  // steps_within_pieces).
   template <class Stage>
-  void setStage(const Stage& stage, bool bounded) {
+  void setStage(const Stage& stage, bool bounded, bool within_pieces) {
     kind_ = stage.subproblem;
     bounded_ = bounded;
+    within_pieces_ = within_pieces;
     phi_ = stage.phi;
     groups_ = stage.groups;
   }
@@ -71,7 +79,10 @@ class StepSubproblem {
         freeControlGains(qp, d);
         return true;
       }
-      case StepSubproblemKind::Kinked: return exactLoss(u, lower, upper, kinked_qp_, phi_, d);
+      case StepSubproblemKind::Kinked:
+        if (!within_pieces_) return exactLoss(u, lower, upper, kinked_qp_, phi_, d);
+        pieceBox(u, lower, upper, d);
+        return exactLoss(u, d.step_lower, d.step_upper, kinked_qp_, phi_, d, true);
       case StepSubproblemKind::Group: return exactLoss(u, lower, upper, group_qp_, groups_, d);
     }
     return false;
@@ -93,8 +104,8 @@ class StepSubproblem {
   // when unbounded), the control and the loss.
   template <class QP, class Loss>
   bool exactLoss(const Control& u, const Control& lower, const Control& upper, QP& qp_solver,
-                 const Loss& loss, Knot& d) {
-    const auto& qp = bounded_
+                 const Loss& loss, Knot& d, bool boxed = false) {
+    const auto& qp = bounded_ || boxed
                          ? qp_solver.solve(d.Quu, d.Qu, lower - u, upper - u, u, loss, d.k)
                          : qp_solver.solve(d.Quu, d.Qu, unbounded_lo_, unbounded_hi_, u, loss, d.k);
     if (!qp.ok()) return false;
@@ -103,6 +114,22 @@ class StepSubproblem {
     d.loss_change = loss.value(u) - loss.value(u + d.k);
     freeControlGains(qp, d);
     return true;
+  }
+
+  // The step's box for a kinked loss kept within its pieces: the bounds (where the step keeps
+  // them) intersected with the pieces of phi that touch u. Why: the Riccati recursion's
+  // quadratic value function holds only while every control stays on the piece its subproblem
+  // chose; a later control that the feedback K dx pushes across a breakpoint (into or out of
+  // the well, through the kink) makes the model wrong, and the line search then cuts the whole
+  // step. Within its pieces a control reaches a breakpoint, is held there (no feedback), and
+  // crosses it in the next iteration, where the pieces beyond touch it.
+  void pieceBox(const Control& u, const Control& lower, const Control& upper, Knot& d) const {
+    for (int i = 0; i < NU; ++i) {
+      double lo, hi;
+      phi_.touchingPieces(i, u[i], lo, hi);
+      d.step_lower[i] = bounded_ ? std::max(lo, lower[i]) : lo;
+      d.step_upper[i] = bounded_ ? std::min(hi, upper[i]) : hi;
+    }
   }
 
   // K = -(factor factor^T)^-1 Qux_F on the QP's free controls, 0 on the held ones.
@@ -115,6 +142,7 @@ class StepSubproblem {
 
   StepSubproblemKind kind_ = StepSubproblemKind::Newton;
   bool bounded_ = false;
+  bool within_pieces_ = false;
   KinkedLoss<NU> phi_;
   GroupLoss<NU> groups_;
   Eigen::LLT<Eigen::Matrix<double, NU, NU>> llt_;

@@ -73,7 +73,7 @@ def test_history_is_a_structured_array_of_the_iterations_file(cli, tmp_path):
     r = jetddp.solve(jetddp.cartpole())
     assert list(r.history.dtype.names) == HISTORY_COLUMNS
     assert r.history.dtype["iteration"] == np.int64 and r.history.dtype["cost"] == np.float64
-    assert len(r.history) == r.iterations == 191
+    assert len(r.history) == r.iterations == 266
     assert r.history["iteration"][0] == 1 and (np.diff(r.history["iteration"]) > 0).all()
     subprocess.run([cli, "solve", "--out", str(tmp_path)], check=True, capture_output=True)
     file = np.genfromtxt(tmp_path / "iterations.csv", delimiter=",", names=True)
@@ -86,7 +86,9 @@ def test_warm_start_from_an_array_or_a_result():
     for init in (cold, cold.U, cold.U.tolist()):
         warm = jetddp.solve(jetddp.cartpole(), init=init)
         assert warm.init == "warm-start" and warm.converged
-        assert warm.iterations <= 2 and abs(warm.cost - cold.cost) <= 1e-9 * cold.cost
+        # From the cold solve's end the pattern has to hold for 7 iterations again; on the way
+        # the last controls settle further (measured 15 iterations, 146 -> 149 zeros).
+        assert warm.iterations <= 20 and warm.cost <= cold.cost * (1 + 1e-12)
     shifted = jetddp.solve(jetddp.cartpole(lam=20), init=cold)
     assert shifted.iterations < cold.iterations
 

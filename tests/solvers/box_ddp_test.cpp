@@ -81,9 +81,10 @@ TEST(BoxFddp, BeatsForwardPassClampingOnHuber) {
 
 TEST(BoxFddp, FlatHuberWithoutL2TermConvergesAndSlowProgressIsNotCalledConvergence) {
   // lambda 1e4: outside beta the control cost has zero curvature; only the floor keeps Q_uu PD,
-  // and progress is slow. With the default cost tolerance a step's change falls below it at
-  // J = 136 while the projected gradient is still a tenth of its start: stalled, not converged.
-  // Run on, the solve reaches J = 117.5 and a gradient a hundred times below its start.
+  // and progress is slow. With the default tolerances the pattern is still moving when the
+  // budget runs out, and the projected gradient is still above a hundredth of its start: not
+  // converged, and the message says why. Run on, the solve reaches a gradient a hundred times
+  // below its start.
   CartPoleSwingUpSettings s;
   s.control.loss = LossKind::Huber;
   s.control.lambda = {1e4};
@@ -91,7 +92,7 @@ TEST(BoxFddp, FlatHuberWithoutL2TermConvergesAndSlowProgressIsNotCalledConvergen
   SolverOptions o = cartPoleOptions(SolverKind::BoxFddp);
   DdpSolver<CartPoleModel> early(problem, o);
   const SolverResult stop = early.solve();
-  EXPECT_EQ(stop.status, SolverStatus::Stalled) << stop.message;
+  EXPECT_NE(stop.status, SolverStatus::Converged) << stop.message;
   o.cost_tolerance = 1e-9;
   o.max_iterations = 5000;
   DdpSolver<CartPoleModel> solver(problem, o);

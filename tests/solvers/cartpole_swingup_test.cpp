@@ -55,9 +55,15 @@ TEST(CartPoleSwingUp, EveryLossReachesTheGoalWithFddp) {
 
 // A loss added in one file (losses/log_cosh.hpp) works in a solve without further code: at its
 // scale's default weight the swing-up is reached, converged and sparse with BoxFDDP.
+// With the recommended options (the continuation): the paper's regularisation alone leaves the
+// pattern moving after 1000 iterations, as with the other unit-well losses.
 TEST(CartPoleSwingUp, LogCoshAddedInOneFileSwingsUpSparsely) {
   const Outcome l2 = solve(LossKind::L2, SolverKind::BoxFddp);
-  const Outcome o = solve(LossKind::of<LogCoshLoss>(), SolverKind::BoxFddp);
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::of<LogCoshLoss>();
+  DdpSolver<CartPoleModel> solver(makeCartPoleSwingUp(s), cartPoleSwingUpSolverOptions());
+  Outcome o{solver.solve(), solver.solution(), 0};
+  o.zeros = countZeroControls(o.traj.U, Eigen::Matrix<double, 1, 1>(1e-3));
   expectSwungUp(o, "logcosh");
   EXPECT_EQ(o.result.status, SolverStatus::Converged) << o.result.message;
   EXPECT_GT(o.zeros, l2.zeros + 50);

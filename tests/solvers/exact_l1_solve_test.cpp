@@ -21,11 +21,15 @@ struct Outcome {
   std::size_t near_zeros = 0;  // 0 < |u| <= 1e-9: zeros that a rounding step would have lost
 };
 
-Outcome solveL1(SolverKind kind, LossModel model, LossKind loss = LossKind::L1) {
+// `recommended`: the cart-pole's recommended options (smoothing continuation, then the problem
+// with the loss exact); else the paper's regularisation and tolerances (cartPoleOptions).
+Outcome solveL1(SolverKind kind, LossModel model, LossKind loss = LossKind::L1,
+                bool recommended = false) {
   CartPoleSwingUpSettings s;
   s.control.loss = loss;
   const auto problem = makeCartPoleSwingUp(s);
-  SolverOptions o = cartPoleOptions(kind);
+  SolverOptions o = recommended ? cartPoleSwingUpSolverOptions() : cartPoleOptions(kind);
+  o.kind = kind;
   o.loss_model = model;
   DdpSolver<CartPoleModel> solver(problem, o);
   Outcome out{solver.solve(), solver.solution()};
@@ -44,19 +48,29 @@ void expectSwungUp(const Outcome& o) {
 }
 
 TEST(ExactL1, BoxFddpConvergesWithExactZeros) {
-  const Outcome exact = solveL1(SolverKind::BoxFddp, LossModel::Auto);
+  const Outcome exact = solveL1(SolverKind::BoxFddp, LossModel::Auto, LossKind::L1, true);
   expectSwungUp(exact);
   EXPECT_EQ(exact.result.status, SolverStatus::Converged) << exact.result.message;
   EXPECT_LE(exact.result.stationarity, 0.05);
-  // Measured: 114 iterations, cost 0.5019, 94 of 199 controls exactly 0.0.
-  EXPECT_LT(exact.result.iterations, 200);
-  EXPECT_GE(exact.exact_zeros, 80u);
+  // Measured: 293 iterations, cost 0.32820, 132 of 199 controls exactly 0.0 (the best known
+  // optimum has 133: bench/best_known_costs.csv).
+  EXPECT_LE(exact.result.iterations, 350);
+  EXPECT_GE(exact.exact_zeros, 129u);
   EXPECT_EQ(exact.near_zeros, 0u);
+  // Without the continuation the exact loss still keeps its zeros exact, but the solve enters
+  // a worse basin and crawls: the pattern never settles in 1000 iterations (measured 0.467,
+  // 106 exact zeros), and the stop says so instead of calling it converged.
+  const Outcome cold = solveL1(SolverKind::BoxFddp, LossModel::Auto);
+  EXPECT_EQ(cold.near_zeros, 0u);
+  EXPECT_GE(cold.exact_zeros, 80u);
+  EXPECT_NE(cold.result.status, SolverStatus::Converged);
+  EXPECT_NE(cold.result.message.find("sparsity pattern still changing"), std::string::npos)
+      << cold.result.message;
   // The Taylor model of |u| (flat, floored) leaves no exact zero and a higher cost.
   const Outcome taylor = solveL1(SolverKind::BoxFddp, LossModel::Taylor);
   EXPECT_EQ(taylor.exact_zeros, 0u);
   EXPECT_LT(exact.result.cost, taylor.result.cost);
-  EXPECT_LT(exact.result.iterations, taylor.result.iterations);
+  EXPECT_LT(cold.result.cost, taylor.result.cost);
 }
 
 // Without bounds in the backward pass (FDDP, iLQR) the kink alone holds controls at zero.
@@ -87,10 +101,10 @@ TEST(ExactL1, ElasticNetKeepsExactZeros) {
 // solves evaluate the same objective at their solutions).
 TEST(ExactL1, ExactWellsConverge) {
   for (LossKind loss : {LossKind::Huber, LossKind::SmoothL1}) {
-    const Outcome o = solveL1(SolverKind::BoxFddp, LossModel::Exact, loss);
+    const Outcome o = solveL1(SolverKind::BoxFddp, LossModel::Exact, loss, true);
     expectSwungUp(o);
     EXPECT_EQ(o.result.status, SolverStatus::Converged) << to_string(loss) << o.result.message;
-    EXPECT_LT(o.result.iterations, 200) << to_string(loss);
+    EXPECT_LE(o.result.iterations, 350) << to_string(loss);
   }
 }
 

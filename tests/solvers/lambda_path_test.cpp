@@ -18,10 +18,11 @@
 namespace jetddp {
 namespace {
 
-TEST(SupportTracker, CountsEachStateAndTheChanges) {
+TEST(SupportTracker, CountsEachStateAndThePatternChanges) {
   using C = Eigen::Vector2d;
-  // Control 0: beta 0.1 around 0; control 1: beta 0.5 around 1; bounds [-1, 1] and [0, 2].
-  SupportTracker<2> s(3, C(0.1, 0.5), C(0.0, 1.0), C(-1.0, 0.0), C(1.0, 2.0), true);
+  // Control 0: beta 0.1 around 0; control 1: beta 0.5 around 1; bounds [-1, 1] and [0, 2];
+  // zeros within beta (a Huber-type loss).
+  SupportTracker<2> s(3, C(0.1, 0.5), C(0.0, 1.0), C(-1.0, 0.0), C(1.0, 2.0), true, false);
   std::vector<C> U = {C(0.0, 1.0), C(0.05, 2.0), C(-1.0, 0.2)};
   s.reset(U);
   EXPECT_EQ(s.counts().changed, 0);
@@ -30,15 +31,30 @@ TEST(SupportTracker, CountsEachStateAndTheChanges) {
   EXPECT_EQ(c.within_beta, 3);  // and 0.05
   EXPECT_EQ(c.at_bound, 2);     // 2.0 at upper, -1.0 at lower (0.2 is free)
   EXPECT_EQ(c.changed, 0);
-  U[0][0] = 0.07;  // exact zero -> within beta
+  U[0][0] = 0.07;  // exact zero -> within beta: still zero, no change of the pattern
   U[1][1] = 1.9;   // upper bound -> free
   U[2][1] = 0.0;   // free -> lower bound
+  U[1][0] = 0.3;   // zero -> free
   const SupportCounts& d = s.update(U);
   EXPECT_EQ(d.exact_zero, 1);
-  EXPECT_EQ(d.within_beta, 3);
+  EXPECT_EQ(d.within_beta, 2);
   EXPECT_EQ(d.at_bound, 2);
   EXPECT_EQ(d.changed, 3);
   EXPECT_EQ(s.update(U).changed, 0);
+}
+
+TEST(SupportTracker, ExactZerosArePatternZerosOnlyWhenExact) {
+  using C = Eigen::Matrix<double, 1, 1>;
+  // An L1-type pattern: 1e-9 is within beta but not a zero of the pattern.
+  SupportTracker<1> s(2, C(1e-3), C(0.0), C(-1.0), C(1.0), true, true);
+  std::vector<C> U = {C(0.0), C(0.5)};
+  s.reset(U);
+  U[0][0] = 1e-9;  // zero -> free (for the pattern), still within beta for the log
+  U[1][0] = 0.0;   // free -> zero
+  const SupportCounts& c = s.update(U);
+  EXPECT_EQ(c.changed, 2);
+  EXPECT_EQ(c.within_beta, 2);
+  EXPECT_EQ(c.exact_zero, 1);
 }
 
 TEST(SupportLog, RecordsMatchTheSolutionAndConvergenceWaitsForASettledSupport) {

@@ -34,7 +34,7 @@ TEST(SolverOptionFields, EachNameSetsItsOwnFieldOnly) {
       }
     });
   });
-  EXPECT_EQ(fields, 22);
+  EXPECT_EQ(fields, 25);
 }
 
 TEST(SolverOptionFields, ListsParseAndBadValuesAreRefused) {

@@ -65,7 +65,12 @@ TEST(SolverStatus, MaxIterationsAndCallbackStop) {
   const SolverResult r = limited.solve();
   EXPECT_EQ(r.status, SolverStatus::MaxIterations);
   EXPECT_EQ(r.iterations, 3);
-  EXPECT_EQ(r.message, "reached the iteration limit 3");
+  // Three iterations into a sparse solve the pattern is still moving, and the message says so.
+  EXPECT_EQ(r.message.rfind("reached the iteration limit 3 with the sparsity pattern still "
+                            "changing",
+                            0),
+            0u)
+      << r.message;
 
   o.max_iterations = 100;
   DdpSolver<CartPoleModel> stopped(problem, o);
