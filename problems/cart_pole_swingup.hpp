@@ -45,10 +45,10 @@ inline Eigen::Vector4d cartPoleGoal() { return Eigen::Vector4d(0.0, M_PI, 0.0, 0
 // 1e-3 instead of the paper's 0.1, and a cost tolerance of 1e-7 instead of 1e-6 (at 1e-6 the
 // last stage stops while the small controls of the off phases are still on their way to zero:
 // Huber 25 ends with 6 zeros instead of 110, 0.1% above its best cost). Measured on the
-// seven sparse settings of docs/sparse_convergence.md: every cost within 0.15% of the best
-// known, in at most 191 iterations; the paper's settings (reg 0.1, no smoothing, Taylor
-// models) stop 1-56% above, after 281-1000 iterations. paperCartPoleSwingUpSolverOptions()
-// gives those.
+// seven sparse settings of docs/sparse_convergence.md: every cost within 0.03% of the best
+// known optimum and 95-100% of its zeros, in 133-319 iterations; the paper's settings (reg
+// 0.1, no smoothing, Taylor models) stop 1-56% above, after 281-1000 iterations.
+// paperCartPoleSwingUpSolverOptions() gives those.
 inline SolverOptions cartPoleSwingUpSolverOptions() {
   SolverOptions o;
   o.kind = SolverKind::BoxFddp;

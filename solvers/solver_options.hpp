@@ -70,8 +70,8 @@ struct SolverOptions {
   // that touch it (a control reaches a breakpoint in one iteration and crosses it in the next;
   // step_subproblem.hpp, pieceBox). Why: the backward pass's quadratic value function is
   // exact for the loss only while no later control leaves its piece; measured on the cart-pole
-  // swing-up to tight tolerances, 531 -> 337 iterations (Huber 25), 627 -> 396 (SmoothL1 0.023),
-  // 5000 (the limit) -> 461 (SmoothL1 0.01) (docs/sparse_convergence.md).
+  // swing-up to tight tolerances, 537 -> 343 iterations (Huber 25), 632 -> 401 (SmoothL1 0.023),
+  // 5000 (the limit) -> 466 (SmoothL1 0.01) (docs/sparse_convergence.md).
   bool steps_within_pieces = true;
   // Smoothing continuation (beyond the paper): before the problem itself, solve up to
   // smoothing_stages versions of it whose sparsity-inducing losses are smoothed

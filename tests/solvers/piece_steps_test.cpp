@@ -1,8 +1,8 @@
 // Kinked steps kept within the pieces of the loss (SolverOptions::steps_within_pieces,
 // solvers/step_subproblem.hpp pieceBox): the pieces that touch a control, on every side of
 // every breakpoint; a step subproblem's step and box never reach beyond them; and on the
-// cart-pole swing-up solved to tight tolerances they cut the iterations (measured 531 -> 337
-// for Huber 25, 5000 -> 461 for SmoothL1 0.01: docs/sparse_convergence.md).
+// cart-pole swing-up solved to tight tolerances they cut the iterations (measured 537 -> 343
+// for Huber 25, 5000 -> 466 for SmoothL1 0.01: docs/sparse_convergence.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
