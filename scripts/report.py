@@ -150,6 +150,13 @@ def cartpole_claims(data):
                      "fewer reversals and more zeros at the larger lambda: %s; small-lambda task cost < 1e-5: %s; "
                      "tuned task cost < 1e-4: %s" % (verdict(all_ok), verdict(all(a < 1e-5 for a, _ in levels)),
                                                      verdict(all(b < 1e-4 for _, b in levels)))))
+        if not all_ok:
+            notes.append("At the small lambda our solves no longer switch rapidly: run until their sparsity "
+                         "pattern settles (docs/sparse_convergence.md, section 3), they end with as many zeros and as "
+                         "few reversals as the tuned lambda. The rapid switching (ours before, and the paper's) "
+                         "belonged to stops before the pattern had settled, at higher costs (Huber lambda 1, measured: "
+                         "0.013209 with 24 zeros and 35 reversals at the old stop, 0.013138 with 152 zeros and 3 "
+                         "reversals now; that solve still changes 2 controls at its 1000-iteration limit).")
         notes.append("Our tuned cart-pole task costs (%s to %s) lie in the range Crocoddyl's "
                      "BoxFDDP reaches on the same problem (3e-5 to 4e-4), above the paper's 1e-4; the small-lambda ones (%s to "
                      "%s) sit %s the paper's 1e-5 level." % (g(min(b for _, b in levels), 2), g(max(b for _, b in levels), 2),
