@@ -25,11 +25,17 @@ option(JETDDP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # consumer chooses its own architecture flags. The compiled library parts pass no
 # SIMD-aligned Eigen types across their interface, so mixing flags is safe.
 option(JETDDP_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz)" OFF)
+# The knots of a DDP iteration on several threads (core/knot_parallel.hpp, SolverOptions::threads):
+# GCC's libgomp, or clang's libomp (Debian libomp-14-dev). Off: every knot on the calling thread.
+option(JETDDP_OPENMP "Compute the knots of an iteration on several threads (OpenMP)" ON)
 option(JETDDP_MARCH_NATIVE "Compile JetDDP's own targets for the host CPU (-march=native)" ON)
 
 include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(JETDDP_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
 # Ceres is used for ceres/jet.h only: take its include directory, never link the library
 # (which drags glog, gflags, SuiteSparse and BLAS onto the link line).
 find_path(JETDDP_CERES_INCLUDE_DIR ceres/jet.h REQUIRED)
@@ -75,6 +81,14 @@ target_include_directories(jetddp_core PUBLIC
   $<INSTALL_INTERFACE:${JETDDP_INSTALL_INCLUDE_DIR}>)
 target_include_directories(jetddp_core SYSTEM PUBLIC $<BUILD_INTERFACE:${JETDDP_CERES_INCLUDE_DIR}>)
 target_link_libraries(jetddp_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
+if(JETDDP_OPENMP)
+  # Public: the parallel loops are in the solver headers, compiled in the consumer's objects.
+  target_link_libraries(jetddp_core PUBLIC OpenMP::OpenMP_CXX)
+  # Eigen would otherwise split large products over OpenMP's threads by itself, with blocking
+  # that depends on their number (results would differ in the last bits between thread
+  # counts) and regardless of SolverOptions::threads.
+  target_compile_definitions(jetddp_core PUBLIC EIGEN_DONT_PARALLELIZE)
+endif()
 # Where findDataFile looks after $JETDDP_DATA_DIR and <program>/../share/jetddp.
 set_property(SOURCE core/data_files.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   JETDDP_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${JETDDP_INSTALL_DATA_DIR}"

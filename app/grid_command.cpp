@@ -281,8 +281,11 @@ int runGridCommand(int argc, const char* const* argv, int first) {
               "--verbose does not apply to grid (cells run in parallel; --quiet hides "
               "the progress)");
         const ProblemEntry& entry = chosenProblem(args);
-        const RunSettings settings = readRunSettings(args, entry, true);
         const int jobs = args.integer("--jobs", 1, 1, 256);
+        // The cells share the cores: each solve takes its part unless --threads says.
+        RunSettings settings = readRunSettings(args, entry, true);
+        if (!settings.threads_given)
+          settings.options.threads = std::max(1, knotThreadsAvailable() / jobs);
         const std::string out = settings.out.empty() ? "grid.csv" : settings.out;
         const bool warm = args.has("--warm-start");
         const GridPlan plan = planGrid(args, entry, settings, out, warm);

@@ -154,6 +154,10 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 defaultOf([](const ProblemDefaults& d) {
                   return format(d.options.stationarity_tolerance);
                 })});
+  args.declare({"--threads", "N",
+                "threads that compute the knots of each iteration (0: the cores available; the "
+                "result is the same for every N, bitwise; grid: the cores / --jobs)",
+                "0"});
   args.declare({"--reg-init", "R", "initial regularisation",
                 defaultOf([](const ProblemDefaults& d) { return format(d.options.reg_init); })});
   args.declare({"--smoothing-stages", "N",
@@ -252,6 +256,8 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
       args.number("--stationarity-tol", d.options.stationarity_tolerance, {0.0, 1.0});
   s.options.reg_init = args.number("--reg-init", d.options.reg_init, {0.0, d.options.reg_max});
   s.options.clamp_controls = args.has("--clamp");
+  s.options.threads = args.integer("--threads", 0, 0, kMaxKnotThreads);
+  s.threads_given = args.has("--threads");
   s.options.smoothing_stages =
       args.integer("--smoothing-stages", d.options.smoothing_stages, 0, 100);
   s.options.smoothing_ratio =

@@ -48,6 +48,7 @@ struct RunSettings {
   // ("a+b,c+d"; empty: none), one weight per group or one for all.
   std::string groups;
   std::vector<double> group_lambda;
+  bool threads_given = false;  // --threads was on the command line (else options.threads is 0)
   std::string solver_options;  // --solver-options NAME=VALUE,.. (solvers/solver_option_fields.hpp)
   bool json = false;
   std::string out;

@@ -77,6 +77,20 @@ void forEachIterationField(F&& f) {
   f("support_changes", &IterationRecord::support_changes);
 }
 
+// Where a DDP-family solve spent its wall time (seconds, summed over the iterations): the
+// derivatives along the trajectory (dynamics Jets and cost blocks, every knot), the backward
+// passes (regularisation retries included), the line search's rollouts and the stationarity
+// measure; the rest (support tracking, records, the log) is wall_time_s less their sum.
+// NLopt's solver leaves them 0.
+struct SolvePhaseTimes {
+  double derivatives_s = 0.0;
+  double backward_s = 0.0;
+  double line_search_s = 0.0;
+  double stationarity_s = 0.0;
+  int backward_passes = 0;  // with the regularisation's retries
+  int rollouts = 0;         // line-search trials (SolverResult::evaluations less the first)
+};
+
 struct SolverResult {
   SolverStatus status = SolverStatus::MaxIterations;
   std::string message;
@@ -94,6 +108,7 @@ struct SolverResult {
   // counts as satisfied), in cost units per control unit.
   double gradient_norm = NAN;
   double wall_time_s = 0.0;
+  SolvePhaseTimes phases;
   std::vector<IterationRecord> history;
 
   bool converged() const { return status == SolverStatus::Converged; }

@@ -45,7 +45,9 @@ class BackwardPass {
   }
 
   // The recursion above with regularisation mu. False when the step subproblem finds Q_uu
-  // (+ the loss) not positive definite or V blows up.
+  // (+ the loss) not positive definite or V blows up. Beside the derivatives (threads:
+  // TrajectoryDerivatives::computeBeside) each knot is awaited before it is read; otherwise
+  // awaitKnot is true at once. One function either way: the same instructions, the same bits.
   JETDDP_FLATTEN bool run(const ShootingProblem<Model>& problem,
                           const TrajectoryDerivatives<Model>& derivatives,
                           const std::vector<typename Traits::Control>& U, double mu, bool feasible,
@@ -53,8 +55,10 @@ class BackwardPass {
     const int last = problem.knots - 1;
     Vxx_[last] = derivatives.terminal().Lxx;
     Vx_[last] = derivatives.terminal().Lx;
+    if (!derivatives.awaitKnot(last)) return false;
     if (!feasible) Vx_[last].noalias() += Vxx_[last] * derivatives.gap(last);
     for (int t = last - 1; t >= 0; --t) {
+      if (!derivatives.awaitKnot(t)) return false;
       const auto& f = derivatives.knot(t);
       Knot& d = steps_[static_cast<std::size_t>(t)];
       const auto& Vx_next = Vx_[t + 1];

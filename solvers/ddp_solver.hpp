@@ -68,7 +68,8 @@ class DdpSolver {
         stages_(buildCostStages(problem_, options_, box_)),
         traj_(problem_.knots),
         zero_guess_(problem_.knots),
-        derivatives_(problem_.knots, variant_.second_order),
+        derivatives_(problem_.knots, variant_.second_order, options_.threads,
+                     options_.thread_min_work_s),
         backward_(problem_.knots),
         line_search_(problem_.knots),
         measure_(problem_.knots, options_.stationarity_absolute),
@@ -198,9 +199,10 @@ class DdpSolver {
           return stopOnModelDecrease(record);
       }
       // 4. Line search.
-      const LineSearchStep step =
-          line_search_.search(problem_, stage(), backward_, derivatives_, traj_, cost_, feasible_,
-                              clamp(), nonnegative_cost_, dg_, dq_, options_);
+      const LineSearchStep step = record_.timed(&SolvePhaseTimes::line_search_s, [this] {
+        return line_search_.search(problem_, stage(), backward_, derivatives_, traj_, cost_,
+                                   feasible_, clamp(), nonnegative_cost_, dg_, dq_, options_);
+      });
       if (step.alpha > 0.0) {
         record.step_expected = step.expected;
         record.step_actual = step.decrease;
@@ -232,33 +234,70 @@ class DdpSolver {
 
   // Step 1: derivatives and gaps, and the stationarity measure where it is defined (a
   // feasible trajectory of the problem itself). False on a non-finite value.
+  // On threads the iteration's first backward pass runs beside the derivatives, following the
+  // knots as they are done (TrajectoryDerivatives::computeBeside); direction() takes its
+  // outcome. Its time is the backward pass's, the rest of the region the derivatives'.
   bool derivatives(int iter) {
-    if (!derivatives_.compute(problem_, stage(), traj_, feasible_)) return false;
+    double backward_s = 0.0;
+    const double start = record_.seconds();
+    const bool finite = derivatives_.computeBeside(problem_, stage(), traj_, feasible_, [&] {
+      const double begin = record_.seconds();
+      record_.countBackwardPass();
+      pending_backward_ = backward_.run(problem_, derivatives_, traj_.U, mu_.value(), feasible_,
+                                        subproblem_, stage().exactLoss())
+                              ? PendingBackward::Succeeded
+                              : PendingBackward::Failed;
+      backward_s = record_.seconds() - begin;
+    });
+    record_.addPhaseTime(&SolvePhaseTimes::backward_s, backward_s);
+    record_.addPhaseTime(&SolvePhaseTimes::derivatives_s, record_.seconds() - start - backward_s);
+    if (!finite) return false;
     stationarity_ = NAN;
     if (!feasible_ || !finalStage()) return true;
     // At the first iteration of a feasible start the trajectory is the initial controls'
     // rollout: the measure's reference is its gradient.
     if (iter == 1 && !options_.stationarity_from_zero_controls)
-      measure_.setReference(
-          measure_.projectedGradientNorm(problem_, stage(), derivatives_, traj_.U, clamp()));
+      measure_.setReference(record_.timed(&SolvePhaseTimes::stationarity_s, [this] {
+        return measure_.projectedGradientNorm(problem_, stage(), derivatives_, traj_.U, clamp());
+      }));
     stationarity_ = measuredStationarity();
     return true;
   }
+  bool computeDerivatives() {
+    return record_.timed(&SolvePhaseTimes::derivatives_s, [this] {
+      return derivatives_.compute(problem_, stage(), traj_, feasible_);
+    });
+  }
   double measuredStationarity() {
-    return measure_.relative(
-        problem_, stage(), derivatives_, traj_.U, clamp(),
-        options_.stationarity_from_zero_controls ? zero_controls_ : start_controls_);
+    return record_.timed(&SolvePhaseTimes::stationarity_s, [this] {
+      return measure_.relative(
+          problem_, stage(), derivatives_, traj_.U, clamp(),
+          options_.stationarity_from_zero_controls ? zero_controls_ : start_controls_);
+    });
   }
 
   // Step 2: gains and value function by the backward pass, raising the regularisation until
   // Q_uu is positive definite; then the model's expected decrease. False at reg_max.
   bool direction() {
-    while (!backward_.run(problem_, derivatives_, traj_.U, mu_.value(), feasible_, subproblem_,
-                          stage().exactLoss()))
+    bool done = pending_backward_ == PendingBackward::None
+                    ? backwardPass()
+                    : pending_backward_ == PendingBackward::Succeeded;
+    pending_backward_ = PendingBackward::None;
+    while (!done) {
       if (!mu_.raise(options_)) return false;
+      done = backwardPass();
+    }
     backward_.expectedImprovement(derivatives_, feasible_, stage().exactLoss(), problem_.knots, dg_,
                                   dq_);
     return true;
+  }
+
+  bool backwardPass() {
+    record_.countBackwardPass();
+    return record_.timed(&SolvePhaseTimes::backward_s, [this] {
+      return backward_.run(problem_, derivatives_, traj_.U, mu_.value(), feasible_, subproblem_,
+                           stage().exactLoss());
+    });
   }
 
   IterationRecord startRecord(int iter) const {
@@ -325,7 +364,7 @@ class DdpSolver {
 
   // A small cost change alone may be slow progress: the gradient where the step landed decides.
   StageOutcome stopOnCostChange(double decrease, int iter) {
-    if (!derivatives_.compute(problem_, stage(), traj_, feasible_))
+    if (!computeDerivatives())
       return finish(SolverStatus::NonFinite, "non-finite derivatives at iteration %d", iter);
     stationarity_ = measuredStationarity();
     if (stationarity_ <= options_.stationarity_tolerance)
@@ -396,6 +435,8 @@ class DdpSolver {
   double cost_ = 0.0, dg_ = 0.0, dq_ = 0.0;
   double stationarity_ = NAN;  // the measure at the last derivative evaluation
   bool feasible_ = true;
+  // The backward pass run beside the derivatives, not yet taken by direction().
+  enum class PendingBackward { None, Succeeded, Failed } pending_backward_ = PendingBackward::None;
 };
 
 // Out of the class (not inline), so that a build can compile a model's solver once and declare

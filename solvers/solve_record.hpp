@@ -5,6 +5,7 @@
 //   jetddp::SolveRecord record(options.max_iterations);
 //   record.start(options.log);
 //   record.add(iteration, options.log);                 // every iteration
+//   bool ok = record.timed(&SolvePhaseTimes::backward_s, [&] { return pass.run(...); });
 //   const SolverResult& r = record.finish(outcome, SolverStatus::Converged, "cost %g", cost);
 #pragma once
 
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ostream>
+#include <type_traits>
 #include <vector>
 
 #include "core/solver_status.hpp"
@@ -40,6 +42,7 @@ class SolveRecord {
 
   void start(std::ostream* log) {
     start_ = Clock::now();
+    phases_ = SolvePhaseTimes();
     history_.clear();
     writeIterationLogHeader(log);
   }
@@ -49,6 +52,22 @@ class SolveRecord {
     writeIterationLogRow(log, record);
   }
   const SolverResult& result() const { return result_; }
+
+  // Runs `work` and adds its wall time to the phase `field` (two clock reads, about 40 ns).
+  template <class Work>
+  auto timed(double SolvePhaseTimes::*field, Work&& work) {
+    const Clock::time_point begin = Clock::now();
+    if constexpr (std::is_void_v<decltype(work())>) {
+      work();
+      phases_.*field += std::chrono::duration<double>(Clock::now() - begin).count();
+    } else {
+      auto value = work();
+      phases_.*field += std::chrono::duration<double>(Clock::now() - begin).count();
+      return value;
+    }
+  }
+  void countBackwardPass() { ++phases_.backward_passes; }
+  void addPhaseTime(double SolvePhaseTimes::*field, double seconds) { phases_.*field += seconds; }
 
   // The result of the solve: its status, the message (printf-style, formatted into a fixed
   // buffer and copied into a string reserved in the constructor), the outcome's measures, the
@@ -71,6 +90,8 @@ class SolveRecord {
     result_.gradient_norm = outcome.gradient_norm;
     result_.history.assign(history_.begin(), history_.end());
     result_.wall_time_s = seconds();
+    result_.phases = phases_;
+    result_.phases.rollouts = std::max(0, outcome.evaluations - 1);  // the first is the start's
     return result_;
   }
 
@@ -79,6 +100,7 @@ class SolveRecord {
   std::vector<IterationRecord> history_;
   SolverResult result_;
   Clock::time_point start_;  // of the current solve
+  SolvePhaseTimes phases_;   // of the current solve
   char message_[256] = {};
 };
 

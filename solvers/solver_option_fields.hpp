@@ -45,6 +45,8 @@ void forEachSolverOption(F&& f) {
   f("settle_fraction", &SolverOptions::settle_fraction);
   f("clamp_controls", &SolverOptions::clamp_controls);
   f("max_time_s", &SolverOptions::max_time_s);
+  f("threads", &SolverOptions::threads);
+  f("thread_min_work_s", &SolverOptions::thread_min_work_s);
 }
 
 // "max_iterations, gradient_tolerance, ...": the names, for messages and help.

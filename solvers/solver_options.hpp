@@ -25,6 +25,7 @@
 #include <ostream>
 
 #include "core/error.hpp"
+#include "core/knot_parallel.hpp"
 #include "solvers/loss_model.hpp"
 #include "solvers/solver_kind.hpp"
 
@@ -105,6 +106,15 @@ struct SolverOptions {
   // Wall-time budget of one solve in seconds (infinity: none), checked after each iteration;
   // the solve then stops with status time_limit, keeping the last accepted trajectory.
   double max_time_s = INFINITY;
+  // Threads that compute the knots' derivatives (core/knot_parallel.hpp): 0 takes the cores
+  // available (knotThreadsAvailable()), 1 computes them on the calling thread. The result is
+  // bitwise the same for every count: each knot is computed by one thread, alone, and every
+  // sum over knots is taken on the calling thread in knot order.
+  int threads = 0;
+  // A loop over the knots is split only when one thread takes at least this long over it (its
+  // first run is timed; knot_parallel.hpp, KnotLoop): a parallel region costs microseconds.
+  // 0 splits every loop over `threads` threads.
+  double thread_min_work_s = KnotLoop::kDefaultMinWork;
   // Print one line per iteration here when set.
   std::ostream* log = nullptr;
 
@@ -143,6 +153,9 @@ struct SolverOptions {
             "SolverOptions: settle_iterations must be in [1, 1000], got ", settle_iterations);
     require(settle_fraction >= 0.0 && settle_fraction < 1.0,
             "SolverOptions: settle_fraction must be in [0, 1), got ", settle_fraction);
+    require(threads >= 0 && threads <= kMaxKnotThreads, "SolverOptions: threads must be in [0, ",
+            kMaxKnotThreads, "] (0: the cores available), got ", threads);
+    finiteNonNegative(thread_min_work_s, "thread_min_work_s");
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
             line_search_steps);
     require(armijo_fraction > 0.0 && armijo_fraction < 1.0,

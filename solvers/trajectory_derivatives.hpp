@@ -7,18 +7,27 @@
 //
 // The stage decides which running terms give their smooth part only (CostStage::exact_term).
 // atKnot() is the per-knot step, shared with the stationarity measure's own pass
-// (stationarity_measure.hpp). Buffers are allocated once; compute() allocates nothing.
+// (stationarity_measure.hpp). The knots are computed on `threads` threads (0: the cores
+// available; core/knot_parallel.hpp), each knot by one thread into its own buffers, so the
+// derivatives are bitwise the same for any count. Buffers are allocated once; compute()
+// allocates nothing.
 //
-//   jetddp::TrajectoryDerivatives<Model> d(problem.knots, false);
+//   jetddp::TrajectoryDerivatives<Model> d(problem.knots, false, options.threads,
+//                                          options.thread_min_work_s);
 //   if (!d.compute(problem, stage, traj, true)) ...   // a non-finite value
 //   d.knot(t).Fx;  d.terminal().Lx;  d.gapNorm();
 #pragma once
 
+#include <atomic>
+#include <exception>
+#include <memory>
+#include <thread>
 #include <vector>
 
 #include "autodiff/dynamics_derivatives.hpp"
 #include "core/cost_term.hpp"
 #include "core/error.hpp"
+#include "core/knot_parallel.hpp"
 #include "core/model_traits.hpp"
 #include "core/shooting_problem.hpp"
 #include "solvers/cost_stage.hpp"
@@ -39,9 +48,14 @@ class TrajectoryDerivatives {
   };
 
   // second_order: also the tensors f_zz of full DDP (InvalidInput for a model too large for them).
-  TrajectoryDerivatives(int knots, bool second_order)
+  TrajectoryDerivatives(int knots, bool second_order, int threads = 1,
+                        double thread_min_work_s = KnotLoop::kDefaultMinWork)
       : knots_(static_cast<std::size_t>(knots - 1)),
-        gaps_(static_cast<std::size_t>(knots), Traits::Tangent::Zero()) {
+        gaps_(static_cast<std::size_t>(knots), Traits::Tangent::Zero()),
+        finite_(static_cast<std::size_t>(knots - 1), 1),
+        loop_(threads, thread_min_work_s),
+        done_(new std::atomic<int>[static_cast<std::size_t>(knots - 1)]) {
+    for (int t = 0; t < knots - 1; ++t) done_[static_cast<std::size_t>(t)].store(0);
     require(!second_order || Dynamics::kSecondOrderAvailable,
             "DdpSolver: full DDP differentiates the step twice with nested Jets of ",
             Traits::NDX + Traits::NU, " variables; this model has more than ",
@@ -84,19 +98,47 @@ class TrajectoryDerivatives {
     const double dt = problem.dt;
     using Space = typename Traits::StateSpace;
     if (!feasible) gaps_[0] = Space::difference(traj.X[0], problem.x0);
-    for (int t = 0; t < last; ++t) {
-      const std::size_t k = static_cast<std::size_t>(t);
-      StateOf<Model> x_next;
-      if (!atKnot(problem, stage, dt, t, traj.X[k], traj.U[k], knots_[k], x_next)) return false;
-      if (!feasible) gaps_[k + 1] = Space::difference(traj.X[k + 1], x_next);
-      if constexpr (Dynamics::kSecondOrderAvailable) {
-        if (!tensors_.empty())
-          Dynamics::secondOrder(problem.model, traj.X[k], traj.U[k], dt, tensors_[k]);
-      }
-    }
+    loop_.run(last, [&](int begin, int end) {
+      for (int t = begin; t < end; ++t) computeKnot(problem, stage, dt, traj, feasible, t);
+    });
+    for (const unsigned char ok : finite_)
+      if (!ok) return false;
     if (feasible)
       for (auto& g : gaps_) g.setZero();
     return atTerminal(problem, traj.X[static_cast<std::size_t>(last)], terminal_);
+  }
+
+  // compute(), with consume() run on the calling thread while other threads compute the
+  // knots, from the last down (knot t by thread 1 + (N - 2 - t) mod (p - 1)): the backward pass
+  // follows them instead of waiting for all, through awaitKnot(t). The terminal blocks are done
+  // before consume starts. On one thread (the knot loop does not split: KnotLoop) it is
+  // compute(), then consume(). Returns compute()'s answer; the derivatives are the same bits
+  // either way.
+  template <class Consume>
+  bool computeBeside(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                     const TrajectoryOf<Model>& traj, bool feasible, const Consume& consume) {
+#ifdef _OPENMP
+    if (loop_.blocks() >= 2 && !omp_in_parallel())
+      return computeOverlapped(problem, stage, traj, feasible, consume);
+#endif
+    if (!compute(problem, stage, traj, feasible)) return false;
+    consume();
+    return true;
+  }
+
+  // Inside computeBeside's consume(): blocks until knot t's derivatives and the gap fbar_t
+  // (knot t-1's; t = N-1: the terminal's) are done; false when that knot's derivatives are not
+  // finite or a computing thread failed (the consumer should then stop). Elsewhere: true.
+  bool awaitKnot(int t) const {
+#ifdef _OPENMP
+    if (!overlapping_) return true;
+    const int last = static_cast<int>(knots_.size());
+    if (t < last && (!done(t) || !finite_[static_cast<std::size_t>(t)])) return false;
+    return overlap_feasible_ || t == 0 || done(t - 1);  // fbar_t comes from knot t - 1
+#else
+    (void)t;
+    return true;
+#endif
   }
 
   const Knot& knot(int t) const { return knots_[static_cast<std::size_t>(t)]; }
@@ -114,9 +156,100 @@ class TrajectoryDerivatives {
   }
 
  private:
+  // Knot t: writes knots_[t], gaps_[t + 1], tensors_[t] and finite_[t] only.
+  void computeKnot(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                   double dt, const TrajectoryOf<Model>& traj, bool feasible, int t) {
+    using Space = typename Traits::StateSpace;
+    const std::size_t k = static_cast<std::size_t>(t);
+    StateOf<Model> x_next;
+    finite_[k] = atKnot(problem, stage, dt, t, traj.X[k], traj.U[k], knots_[k], x_next);
+    if (!feasible) gaps_[k + 1] = Space::difference(traj.X[k + 1], x_next);
+    if constexpr (Dynamics::kSecondOrderAvailable) {
+      if (!tensors_.empty())
+        Dynamics::secondOrder(problem.model, traj.X[k], traj.U[k], dt, tensors_[k]);
+    }
+  }
+
+#ifdef _OPENMP
+  template <class Consume>
+  bool computeOverlapped(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                         const TrajectoryOf<Model>& traj, bool feasible, const Consume& consume) {
+    using Space = typename Traits::StateSpace;
+    const int last = problem.knots - 1;
+    const double dt = problem.dt;
+    if (feasible)
+      for (auto& g : gaps_) g.setZero();
+    else
+      gaps_[0] = Space::difference(traj.X[0], problem.x0);
+    if (!atTerminal(problem, traj.X[static_cast<std::size_t>(last)], terminal_)) return false;
+    // A knot is done in this call when its flag holds this call's number (no reset needed).
+    ++calls_;
+    failed_.store(false, std::memory_order_relaxed);
+    overlap_feasible_ = feasible;
+    overlapping_ = true;
+    std::exception_ptr failure;
+#pragma omp parallel num_threads(loop_.blocks())
+    {
+      const int id = omp_get_thread_num();
+      const int workers = omp_get_num_threads() - 1;
+      try {
+        if (workers == 0) {  // OpenMP gave one thread: the knots first, then the consumer
+          for (int t = last - 1; t >= 0; --t) markDone(problem, stage, dt, traj, feasible, t);
+          consume();
+        } else if (id == 0) {
+          consume();
+        } else {
+          for (int i = id - 1; i < last; i += workers)
+            markDone(problem, stage, dt, traj, feasible, last - 1 - i);
+        }
+      } catch (...) {
+        failed_.store(true, std::memory_order_relaxed);
+#pragma omp critical(jetddp_overlap_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    }
+    overlapping_ = false;
+    if (failure) std::rethrow_exception(failure);
+    for (const unsigned char ok : finite_)
+      if (!ok) return false;
+    return true;
+  }
+  void markDone(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage, double dt,
+                const TrajectoryOf<Model>& traj, bool feasible, int t) {
+    computeKnot(problem, stage, dt, traj, feasible, t);
+    done_[static_cast<std::size_t>(t)].store(calls_, std::memory_order_release);
+  }
+  bool done(int t) const {
+    for (int spins = 0;
+         done_[static_cast<std::size_t>(t)].load(std::memory_order_acquire) != calls_; ++spins) {
+      if (failed_.load(std::memory_order_relaxed)) return false;
+      spinPause(spins);
+    }
+    return true;
+  }
+  // Busy-waits a few thousand rounds (a knot takes microseconds), then yields the core.
+  static void spinPause(int spins) {
+    if (spins < 4096) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+#endif
+
   std::vector<Knot> knots_;
   std::vector<typename Traits::Tangent> gaps_;
   std::vector<typename Dynamics::Tensor> tensors_;
+  std::vector<unsigned char> finite_;  // per knot: its derivatives are finite
+  KnotLoop loop_;                      // SolverOptions::threads
+  // computeBeside: per knot, the number of the call that last computed it; that number.
+  std::unique_ptr<std::atomic<int>[]> done_;
+  int calls_ = 0;
+  std::atomic<bool> failed_{false};  // a thread of the overlapped call threw
+  bool overlapping_ = false;         // inside computeBeside's region: awaitKnot waits
+  bool overlap_feasible_ = true;     // its trajectory has no gaps
   Blocks terminal_;
 };
 

@@ -29,6 +29,14 @@ DTYPE = dtype_of(_jetddp.grid_header, {
 COLUMNS = list(DTYPE.names)
 
 
+def _cores():
+    """The cores this process may run on (its affinity mask, as the program counts them)."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except AttributeError:
+        return os.cpu_count() or 1
+
+
 def _solve_cell(problem, options, loss, beta, lam):
     """One cell's row (the grid file's text); runs in a thread or on a Dask worker."""
     return _jetddp.solve_cell(problem._handle, flags_of(dict(problem.settings, **options)),
@@ -70,7 +78,8 @@ def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progre
         arguments returning a Problem (lambda: jetddp.cartpole(T=100)), or a Problem;
     losses, betas, lambdas: the axes (loss names; positive betas; lambdas >= 0);
     client: a dask.distributed.Client (cells become its tasks), or None: local threads
-        (`jobs`, default the CPU count; the GIL is released while a cell solves);
+        (`jobs`, default the CPU count; the GIL is released while a cell solves); each cell's
+        solve takes threads=cores // jobs (Dask: 1) unless `threads` is given;
     output: None (pandas when installed, else numpy), "numpy" or "pandas";
     options: solve settings for every cell (solver="fddp", max_iter=500, ...).
     """
@@ -96,8 +105,14 @@ def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progre
 
     bar = _Progress(len(cells), progress)
     rows = [None] * len(cells)
+    # The cells share the cores (as jetddp grid --jobs does): each solve computes its knots on
+    # its part of them, unless threads= says (results do not depend on it). On Dask every
+    # worker thread already runs a cell of its own.
+    given = "threads" in options or "threads" in problem.settings
     if client is None:
-        workers = jobs or os.cpu_count() or 1
+        workers = jobs or _cores()
+        if not given:
+            options = dict(options, threads=max(1, _cores() // workers))
         with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
             futures = {pool.submit(_solve_cell, problem, options, *cell): i
                        for i, cell in enumerate(cells)}
@@ -111,6 +126,9 @@ def grid(problem_factory, losses, betas, lambdas, client=None, jobs=None, progre
                 raise
     else:
         from distributed import as_completed
+
+        if not given:
+            options = dict(options, threads=1)
 
         futures = [client.submit(_solve_cell, problem, options, *cell, pure=False)
                    for cell in cells]

@@ -81,6 +81,26 @@ TEST(Cli, DefaultSolveIsTheSparseCartPoleAndConverges) {
   EXPECT_GT(jsonNumber(r.out, "zero_controls"), jsonNumber(l2.out, "zero_controls"));
 }
 
+// --threads changes who computes the knots, never the answer: the satellite (its knots split
+// on 2 threads by default) and the cart-pole with every loop split give the same summary,
+// but for the times, on 1 and 2 threads.
+TEST(Cli, ThreadsGiveTheSameSummaryBitwise) {
+  const auto without_times = [](std::string json) {
+    std::istringstream in(json);
+    std::string line, kept;
+    while (std::getline(in, line))
+      if (line.find("time") == std::string::npos) kept += line + "\n";
+    return kept;
+  };
+  for (const std::string problem : {"--problem satellite --T 300 --max-iter 15",
+                                    "--max-iter 60 --solver-options thread_min_work_s=0"}) {
+    const ProgramRun one = run("solve " + problem + " --threads 1 --json");
+    const ProgramRun two = run("solve " + problem + " --threads 2 --json");
+    ASSERT_NE(one.out.find("\"cost\""), std::string::npos) << one.out;
+    EXPECT_EQ(without_times(one.out), without_times(two.out)) << problem;
+  }
+}
+
 TEST(Cli, TextSummaryIsReadable) {
   const ProgramRun r = run("solve --problem double-integrator --solver ilqr");
   ASSERT_EQ(r.code, 0) << r.out;

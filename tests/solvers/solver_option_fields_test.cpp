@@ -34,7 +34,7 @@ TEST(SolverOptionFields, EachNameSetsItsOwnFieldOnly) {
       }
     });
   });
-  EXPECT_EQ(fields, 25);
+  EXPECT_EQ(fields, 27);
 }
 
 TEST(SolverOptionFields, ListsParseAndBadValuesAreRefused) {

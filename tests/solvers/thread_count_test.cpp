@@ -1,0 +1,185 @@
+// The same solve on 1, 2 and 3 threads (SolverOptions::threads, every loop split:
+// thread_min_work_s = 0) gives the same result bitwise, on every built-in problem: status,
+// iterations, cost and every state and control of the solution (core/knot_parallel.hpp).
+// 3 threads on a 2-core machine also checks a partition that is not the cores'.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <vector>
+
+#include "problems/branch_robot_reach.hpp"
+#include "problems/cart_pole_swingup.hpp"
+#include "problems/double_integrator_reach.hpp"
+#include "problems/pendulum_swingup.hpp"
+#include "problems/quadrotor_flight.hpp"
+#include "problems/satellite_tracking.hpp"
+#include "problems/valkyrie_reach.hpp"
+#include "solvers/ddp_solver.hpp"
+
+namespace jetddp {
+namespace {
+
+template <class Vectors>
+bool bitwiseEqual(const Vectors& a, const Vectors& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::memcmp(a[i].data(), b[i].data(), sizeof(double) * a[i].size()) != 0) return false;
+  return true;
+}
+
+// Solves `problem` with `threads` threads; the FDDP case starts from states that leave gaps
+// (the gaps are computed per knot too).
+template <class Model>
+Trajectory<ModelTraits<Model>::NX, ModelTraits<Model>::NU> solved(
+    const ShootingProblem<Model>& problem, SolverOptions options, int threads, bool gaps,
+    SolverResult& result) {
+  options.threads = threads;
+  options.thread_min_work_s = threads > 1 ? 0.0 : options.thread_min_work_s;
+  DdpSolver<Model> solver(problem, options);
+  if (gaps) {
+    Trajectory<ModelTraits<Model>::NX, ModelTraits<Model>::NU> guess(problem.knots);
+    for (int t = 0; t < problem.knots; ++t)
+      guess.X[t] = problem.x0 + 0.01 * t * StateOf<Model>::Ones() / problem.knots;
+    result = solver.solve(guess, true);
+  } else {
+    result = solver.solve();
+  }
+  return solver.solution();
+}
+
+template <class Model>
+void expectSameOnEveryThreadCount(const ShootingProblem<Model>& problem,
+                                  const SolverOptions& options, bool gaps = false) {
+  SolverResult one;
+  const auto reference = solved(problem, options, 1, gaps, one);
+  ASSERT_GT(one.iterations, 0);
+  ASSERT_TRUE(std::isfinite(one.cost));
+  for (const int threads : {2, 3}) {
+    SolverResult r;
+    const auto traj = solved(problem, options, threads, gaps, r);
+    EXPECT_EQ(r.status, one.status) << threads << " threads: " << r.message;
+    EXPECT_EQ(r.iterations, one.iterations) << threads << " threads";
+    EXPECT_EQ(std::memcmp(&r.cost, &one.cost, sizeof(double)), 0)
+        << threads << " threads: cost " << r.cost << " against " << one.cost;
+    EXPECT_TRUE(bitwiseEqual(traj.U, reference.U)) << threads << " threads: controls differ";
+    EXPECT_TRUE(bitwiseEqual(traj.X, reference.X)) << threads << " threads: states differ";
+  }
+}
+
+TEST(ThreadCount, CartPoleBoxFddpWithSmoothing) {
+  expectSameOnEveryThreadCount(makeCartPoleSwingUp(), cartPoleSwingUpSolverOptions());
+}
+
+TEST(ThreadCount, CartPoleFullDdpSecondOrderTensors) {
+  SolverOptions o = cartPoleSwingUpSolverOptions();
+  o.kind = SolverKind::Ddp;
+  o.smoothing_stages = 0;
+  o.max_iterations = 40;
+  expectSameOnEveryThreadCount(makeCartPoleSwingUp(), o);
+}
+
+TEST(ThreadCount, CartPoleFddpFromStatesWithGaps) {
+  SolverOptions o = cartPoleSwingUpSolverOptions();
+  o.kind = SolverKind::Fddp;
+  o.smoothing_stages = 0;
+  o.max_iterations = 60;
+  expectSameOnEveryThreadCount(makeCartPoleSwingUp(), o, true);
+}
+
+TEST(ThreadCount, Pendulum) {
+  expectSameOnEveryThreadCount(makePendulumSwingUp(), pendulumSwingUpSolverOptions());
+}
+
+TEST(ThreadCount, DoubleIntegrator) {
+  expectSameOnEveryThreadCount(makeDoubleIntegratorReach(), doubleIntegratorReachSolverOptions());
+}
+
+TEST(ThreadCount, Quadrotor) {
+  expectSameOnEveryThreadCount(makeQuadrotorFlight(), quadrotorFlightSolverOptions());
+}
+
+TEST(ThreadCount, SatelliteShortHorizon) {
+  SatelliteTrackingSettings s;
+  s.knots = 300;
+  SolverOptions o = satelliteTrackingSolverOptions();
+  o.max_iterations = 12;
+  expectSameOnEveryThreadCount(makeSatelliteTracking(s), o);
+}
+
+TEST(ThreadCount, ValkyriePseudoHuber) {
+  const auto tree = loadValkyrie(defaultValkyrieUrdf(), "");
+  SolverOptions o = valkyrieReachSolverOptions();
+  o.max_iterations = 15;
+  expectSameOnEveryThreadCount(
+      makeTreeReach<38>(tree, valkyrieReachSettings(LossKind::PseudoHuber)), o);
+}
+
+TEST(ThreadCount, BranchRobot) {
+  const auto tree = loadBranchRobot();
+  expectSameOnEveryThreadCount(makeTreeReach<10>(tree, branchRobotReachSettings(LossKind::Huber)),
+                               SolverOptions{});
+}
+
+// The first run is on the calling thread (and timed); later runs split [0, n) into the
+// fixed blocks, each on a thread of its own.
+TEST(KnotLoop, FirstRunOnCallerThenFixedBlocksOnDistinctThreads) {
+  KnotLoop loop(2, 0.0);
+  std::vector<std::array<int, 3>> blocks;
+  const auto record = [&](int begin, int end) {
+#ifdef _OPENMP
+    const int thread = omp_get_thread_num();
+#else
+    const int thread = 0;
+#endif
+#pragma omp critical
+    blocks.push_back({begin, end, thread});
+  };
+  loop.run(10, record);
+  ASSERT_EQ(blocks.size(), 1u);
+  EXPECT_EQ(blocks[0], (std::array<int, 3>{0, 10, 0}));
+  blocks.clear();
+  loop.run(10, record);
+  std::sort(blocks.begin(), blocks.end());
+#ifdef _OPENMP
+  ASSERT_EQ(blocks.size(), 2u);
+  EXPECT_EQ(blocks[0][0], 0);
+  EXPECT_EQ(blocks[0][1], 5);
+  EXPECT_EQ(blocks[1][0], 5);
+  EXPECT_EQ(blocks[1][1], 10);
+  EXPECT_NE(blocks[0][2], blocks[1][2]) << "both blocks ran on one thread";
+#else
+  ASSERT_EQ(blocks.size(), 1u);
+#endif
+}
+
+// An exception in a block reaches the caller (it may not leave a parallel region).
+TEST(KnotLoop, ExceptionInABlockIsRethrownOnTheCaller) {
+  KnotLoop loop(2, 0.0);
+  loop.run(8, [](int, int) {});
+  EXPECT_THROW(loop.run(8,
+                        [](int begin, int) {
+                          if (begin > 0) throw InvalidInput("knot block failed");
+                        }),
+               InvalidInput);
+}
+
+TEST(ThreadCount, ThreadsOutOfRangeNamed) {
+  SolverOptions o;
+  o.threads = -1;
+  EXPECT_THROW(
+      {
+        try {
+          o.validate();
+        } catch (const InvalidInput& e) {
+          EXPECT_NE(std::string(e.what()).find("threads must be in [0, 1024]"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      InvalidInput);
+}
+
+}  // namespace
+}  // namespace jetddp
