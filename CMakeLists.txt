@@ -5,6 +5,7 @@
 #             DDP family of solvers) + the compiled status, data-file and output (io/) code;
 #             needs Eigen 3.4 and ceres/jet.h only
 #   urdf      URDF/SRDF loading (satellite, kinematic trees): + urdfdom, TinyXML
+#   view      scene descriptions and the run viewer's HTML page (three.js inlined): core only
 #   nlopt     the NLopt single-shooting solver: + NLopt
 #   problems  the built-in reference problems (cart-pole, satellite, Valkyrie, ...): urdf
 #   jetddp    all of the above
@@ -70,6 +71,7 @@ add_library(jetddp_core STATIC
   core/solver_status.cpp
   core/data_files.cpp
   io/csv_table.cpp
+  io/json_reader.cpp
   io/json_writer.cpp
   io/output_files.cpp
   io/run_summary.cpp)
@@ -106,6 +108,25 @@ target_include_directories(jetddp_urdf PRIVATE ${JETDDP_TINYXML_INCLUDE_DIR})
 target_link_libraries(jetddp_urdf PUBLIC jetddp_core urdfdom::urdfdom_model
   PRIVATE ${JETDDP_TINYXML_LIBRARY} $<BUILD_INTERFACE:jetddp_warnings>)
 
+# --- view: scene descriptions and the run viewer's self-contained HTML page ---
+# The page inlines view/assets/ (three.js, the viewer): compiled in as string literals, so the
+# program and the library write a page with no files beside them.
+set(JETDDP_VIEW_ASSETS view/assets/viewer.html view/assets/viewer.js view/assets/three.min.js)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/view_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DASSETS_DIR=${PROJECT_SOURCE_DIR}/view/assets
+    -DOUTPUT=${PROJECT_BINARY_DIR}/view_assets.cpp -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  DEPENDS ${JETDDP_VIEW_ASSETS} cmake/embed_assets.cmake
+  COMMENT "Embedding the viewer's assets")
+add_library(jetddp_view STATIC
+  view/scene.cpp
+  view/scene_reader.cpp
+  view/model_scenes.cpp
+  view/view_page.cpp
+  ${PROJECT_BINARY_DIR}/view_assets.cpp)
+add_library(jetddp::view ALIAS jetddp_view)
+set_target_properties(jetddp_view PROPERTIES EXPORT_NAME view OUTPUT_NAME jetddp_view)
+target_link_libraries(jetddp_view PUBLIC jetddp_core PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
+
 # --- nlopt: single shooting with NLopt ---
 add_library(jetddp_nlopt INTERFACE)
 add_library(jetddp::nlopt ALIAS jetddp_nlopt)
@@ -120,7 +141,8 @@ target_link_libraries(jetddp_problems INTERFACE jetddp_urdf)
 
 add_library(jetddp INTERFACE)
 add_library(jetddp::jetddp ALIAS jetddp)
-target_link_libraries(jetddp INTERFACE jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems)
+target_link_libraries(jetddp INTERFACE jetddp_core jetddp_urdf jetddp_view jetddp_nlopt
+  jetddp_problems)
 
 # --- compiled solvers: the DDP solvers of the built-in problems' models, compiled once for the
 # tests, benchmarks and examples instead of in each of their translation units (a test file
@@ -147,7 +169,7 @@ target_compile_definitions(jetddp_compiled_solvers INTERFACE JETDDP_COMPILED_SOL
 target_link_libraries(jetddp_compiled_solvers INTERFACE jetddp_solver_instances)
 
 # The Python module links these libraries into a shared object.
-set_target_properties(jetddp_core jetddp_urdf jetddp_solver_instances PROPERTIES
+set_target_properties(jetddp_core jetddp_urdf jetddp_view jetddp_solver_instances PROPERTIES
   POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(app)
@@ -172,14 +194,14 @@ if(JETDDP_BUILD_BENCHMARKS)
 endif()
 
 # --- install: headers, data, libraries, the program, the package files ---
-install(DIRECTORY core autodiff losses models costs solvers problems io app
+install(DIRECTORY core autodiff losses models costs solvers problems io view app
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR} FILES_MATCHING PATTERN "*.hpp")
 # A user's own Python model module (find_package(jetddp COMPONENTS python)).
 install(FILES python/jetddp_python.hpp python/problem_handle.hpp
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR}/python)
 install(FILES cmake/jetddpPython.cmake DESTINATION ${JETDDP_INSTALL_CMAKE_DIR})
 install(DIRECTORY data/ DESTINATION ${JETDDP_INSTALL_DATA_DIR})
-install(TARGETS jetddp_core jetddp_urdf jetddp_nlopt jetddp_problems jetddp jetddp_app_parsers
+install(TARGETS jetddp_core jetddp_urdf jetddp_view jetddp_nlopt jetddp_problems jetddp jetddp_app_parsers
   jetddp_program
   EXPORT jetddpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -51,7 +51,8 @@ add_library(jetddp_commands STATIC
   grid_command.cpp
   path_command.cpp
   selection_run.cpp
-  mpc_command.cpp)
+  mpc_command.cpp
+  view_command.cpp)
 target_compile_definitions(jetddp_commands PRIVATE JETDDP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(jetddp_commands PUBLIC jetddp_program PRIVATE jetddp_warnings)
 

@@ -7,6 +7,7 @@
 #include "app/mpc_command.hpp"
 #include "app/path_command.hpp"
 #include "app/solve_command.hpp"
+#include "app/view_command.hpp"
 #include "core/data_files.hpp"
 #include "core/error.hpp"
 
@@ -51,6 +52,10 @@ const std::vector<CommandEntry>& commandTable() {
        "closed-loop simulation: re-solve from the measured state every control step\n"
        "             (cartpole, pendulum, satellite), with model error, noise and a push",
        runMpcCommand},
+      {"view",
+       "a run folder (solve, mpc, a path cell) as one self-contained HTML page that plays\n"
+       "             it in 3-D with its controls, bounds and zeros",
+       runViewCommand},
       {"data",
        "the folders searched for the shipped data ($JETDDP_DATA_DIR, the install\n"
        "             prefix, the source tree), or with FILE (e.g. valkyrie/valkyrie.urdf) its "

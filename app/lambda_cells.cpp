@@ -60,6 +60,7 @@ PathCell pathCellOf(ProblemRun run, double lambda) {
   out.controls = std::move(run.controls);
   out.history = std::move(run.result.history);
   out.trajectory_csv = std::move(run.trajectory_csv);
+  out.scene_json = std::move(run.scene_json);
   return out;
 }
 
@@ -78,6 +79,7 @@ void writeCellFolder(const std::string& dir, const PathCell& cell, const std::st
   const std::filesystem::path path = makeOutputDirectory(dir);
   writeFileAtomically(path / "trajectory.csv", trajectory);
   writeFileAtomically(path / "iterations.csv", iterations);
+  if (!cell.scene_json.empty()) writeFileAtomically(path / "scene.json", cell.scene_json);
   if (!extra_name.empty()) writeFileAtomically(path / extra_name, extra);
   writeFileAtomically(path / "summary.json", json);
 }

@@ -35,7 +35,8 @@ PathCell pathCellOf(ProblemRun run, double lambda = 0.0);
 // The summary JSON of `summary` with `fields` (",\n  \"name\": value" lines) added last.
 std::string summaryJsonWith(const SolveSummary& summary, const std::string& fields);
 
-// --out DIR of a cell: summary.json, trajectory.csv, iterations.csv (and `extra_name` with
+// --out DIR of a cell: summary.json, trajectory.csv, iterations.csv, scene.json (when the
+// model has a scene) (and `extra_name` with
 // `extra` when given), everything formatted before the first file is replaced.
 void writeCellFolder(const std::string& dir, const PathCell& cell,
                      const std::string& extra_name = "", const std::string& extra = "");

@@ -109,6 +109,7 @@ int runMpcCommand(int argc, const char* const* argv, int first) {
         if (!settings.out.empty()) {
           const std::filesystem::path dir = makeOutputDirectory(settings.out);
           writeFileAtomically(dir / "closed_loop.csv", run.closed_loop_csv);
+          if (!run.scene_json.empty()) writeFileAtomically(dir / "scene.json", run.scene_json);
           writeFileAtomically(dir / "summary.json", run.summary_json);
         }
         std::cout << (settings.json ? run.summary_json : run.summary_text);

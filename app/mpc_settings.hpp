@@ -38,6 +38,7 @@ struct MpcRun {
   std::string summary_text;     // the readable summary
   std::string closed_loop_csv;  // t, states, controls, iterations, solve_time_s, status
   bool goal_reached = false;    // the problem's closed-loop goal (final error within tolerance)
+  std::string scene_json;       // the model's scene for scene.json (view/scene.hpp); empty: none
 };
 
 }  // namespace jetddp

@@ -27,7 +27,7 @@ void declarePathFlags(ArgParser& args) {
                 "sweep back too (its first lambda cold, each from the next one's solution) and "
                 "keep each lambda's lower-cost solve",
                 ""});
-  args.declare({"--out", "DIR", "writes DIR/path.csv", "path"});
+  args.declare({"--out", "DIR", "writes DIR/path.csv and DIR/cells/<i>/", "path"});
   args.declare({"--quiet", "", "no progress on stderr", ""});
   declareRunFlags(args, "path");
 }
@@ -44,8 +44,9 @@ Writes DIR/path.csv, one row per lambda in the sweep's order:
   )") + kPathHeader +
          R"(
 (start: cold, forward or backward - the sweep whose solve is kept; solves: solves spent on the
-lambda). scripts/plot_run.py DIR draws the Pareto figure (task cost against zero controls,
-lambda as colour) to DIR/pareto.png.
+lambda). DIR/cells/<i>/ holds row i's run folder (summary.json, trajectory.csv,
+iterations.csv, scene.json): `jetddp view DIR --cell i` plays it. scripts/plot_run.py DIR
+draws the Pareto figure (task cost against zero controls, lambda as colour) to DIR/pareto.png.
 
 )" + args.help() +
          R"(
@@ -58,6 +59,29 @@ std::string shortNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
+}
+
+// DIR/cells/<i>/: each cell's run folder (jetddp view DIR --cell i), <i> its row in path.csv,
+// zero-padded. Cells of an earlier, longer path beyond the new count are removed, so that
+// cells/ always matches path.csv.
+void writePathCells(const std::filesystem::path& dir, const std::vector<PathCell>& cells) {
+  const std::size_t width = std::to_string(cells.empty() ? 0 : cells.size() - 1).size();
+  auto name = [width](std::size_t i) {
+    std::string n = std::to_string(i);
+    return std::string(width - n.size(), '0') + n;
+  };
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    writeCellFolder((dir / "cells" / name(i)).string(), cells[i]);
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "cells", error)) {
+    const std::string n = entry.path().filename().string();
+    const bool ours = !n.empty() && n.size() <= 9 &&
+                      n.find_first_not_of("0123456789") == std::string::npos &&
+                      std::filesystem::exists(entry.path() / "summary.json");
+    if (!ours) continue;
+    const std::size_t index = std::stoul(n);
+    if (index >= cells.size() || n != name(index)) std::filesystem::remove_all(entry.path(), error);
+  }
 }
 
 }  // namespace
@@ -102,6 +126,7 @@ int runPathCommand(int argc, const char* const* argv, int first) {
           converged += c.summary.converged ? 1 : 0;
         }
         const std::filesystem::path dir = makeOutputDirectory(out);
+        writePathCells(dir, path.cells);
         writeFileAtomically(dir / "path.csv", csv.str());
         if (!quiet)
           std::cerr << "jetddp path: " << path.cells.size() << " lambdas, " << path.solves

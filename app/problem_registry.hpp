@@ -52,6 +52,7 @@ struct ProblemRun {
   // nu x ndx row-major; empty for NLopt.
   std::vector<double> gains;
   std::function<std::string()> trajectory_csv;  // the trajectory.csv text
+  std::string scene_json;  // the model's scene (view/scene.hpp) for scene.json; empty: none
 };
 
 // Called after every iteration of a solve (DDP family) or objective evaluation (NLopt) with
@@ -59,6 +60,7 @@ struct ProblemRun {
 using IterationCallback = std::function<bool(const IterationRecord&)>;
 
 struct PreparedProblem {
+  std::string scene_json;  // what jetddp view draws (view/scene.hpp); empty: none
   // `start`: initial controls, knot-major ((knots - 1) x nu values) or empty (the problem's
   // own initial guess).
   std::function<ProblemRun(const SolverChoice& solver, const std::vector<double>& start,

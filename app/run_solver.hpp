@@ -7,6 +7,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -23,6 +25,7 @@
 #include "solvers/ddp_solver.hpp"
 #include "solvers/nlopt_shooting.hpp"
 #include "solvers/warm_start.hpp"
+#include "view/scene.hpp"
 
 namespace jetddp {
 
@@ -31,6 +34,32 @@ struct SummaryExtras {
   std::vector<std::pair<std::string, std::vector<double>>> numbers;
   std::vector<std::pair<std::string, std::vector<std::string>>> names;
 };
+
+// The problem's scene (view/scene.hpp), checked against its sizes, on every run it solves:
+// run folders get their scene.json from ProblemRun::scene_json.
+template <class Problem>
+PreparedProblem withScene(PreparedProblem prepared, const Scene& scene) {
+  scene.validate(Problem::NX, Problem::NU);
+  auto json = std::make_shared<const std::string>(sceneJson(scene));
+  prepared.scene_json = *json;
+  auto solve = std::move(prepared.solve);
+  prepared.solve = [solve, json](const SolverChoice& solver, const std::vector<double>& start,
+                                 const IterationCallback& callback) {
+    ProblemRun run = solve(solver, start, callback);
+    run.scene_json = *json;
+    return run;
+  };
+  return prepared;
+}
+
+// A problem's upper control bounds as an array (the scenes' plume and arrow scales).
+template <class Problem>
+std::array<double, Problem::NU> upperBounds(const Problem& problem) {
+  std::array<double, Problem::NU> out{};
+  for (int i = 0; i < Problem::NU; ++i)
+    out[static_cast<std::size_t>(i)] = problem.has_bounds ? problem.upper[i] : INFINITY;
+  return out;
+}
 
 // --umin/--umax: one value for every control or one per control.
 template <class Control>

@@ -163,6 +163,7 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
           const std::filesystem::path dir = makeOutputDirectory(settings.out);
           writeFileAtomically(dir / "trajectory.csv", trajectory);
           writeFileAtomically(dir / "iterations.csv", iterations);
+          if (!run.scene_json.empty()) writeFileAtomically(dir / "scene.json", run.scene_json);
           writeFileAtomically(dir / "summary.json", json);
         }
         std::cout << (settings.json ? summaryJson(run.summary) : summaryText(run.summary));

@@ -3,7 +3,8 @@
 // This is what `jetddp solve` runs with no flags, written out with the library's API:
 // build the problem of the paper's experiment A, solve it with FDDP, inspect the result.
 // With an argument, writes the run folder of `jetddp solve --out` there (scripts/plot_run.py
-// draws it). Exits 1 if the pole does not end upright.
+// draws it), with the scene and the page that plays it (view.html). Exits 1 if the pole does not
+// end upright.
 //
 //   build/examples/cartpole_swingup [OUTDIR]
 #include <cmath>
@@ -14,6 +15,8 @@
 #include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "view/model_scenes.hpp"
+#include "view/view_page.hpp"
 
 int main(int argc, char** argv) {
   // 1. The problem: 200 knots of 0.01 s, explicit Euler, terminal cost 100 |x_N - goal|^2,
@@ -55,8 +58,11 @@ int main(int argc, char** argv) {
     labels.integrator = "euler";
     const jetddp::SolveSummary summary =
         jetddp::summarize(problem, result, traj, jetddp::cartPoleGoal(), labels);
-    jetddp::writeRunFolder(argv[1], summary, problem, traj, result.history);
-    std::cout << "wrote " << argv[1] << "/summary.json, trajectory.csv, iterations.csv\n";
+    // With the model's scene: also scene.json and view.html (open it in a browser).
+    jetddp::writeRunFolder(argv[1], summary, problem, traj, result.history,
+                           jetddp::cartPoleScene(problem.model.model, settings.force_limit));
+    std::cout << "wrote " << argv[1]
+              << "/summary.json, trajectory.csv, iterations.csv, scene.json, view.html\n";
   }
 
   const bool upright = std::abs(x_final[1] - M_PI) < 1e-2 && std::abs(x_final[2]) < 1e-2 &&

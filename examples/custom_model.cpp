@@ -2,7 +2,11 @@
 //
 // Everything a user writes is in this file: the model (a struct with its sizes and one
 // templated step), a custom cost (a templated residual), the derivative check, the solve.
-// Nothing in the library needs to change. Exits 1 if the unicycle misses its parking spot.
+// Nothing in the library needs to change. With an argument, writes the run folder there with
+// the unicycle's own scene (a few lines: which state moves which body), so that `jetddp view
+// DIR` or DIR/view.html plays it. Exits 1 if the unicycle misses its parking spot.
+//
+//   build/examples/custom_model [OUTDIR]
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -11,8 +15,10 @@
 #include "costs/autodiff_cost.hpp"
 #include "costs/control_loss_cost.hpp"
 #include "costs/state_tracking_cost.hpp"
+#include "io/summarize.hpp"
 #include "losses/sparsity.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "view/view_page.hpp"
 
 // State [px, py, heading], control [forward speed, turn rate]. Written once for any scalar T:
 // double for values, ceres::Jet for derivatives. Constants stay plain doubles in expressions.
@@ -40,7 +46,24 @@ struct StayInLane {
   }
 };
 
-int main() {
+// What the viewer draws: a body on the plane, moved by the states (px, py, heading), an arrow
+// for the forward speed (control 0); the parking
+// spot and the lane y = x.
+jetddp::Scene unicycleScene(const Eigen::Vector3d& goal) {
+  jetddp::Scene s;
+  s.title = "unicycle";
+  const int body = s.addFrame("body", -1, jetddp::SceneJoint::planar(0, 1, 2));
+  s.addBox(body, {0.0, 0.0, 0.05}, {0.3, 0.18, 0.1}, "#4c72b0");
+  s.addArrow(body, {0.15, 0.0, 0.05}, {1.0, 0.0, 0.0}, 0, 0.0, 0.5, 0.015);
+  s.addMarker(-1, {goal[0], goal[1], 0.05}, 0.06, "#2ca02c", "parking spot");
+  s.paths.push_back({{{-0.5, -0.5, 0.0}, {2.5, 2.5, 0.0}}, "#9a9a9a"});
+  s.traces.push_back(body);
+  s.grid_size = 6.0;
+  s.view_direction = {0.3, -1.0, 1.2};
+  return s;
+}
+
+int main(int argc, char** argv) {
   using Space = jetddp::EuclideanSpace<3>;
   const Unicycle model;
 
@@ -76,5 +99,14 @@ int main() {
             << "final pose: " << traj.X.back().transpose() << " (error " << error << ")\n"
             << "controls below 1e-2: " << jetddp::countSmallControls(traj.U, 1e-2) << " of "
             << 2 * traj.U.size() << "\n";
+  if (argc > 1) {
+    jetddp::RunLabels labels;
+    labels.problem = "unicycle";
+    labels.solver = "ddp";
+    labels.integrator = "euler";
+    const jetddp::SolveSummary summary = jetddp::summarize(problem, result, traj, goal, labels);
+    jetddp::writeRunFolder(argv[1], summary, problem, traj, result.history, unicycleScene(goal));
+    std::cout << "wrote " << argv[1] << " (view.html plays it)\n";
+  }
   return result.converged() && error < 5e-2 ? 0 : 1;
 }

@@ -4,14 +4,19 @@
 // one joint the task needs (the shoulder). The same code runs Valkyrie with
 // makeTreeReach<38> and valkyrieReachSettings() (or `jetddp solve --problem valkyrie`).
 //
-//   build/examples/kinematic_tree_reach [robot.urdf robot.srdf]
+//   build/examples/kinematic_tree_reach [robot.urdf robot.srdf] [OUTDIR]
+// With OUTDIR, writes each run's folder (OUTDIR/l2, OUTDIR/pseudohuber) with the tree's scene
+// (moving joints lit, the target marked) and view.html.
 // Exits 1 if a run misses the target by more than 1 cm or PseudoHuber moves as many joints.
 #include <iostream>
 
+#include "io/summarize.hpp"
 #include "models/kinematic_tree_urdf.hpp"
 #include "problems/branch_robot_reach.hpp"
 #include "problems/tree_reach_report.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "view/model_scenes.hpp"
+#include "view/view_page.hpp"
 
 using namespace jetddp;
 
@@ -19,8 +24,8 @@ namespace {
 
 constexpr int NQ = kBranchRobotCoordinates;  // floating base + shoulder, wrist, waist, lift
 
-TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree,
-                      const TreeReachSettings& s) {
+TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree, const TreeReachSettings& s,
+                      const std::string& out) {
   const TreeReachProblem<NQ> problem = makeTreeReach<NQ>(tree, s);
   SolverOptions options;
   options.kind = SolverKind::BoxFddp;
@@ -31,6 +36,17 @@ TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree,
   DdpSolver<JointSpaceDoubleIntegrator<NQ>> solver(problem, options);
   const SolverResult result = solver.solve();
   const TreeReachReport report = treeReachReport(problem, solver.solution());
+  if (!out.empty()) {
+    RunLabels labels;
+    labels.problem = "branch_robot";
+    labels.solver = "boxfddp";
+    labels.integrator = "euler";
+    Scene scene = kinematicTreeScene(*tree, 0);
+    scene.addMarker(-1, s.target, 0.03, "#2ca02c", s.reach_link + " target");
+    writeRunFolder(out + "/" + to_string(s.control.loss),
+                   summarize(problem, result, solver.solution(), treeReachStart<NQ>(s), labels),
+                   problem, solver.solution(), result.history, scene);
+  }
   std::cout << to_string(s.control.loss) << ": " << to_string(result.status) << " after "
             << result.iterations << " iterations, hand " << report.reach_error * 1e3
             << " mm from the target, foot drift " << report.hold_drift[0] * 1e3 << " mm\n  "
@@ -45,13 +61,15 @@ TreeReachReport solve(const std::shared_ptr<const KinematicTree>& tree,
 int main(int argc, char** argv) {
   try {
     // The shipped robot (data/robots, found wherever JetDDP is installed), or the given files.
+    const std::string out = argc == 2 ? argv[1] : argc > 3 ? argv[3] : "";
     const auto tree = argc > 2 ? std::make_shared<const KinematicTree>(
                                      loadKinematicTree(argv[1], argv[2], "whole_body"))
                                : loadBranchRobot();
     // Start, target (where the shoulder alone at 0.8 rad puts the hand), foot hold and the
     // per-loss weights and limits: problems/branch_robot_reach.hpp.
-    const TreeReachReport l2 = solve(tree, branchRobotReachSettings(LossKind::L2));
-    const TreeReachReport sparse = solve(tree, branchRobotReachSettings(LossKind::PseudoHuber));
+    const TreeReachReport l2 = solve(tree, branchRobotReachSettings(LossKind::L2), out);
+    const TreeReachReport sparse =
+        solve(tree, branchRobotReachSettings(LossKind::PseudoHuber), out);
     const bool ok = l2.reach_error < 0.01 && sparse.reach_error < 0.01 &&
                     sparse.active_joints.size() < l2.active_joints.size();
     return ok ? 0 : 1;

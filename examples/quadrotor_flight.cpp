@@ -5,16 +5,22 @@
 // sit exactly at hover except for short bursts. Solved with BoxFDDP (the rotor bounds) and,
 // for comparison, with full DDP (exact second-order dynamics terms, 16 nested-Jet variables;
 // forward-pass clamping keeps it within the bounds).
+// With an argument, writes the BoxFDDP run folder there with its scene and view.html.
 // Exits 1 if either solve misses the pose by more than 2 cm / 0.02 rad or leaves the bounds.
+//
+//   build/examples/quadrotor_flight [OUTDIR]
 #include "problems/quadrotor_flight.hpp"
 
 #include <cmath>
 #include <iostream>
 
+#include "io/summarize.hpp"
 #include "losses/sparsity.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "view/model_scenes.hpp"
+#include "view/view_page.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   const jetddp::QuadrotorFlightSettings settings;
   const jetddp::QuadrotorProblem problem = jetddp::makeQuadrotorFlight(settings);
   const Eigen::Matrix<double, 13, 1> goal = jetddp::quadrotorFlightGoal(settings);
@@ -51,6 +57,16 @@ int main() {
               << "  rotor commands within beta of hover: " << at_hover << " of "
               << 4 * traj.U.size() << "; thrust range [" << lowest << ", " << highest
               << "] N within [0, " << problem.upper[0] << "]\n";
+    if (argc > 1 && kind == jetddp::SolverKind::BoxFddp) {
+      jetddp::RunLabels labels;
+      labels.problem = "quadrotor";
+      labels.solver = "boxfddp";
+      labels.integrator = "semi-implicit-euler";
+      jetddp::writeRunFolder(
+          argv[1], jetddp::summarize(problem, result, traj, goal, labels), problem, traj,
+          result.history, jetddp::quadrotorScene(problem.model, problem.upper[0], settings.target));
+      std::cout << "  wrote " << argv[1] << " (view.html plays it)\n";
+    }
     ok = ok && error.head<3>().norm() < 2e-2 && error.segment<3>(3).norm() < 2e-2 &&
          lowest >= -1e-12 && highest <= problem.upper[0] + 1e-12;
   }

@@ -6,12 +6,13 @@
 #   - fuzz_<name> (with -DJETDDP_FUZZ=ON, clang only): linked with -fsanitize=fuzzer; the
 #     libraries are then compiled with the CMAKE_CXX_FLAGS scripts/fuzz sets
 #     (-fsanitize=fuzzer-no-link,address,undefined).
-set(JETDDP_FUZZ_TARGETS urdf srdf csv grid_resume arguments)
+set(JETDDP_FUZZ_TARGETS urdf srdf csv grid_resume arguments json)
 set(JETDDP_FUZZ_LIBS_urdf jetddp::urdf)
 set(JETDDP_FUZZ_LIBS_srdf jetddp::urdf)
 set(JETDDP_FUZZ_LIBS_csv jetddp::core)
 set(JETDDP_FUZZ_LIBS_grid_resume jetddp_app_parsers)
 set(JETDDP_FUZZ_LIBS_arguments jetddp_app_parsers jetddp::nlopt)
+set(JETDDP_FUZZ_LIBS_json jetddp::view)
 
 foreach(name IN LISTS JETDDP_FUZZ_TARGETS)
   if(JETDDP_BUILD_TESTS)

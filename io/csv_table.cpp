@@ -1,8 +1,11 @@
 #include "io/csv_table.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -33,21 +36,23 @@ int CsvTable::column(const std::string& name) const {
   throw InvalidInput(concat(source, ": no column '", name, "'"));
 }
 
-CsvTable readCsvTable(const std::string& path) {
+CsvTable readCsvTable(const std::string& path, const std::vector<std::string>& text_columns) {
   std::ifstream in(path, std::ios::binary);
   require(in.good(), path, ": cannot open the file");
   std::stringstream text;
   text << in.rdbuf();
   require(!in.bad(), path, ": cannot read the file");
-  return parseCsvTable(text.str(), path);
+  return parseCsvTable(text.str(), path, text_columns);
 }
 
-CsvTable parseCsvTable(const std::string& text, const std::string& path) {
+CsvTable parseCsvTable(const std::string& text, const std::string& path,
+                       const std::vector<std::string>& text_columns) {
   std::stringstream in(text);
   CsvTable table;
   table.source = path;
   std::string line;
   int number = 0;
+  std::vector<bool> is_text;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -65,19 +70,29 @@ CsvTable parseCsvTable(const std::string& text, const std::string& path) {
       require(!all_numbers, path, " line ", number,
               ": expected a header naming the columns, got a row of numbers");
       table.header = fields;
+      for (const std::string& name : table.header)
+        is_text.push_back(std::find(text_columns.begin(), text_columns.end(), name) !=
+                          text_columns.end());
       continue;
     }
     require(fields.size() == table.header.size(), path, " line ", number, ": expected ",
             table.header.size(), " columns, got ", fields.size());
     std::vector<double> row;
     row.reserve(fields.size());
-    for (const std::string& raw : fields) {
-      const std::string field = trimmed(raw);
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      if (is_text[c]) {
+        row.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      const std::string field = trimmed(fields[c]);
       errno = 0;
       char* end = nullptr;
       const double v = std::strtod(field.c_str(), &end);
-      require(!field.empty() && end == field.c_str() + field.size() && errno != ERANGE, path,
-              " line ", number, ": '", field, "' is not a number");
+      // Underflow (a subnormal such as 4.9e-324, which %.17g writes) is a fine reading;
+      // overflow to infinity is not.
+      require(!field.empty() && end == field.c_str() + field.size() &&
+                  !(errno == ERANGE && std::isinf(v)),
+              path, " line ", number, ": '", field, "' is not a number");
       row.push_back(v);
     }
     table.rows.push_back(std::move(row));

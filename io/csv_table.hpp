@@ -26,8 +26,11 @@ struct CsvTable {
   int column(const std::string& name) const;
 };
 
-CsvTable readCsvTable(const std::string& path);
+// `text_columns`: columns whose cells are words, not numbers (closed_loop.csv's status); their
+// cells read as NaN.
+CsvTable readCsvTable(const std::string& path, const std::vector<std::string>& text_columns = {});
 // The same from the file's text; `path` names it in messages.
-CsvTable parseCsvTable(const std::string& text, const std::string& path);
+CsvTable parseCsvTable(const std::string& text, const std::string& path,
+                       const std::vector<std::string>& text_columns = {});
 
 }  // namespace jetddp

@@ -76,6 +76,12 @@ JsonWriter& JsonWriter::field(const std::string& k, const std::vector<std::strin
   return *this;
 }
 
+JsonWriter& JsonWriter::rawField(const std::string& k, const std::string& json) {
+  key(k);
+  body_ << json;
+  return *this;
+}
+
 std::string JsonWriter::str() const { return "{\n  " + body_.str() + "\n}"; }
 
 }  // namespace jetddp

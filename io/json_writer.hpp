@@ -1,5 +1,6 @@
 // A minimal JSON object writer for the program's summaries (flat objects, arrays of numbers
-// or strings). Non-finite numbers become null, as JSON has no NaN.
+// or strings; nested values through rawField). Non-finite numbers become null, as JSON has
+// no NaN.
 //
 //   jetddp::JsonWriter w;
 //   w.field("status", "converged");  w.field("cost", 0.41);  w.field("iterations", 312);
@@ -27,6 +28,8 @@ class JsonWriter {
   JsonWriter& field(const std::string& key, bool value);
   JsonWriter& field(const std::string& key, const std::vector<double>& values);
   JsonWriter& field(const std::string& key, const std::vector<std::string>& values);
+  // A member whose value is JSON text made elsewhere (a nested object or array), as is.
+  JsonWriter& rawField(const std::string& key, const std::string& json);
   std::string str() const;
 
   static std::string quote(const std::string& text);

@@ -82,6 +82,15 @@ class KinematicTree {
   int baseCoordinates() const { return floating() ? 6 : 0; }
   const std::string& rootLink() const { return links_.front().name; }
   int links() const { return static_cast<int>(links_.size()); }
+  // Joints in the order they were added (a parent link's joint before its children's).
+  int joints() const { return static_cast<int>(joints_.size()); }
+  const TreeJointSpec& jointSpec(int joint) const {
+    return joints_[static_cast<std::size_t>(joint)].spec;
+  }
+  // The coordinate (index in q) of a joint, -1 for a fixed joint.
+  int jointCoordinate(int joint) const {
+    return joints_[static_cast<std::size_t>(joint)].coordinate;
+  }
   const std::string& linkName(int link) const {
     return links_[static_cast<std::size_t>(link)].name;
   }

@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -26,6 +27,7 @@
 #include "app/run_settings.hpp"
 #include "core/data_files.hpp"
 #include "python/problem_handle.hpp"
+#include "view/view_page.hpp"
 
 namespace py = pybind11;
 
@@ -135,6 +137,7 @@ py::dict solve(const ProblemHandle& h, const std::vector<std::string>& flags,
   out["summary_text"] = summaryText(run.summary);
   out["trajectory_csv"] = run.trajectory_csv();
   out["iterations_csv"] = iterationsCsv(run.result.history);
+  out["scene_json"] = run.scene_json;
   out["X"] = matrix(run.states, knots, static_cast<std::size_t>(run.nx));
   out["U"] = matrix(run.controls, knots - 1, nu);
   if (run.gains.empty()) {
@@ -267,6 +270,20 @@ PYBIND11_MODULE(_jetddp, m) {
   m.def("check", &python::check, py::arg("handle"), py::arg("flags"));
   m.def("flag_help", &python::flagHelp, py::arg("handle"));
   m.def("data_file", &findDataFile, py::arg("relative"));
+  // jetddp.view: a run folder's page (view/view_page.hpp), written atomically to `out` (empty:
+  // the folder's view.html); returns the path written.
+  m.def(
+      "view_folder",
+      [](const std::string& folder, const std::string& out, int cell, const std::string& label) {
+        ViewRun run = loadRunFolder(folder, cell);
+        if (!label.empty()) run.label = label;
+        const std::string html = viewPageHtml(run);
+        const std::string path =
+            out.empty() ? (std::filesystem::path(run.folder) / "view.html").string() : out;
+        writeFileAtomically(path, html);
+        return path;
+      },
+      py::arg("folder"), py::arg("out"), py::arg("cell") = -1, py::arg("label") = "");
   m.def("data_directories", &dataDirectories);
   m.attr("grid_header") = std::string(kGridHeader);
   m.attr("path_header") = std::string(kPathHeader);

@@ -38,6 +38,7 @@ struct PathCell {
   int solves = 1;                // solves this cell took (2 with both directions)
   std::vector<IterationRecord> history;         // the solver's iterations
   std::function<std::string()> trajectory_csv;  // the trajectory.csv text (may be empty)
+  std::string scene_json;  // the model's scene.json text (view/scene.hpp); empty: none
 };
 
 using PathCellSolver =

@@ -58,7 +58,11 @@ jetddp_add_test(test_threads
   solvers/thread_count_test.cpp)
 jetddp_add_test(test_io
   io/output_test.cpp
-  io/csv_table_test.cpp)
+  io/csv_table_test.cpp
+  io/json_reader_test.cpp)
+jetddp_add_test(test_view
+  view/scene_test.cpp
+  view/view_page_test.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 jetddp_add_test(test_no_allocation
   solvers/no_allocation_test.cpp)
@@ -77,6 +81,18 @@ target_compile_definitions(test_app PRIVATE
   JETDDP_BAD_INPUT_FILES="${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_files")
 target_compile_definitions(test_app PRIVATE JETDDP_CLI="$<TARGET_FILE:jetddp_cli>")
 add_dependencies(test_app jetddp_cli)
+
+# The viewer in a real browser (Debian's chromium, headless; scripts/test installs it): every
+# built-in problem's page, mpc and path-cell pages and the examples' run folders, rendered and
+# checked (tests/view/browser_view_test.py).
+if(JETDDP_BUILD_EXAMPLES)
+  find_program(JETDDP_PYTHON3 python3 REQUIRED)
+  add_test(NAME view.browser
+    COMMAND ${JETDDP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/browser_view_test.py
+      --jetddp $<TARGET_FILE:jetddp_cli> --examples ${PROJECT_BINARY_DIR}/examples)
+  set_tests_properties(view.browser PROPERTIES FIXTURES_REQUIRED example_run_folders
+    TIMEOUT 900)
+endif()
 
 # The installed package: install into a prefix, build examples/consumer against it with
 # find_package(jetddp) (jetddp::core only), run it (scripts/test_install).

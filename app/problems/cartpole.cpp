@@ -2,9 +2,12 @@
 #include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/cart_pole_swingup.hpp"
+#include "view/model_scenes.hpp"
 
 namespace jetddp {
 namespace {
+
+Scene sceneOf(const CartPoleProblem& p) { return cartPoleScene(p.model.model, upperBounds(p)[0]); }
 
 ProblemEntry cartPoleEntry() {
   ProblemEntry e;
@@ -19,7 +22,11 @@ ProblemEntry cartPoleEntry() {
   e.prepare = [](const ArgParser&, const RunSettings& run) {
     CartPoleSwingUpSettings s;
     takeRunSettings(s, run);
-    return preparedProblem(makeCartPoleSwingUp(s), cartPoleGoal(), run, NoExtras{});
+    CartPoleProblem problem = makeCartPoleSwingUp(s);
+    applyBounds(problem, run);
+    const Scene scene = sceneOf(problem);
+    return withScene<CartPoleProblem>(
+        preparedProblem(std::move(problem), cartPoleGoal(), run, NoExtras{}), scene);
   };
   // Swing up and balance: the horizon of the offline problem recedes; the plant's cart and
   // pole masses are off by the mass error.
@@ -33,8 +40,10 @@ ProblemEntry cartPoleEntry() {
     CartPoleModel plant = problem.model;
     plant.model.cart_mass *= 1.0 + m.mass_error;
     plant.model.pole_mass *= 1.0 + m.mass_error;
-    return closedLoop(
+    MpcRun out = closedLoop(
         problem, plant, run, m, [](int) { return cartPoleGoal(); }, [](int) {}, {}, 0.1);
+    out.scene_json = sceneJson(sceneOf(problem));
+    return out;
   };
   return e;
 }

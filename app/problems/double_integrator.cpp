@@ -2,6 +2,7 @@
 // (problems/double_integrator_reach.hpp).
 #include "app/run_solver.hpp"
 #include "problems/double_integrator_reach.hpp"
+#include "view/model_scenes.hpp"
 
 namespace jetddp {
 namespace {
@@ -20,7 +21,12 @@ ProblemEntry doubleIntegratorEntry() {
   e.prepare = [](const ArgParser&, const RunSettings& run) {
     DoubleIntegratorReachSettings s;
     takeRunSettings(s, run);
-    return preparedProblem(makeDoubleIntegratorReach(s), doubleIntegratorGoal(), run, NoExtras{});
+    DoubleIntegratorProblem problem = makeDoubleIntegratorReach(s);
+    applyBounds(problem, run);
+    const auto upper = upperBounds(problem);
+    const Scene scene = doubleIntegratorScene<2>({upper[0], upper[1]});
+    return withScene<DoubleIntegratorProblem>(
+        preparedProblem(std::move(problem), doubleIntegratorGoal(), run, NoExtras{}), scene);
   };
   return e;
 }

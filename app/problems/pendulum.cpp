@@ -2,9 +2,12 @@
 #include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/pendulum_swingup.hpp"
+#include "view/model_scenes.hpp"
 
 namespace jetddp {
 namespace {
+
+Scene sceneOf(const PendulumProblem& p) { return pendulumScene(p.model.model, upperBounds(p)[0]); }
 
 ProblemEntry pendulumEntry() {
   ProblemEntry e;
@@ -19,7 +22,11 @@ ProblemEntry pendulumEntry() {
   e.prepare = [](const ArgParser&, const RunSettings& run) {
     PendulumSwingUpSettings s;
     takeRunSettings(s, run);
-    return preparedProblem(makePendulumSwingUp(s), pendulumGoal(), run, NoExtras{});
+    PendulumProblem problem = makePendulumSwingUp(s);
+    applyBounds(problem, run);
+    const Scene scene = sceneOf(problem);
+    return withScene<PendulumProblem>(
+        preparedProblem(std::move(problem), pendulumGoal(), run, NoExtras{}), scene);
   };
   e.mpc_horizon = PendulumSwingUpSettings{}.knots;
   e.mpc_duration = 10.0;
@@ -30,8 +37,10 @@ ProblemEntry pendulumEntry() {
     applyBounds(problem, run);
     PendulumModel plant = problem.model;
     plant.model.mass *= 1.0 + m.mass_error;
-    return closedLoop(
+    MpcRun out = closedLoop(
         problem, plant, run, m, [](int) { return pendulumGoal(); }, [](int) {}, {}, 0.05);
+    out.scene_json = sceneJson(sceneOf(problem));
+    return out;
   };
   return e;
 }

@@ -2,6 +2,7 @@
 // (problems/quadrotor_flight.hpp), started from hover thrust.
 #include "app/run_solver.hpp"
 #include "problems/quadrotor_flight.hpp"
+#include "view/model_scenes.hpp"
 
 namespace jetddp {
 namespace {
@@ -30,7 +31,11 @@ ProblemEntry quadrotorEntry() {
     s.target_yaw = args.number("--yaw", s.target_yaw);
     const std::vector<Eigen::Vector4d> hover(static_cast<std::size_t>(std::max(s.knots - 1, 0)),
                                              Eigen::Vector4d::Constant(s.model.hoverThrust()));
-    return preparedProblem(makeQuadrotorFlight(s), quadrotorFlightGoal(s), run, NoExtras{}, hover);
+    QuadrotorProblem problem = makeQuadrotorFlight(s);
+    applyBounds(problem, run);
+    const Scene scene = quadrotorScene(problem.model, upperBounds(problem)[0], s.target);
+    return withScene<QuadrotorProblem>(
+        preparedProblem(std::move(problem), quadrotorFlightGoal(s), run, NoExtras{}, hover), scene);
   };
   return e;
 }

@@ -5,6 +5,7 @@
 #include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
 #include "problems/satellite_tracking.hpp"
+#include "view/model_scenes.hpp"
 
 namespace jetddp {
 namespace {
@@ -39,6 +40,15 @@ SummaryExtras satelliteExtras(const SatelliteProblem& problem,
   return extras;
 }
 
+// The satellite with its thrusters where the URDF puts them, and the reference's path.
+Scene sceneOf(const SatelliteProblem& p, const std::vector<RigidBodyState>& reference) {
+  std::vector<Eigen::Vector3d> path;
+  for (const RigidBodyState& x : reference) path.push_back(x.head<3>());
+  Scene scene = thrusterBodyScene(p.model, upperBounds(p), path);
+  scene.title = "satellite";
+  return scene;
+}
+
 ProblemEntry satelliteEntry() {
   ProblemEntry e;
   e.name = "satellite";
@@ -65,7 +75,10 @@ ProblemEntry satelliteEntry() {
     s.reference_csv = args.value("--reference", "");
     std::vector<RigidBodyState> references;
     SatelliteProblem problem = makeSatelliteTracking(s, &references);
-    return preparedProblem(std::move(problem), references.back(), run, satelliteExtras);
+    applyBounds(problem, run);
+    const Scene scene = sceneOf(problem, references);
+    return withScene<SatelliteProblem>(
+        preparedProblem(std::move(problem), references.back(), run, satelliteExtras), scene);
   };
   // Tracking the whole reference (and 10 s of holding its end) with a 100-knot (10 s) window
   // that moves every cycle; the
@@ -92,7 +105,9 @@ ProblemEntry satelliteEntry() {
       for (int j = 0; j < h; ++j) terms.running->setReference(j, at(k + j));
       terms.terminal->setReference(0, at(k + h - 1));
     };
-    return closedLoop(problem, plant, run, m, at, window, {}, 0.1);
+    MpcRun out = closedLoop(problem, plant, run, m, at, window, {}, 0.1);
+    out.scene_json = sceneJson(sceneOf(problem, full));
+    return out;
   };
   return e;
 }

@@ -3,6 +3,7 @@
 #include "app/run_solver.hpp"
 #include "problems/tree_reach_report.hpp"
 #include "problems/valkyrie_reach.hpp"
+#include "view/model_scenes.hpp"
 
 namespace jetddp {
 namespace {
@@ -53,8 +54,13 @@ ProblemEntry valkyrieEntry() {
     const std::string urdf = args.has("--urdf") ? args.value("--urdf", "") : defaultValkyrieUrdf();
     const auto tree =
         loadValkyrie(urdf, args.value("--srdf", ""), args.value("--group", "whole_body"));
-    return preparedProblem(makeTreeReach<kValkyrieCoordinates>(tree, s),
-                           treeReachStart<kValkyrieCoordinates>(s), run, treeReachExtras);
+    Scene scene = kinematicTreeScene(*tree, 0);
+    scene.title = "valkyrie";
+    scene.addMarker(-1, s.target, 0.035, "#2ca02c", s.reach_link + " target");
+    return withScene<ValkyrieProblem>(
+        preparedProblem(makeTreeReach<kValkyrieCoordinates>(tree, s),
+                        treeReachStart<kValkyrieCoordinates>(s), run, treeReachExtras),
+        scene);
   };
   return e;
 }

@@ -94,5 +94,29 @@ def solve(problem, solver=None, max_iter=None, init=None, callback=None, **optio
     return Result(_jetddp.solve(problem._handle, flags_of(settings), start, callback))
 
 
-__all__ = ["Problem", "Result", "solve", "grid", "path", "write_csv", "plot", "problem_factory",
-           "flags_of", "data_file"] + [h.name.replace("-", "_") for h in _jetddp.builtin_problems()]
+def view(run, path=None, cell=None):
+    """Writes the self-contained HTML page that plays a run in a browser (as `jetddp view`)
+    and returns its path.
+
+    run: a jetddp.Result, or a run folder of `jetddp solve --out`, `jetddp mpc --out` or
+        `jetddp path --out` (then `cell`: its row in path.csv);
+    path: the page to write (default: "view.html" beside the run folder's files; for a
+        Result, "view.html" in the current directory).
+    """
+    import tempfile
+    if isinstance(run, Result):
+        target = os.path.abspath(path or "view.html")
+        with tempfile.TemporaryDirectory(prefix="jetddp-view-") as folder:
+            run.save(folder)
+            _jetddp.view_folder(folder, target, -1, "jetddp.solve result")
+        return target
+    if not isinstance(run, (str, os.PathLike)):
+        raise TypeError("view: expected a jetddp.Result or a run folder path, got %r" % (run,))
+    if cell is not None and (not isinstance(cell, int) or isinstance(cell, bool) or cell < 0):
+        raise ValueError("view: cell must be an integer >= 0, got %r" % (cell,))
+    return _jetddp.view_folder(os.fspath(run), "" if path is None else os.fspath(path),
+                               -1 if cell is None else cell)
+
+
+__all__ = ["Problem", "Result", "solve", "view", "grid", "path", "write_csv", "plot",
+           "problem_factory", "flags_of", "data_file"] + [h.name.replace("-", "_") for h in _jetddp.builtin_problems()]

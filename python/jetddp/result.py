@@ -6,7 +6,8 @@ gains as numpy arrays, the per-iteration history as a structured array.
     r.X.shape, r.U.shape, r.K.shape     # (knots, nx), (knots - 1, nu), (knots - 1, nu, ndx)
     r.history["cost"]                   # one entry per iteration (iterations.csv's columns)
     print(r)                            # the program's summary text
-    r.save("run")                       # summary.json, trajectory.csv, iterations.csv
+    r.save("run")                       # summary.json, trajectory.csv, iterations.csv, scene.json
+    jetddp.view(r, "run.html")          # the page that plays it in a browser
 """
 import json
 import os
@@ -33,6 +34,8 @@ class Result:
         self._files = {"summary.json": raw["summary_json"],
                        "trajectory.csv": raw["trajectory_csv"],
                        "iterations.csv": raw["iterations_csv"]}
+        if raw.get("scene_json"):
+            self._files["scene.json"] = raw["scene_json"]
 
     def __getattr__(self, name):
         # Only reached for names that are not attributes: the summary's fields.
@@ -53,8 +56,9 @@ class Result:
             self.summary["cost"], self.summary["zero_controls"], self.summary["num_controls"])
 
     def save(self, directory):
-        """Writes the run folder of `jetddp solve --out DIR` (scripts/plot_run.py draws it);
-        each file through a temporary file renamed when complete."""
+        """Writes the run folder of `jetddp solve --out DIR` (scripts/plot_run.py draws it,
+        `jetddp view DIR` or jetddp.view plays it); each file through a temporary file renamed
+        when complete."""
         os.makedirs(directory, exist_ok=True)
         for name, text in self._files.items():
             fd, tmp = tempfile.mkstemp(prefix="." + name, dir=directory)

@@ -748,4 +748,52 @@ TEST(Cli, MpcBadUsage) {
   EXPECT_EQ(run("mpc --help").code, 0);
 }
 
+std::string fileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Cli, ViewWritesTheSamePageForTheSameRunFolder) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "jetddp_cli_view";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("solve --max-iter 30 --out " + (dir / "run").string()).code, 3);
+  ASSERT_TRUE(fs::is_regular_file(dir / "run" / "scene.json"));
+  const ProgramRun first = run("view " + (dir / "run").string());
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_NE(first.out.find("wrote " + (dir / "run" / "view.html").string()), std::string::npos);
+  const std::string page = fileBytes(dir / "run" / "view.html");
+  EXPECT_NE(page.find("var THREE="), std::string::npos);
+  EXPECT_NE(page.find("\"title\": \"cart-pole\""), std::string::npos);
+  // Same input, same bytes; -o anywhere, flags in any order.
+  ASSERT_EQ(
+      run("view --quiet -o " + (dir / "again.html").string() + " " + (dir / "run").string()).code,
+      0);
+  EXPECT_EQ(fileBytes(dir / "again.html"), page);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, PathCellsMatchPathCsvAndEachOnePlays) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "jetddp_cli_path_cells";
+  fs::remove_all(dir);
+  ASSERT_EQ(run("path --quiet --lambda 1:100:11 --max-iter 40 --out " + dir.string()).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(dir / "cells" / "00" / "summary.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "cells" / "10" / "scene.json"));
+  // A shorter path replaces the cells: none of the longer one is left to disagree with path.csv.
+  ASSERT_EQ(run("path --quiet --lambda 1,10 --max-iter 40 --out " + dir.string()).code, 0);
+  std::vector<std::string> cells;
+  for (const auto& e : fs::directory_iterator(dir / "cells")) cells.push_back(e.path().filename());
+  std::sort(cells.begin(), cells.end());
+  EXPECT_EQ(cells, (std::vector<std::string>{"0", "1"}));
+  const ProgramRun no_cell = run("view " + dir.string());
+  EXPECT_EQ(no_cell.code, 2);
+  EXPECT_NE(no_cell.out.find("choose a cell with --cell 0..1"), std::string::npos) << no_cell.out;
+  EXPECT_EQ(run("view --quiet " + dir.string() + " --cell 1").code, 0);
+  EXPECT_TRUE(fs::is_regular_file(dir / "cells" / "1" / "view.html"));
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -49,13 +49,13 @@ TEST(InitChoice, NamesItsKindAndRefusesAMissingFile) {
 
 TEST(CommandTable, EveryCommandIsFoundAndListedInTheHelp) {
   const std::string help = programUsage();
-  for (const char* name : {"solve", "compare", "grid", "path", "mpc", "data"}) {
+  for (const char* name : {"solve", "compare", "grid", "path", "mpc", "view", "data"}) {
     const CommandEntry* c = findCommand(name);
     ASSERT_NE(c, nullptr) << name;
     EXPECT_NE(help.find(std::string("  ") + name + " "), std::string::npos) << name;
   }
   EXPECT_EQ(findCommand("solv"), nullptr);
-  EXPECT_EQ(commandTable().size(), 6u);
+  EXPECT_EQ(commandTable().size(), 7u);
 }
 
 TEST(OrderedRows, WritesThePrefixInOrderWhateverOrderRowsArrive) {

@@ -63,5 +63,16 @@ TEST(CsvTable, RefusesMalformedFilesNamingTheLine) {
   EXPECT_THROW(t.column("y"), InvalidInput);
 }
 
+TEST(CsvTable, TextColumnsReadAsNanAndSubnormalsAreNumbers) {
+  // closed_loop.csv's status column is words; a subnormal is what %.17g writes for 5e-324.
+  const CsvTable t =
+      parseCsvTable("t,x,status\n0,4.9406564584124654e-324,converged\n", "c.csv", {"status"});
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_GT(t.rows[0][1], 0.0);
+  EXPECT_TRUE(std::isnan(t.rows[0][2]));
+  EXPECT_THROW(parseCsvTable("t,x,status\n0,1,converged\n", "c.csv"), InvalidInput);
+  EXPECT_THROW(parseCsvTable("t,x\n0,1e999\n", "c.csv"), InvalidInput);  // overflow stays an error
+}
+
 }  // namespace
 }  // namespace jetddp

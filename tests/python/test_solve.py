@@ -203,8 +203,8 @@ def test_settings_and_pickling():
 def test_result_save_writes_a_run_folder(tmp_path):
     r = jetddp.solve(jetddp.cartpole())
     r.save(str(tmp_path / "run"))
-    assert sorted(os.listdir(tmp_path / "run")) == ["iterations.csv", "summary.json",
-                                                   "trajectory.csv"]
+    assert sorted(os.listdir(tmp_path / "run")) == ["iterations.csv", "scene.json",
+                                                   "summary.json", "trajectory.csv"]
     assert "converged" in str(r) and "cartpole" in repr(r)
 
 

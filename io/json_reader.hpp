@@ -1,0 +1,74 @@
+// Reading JSON (RFC 8259): the summary.json and scene.json of a run folder, read back by
+// `jetddp view` and the library's view functions.
+//
+// parseJson(text, source) returns a JsonValue tree: null, true/false, numbers (as double,
+// parsed by strtod), strings (UTF-8, with \" \\ \/ \b \f \n \r \t and \uXXXX escapes, surrogate
+// pairs joined), arrays and objects (members in file order; a repeated key is an error).
+// Nesting deeper than kMaxJsonDepth (256) is refused, so a hostile file cannot exhaust the
+// stack. Errors are InvalidInput naming the source, line and column:
+//   "r/summary.json line 3 column 14: expected ',' or '}' after a member, got 'x'".
+//
+//   jetddp::JsonValue s = jetddp::readJsonFile("run/summary.json");
+//   double cost = s.at("cost").number();
+//   for (const auto& name : s.at("control_names").array()) use(name.string());
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jetddp {
+
+inline constexpr int kMaxJsonDepth = 256;
+
+class JsonValue {
+ public:
+  enum class Type { Null, Bool, Number, String, Array, Object };
+
+  JsonValue() = default;
+  static JsonValue makeBool(bool b);
+  static JsonValue makeNumber(double v);
+  static JsonValue makeString(std::string s);
+  static JsonValue makeArray(std::vector<JsonValue> items);
+  static JsonValue makeObject(std::vector<std::pair<std::string, JsonValue>> members);
+
+  Type type() const { return type_; }
+  bool isNull() const { return type_ == Type::Null; }
+  bool isNumber() const { return type_ == Type::Number; }
+  bool isString() const { return type_ == Type::String; }
+  bool isArray() const { return type_ == Type::Array; }
+  bool isObject() const { return type_ == Type::Object; }
+
+  // The value; InvalidInput naming `what` and the actual type when it is another type.
+  bool boolean(const std::string& what = "value") const;
+  double number(const std::string& what = "value") const;
+  const std::string& string(const std::string& what = "value") const;
+  const std::vector<JsonValue>& array(const std::string& what = "value") const;
+  const std::vector<std::pair<std::string, JsonValue>>& members(
+      const std::string& what = "value") const;
+
+  // Object member `key`, or nullptr when absent (InvalidInput when this is not an object).
+  const JsonValue* find(const std::string& key) const;
+  // Object member `key`; InvalidInput "no field 'key'" when absent.
+  const JsonValue& at(const std::string& key) const;
+
+ private:
+  Type type_ = Type::Null;
+  bool bool_ = false;
+  double number_ = 0.0;
+  std::string string_;
+  std::vector<JsonValue> items_;
+  std::vector<std::pair<std::string, JsonValue>> members_;
+};
+
+const char* to_string(JsonValue::Type type);
+
+JsonValue parseJson(const std::string& text, const std::string& source);
+// Reads a regular file of at most `max_bytes` (a device, FIFO or directory is refused before
+// it is opened) and parses it; messages name the path.
+JsonValue readJsonFile(const std::string& path, std::size_t max_bytes = std::size_t(64) << 20);
+// The text of a regular file of at most `max_bytes`, with the same checks and messages.
+std::string readRegularFile(const std::string& path, std::size_t max_bytes = std::size_t(64) << 20);
+
+}  // namespace jetddp

@@ -1,0 +1,154 @@
+// A scene description: what `jetddp view` draws for a model, and which states and controls
+// move it. Written once per model (view/model_scenes.hpp for the built-in ones), saved as a
+// run folder's scene.json, played by the viewer (view/assets/viewer.js) knot by knot.
+//
+// Frames form a tree (parent before child). A frame's pose in its parent at knot k is
+//   origin (fixed: origin_position, origin_rotation) * motion(x_k),
+// where the joint's motion is
+//   fixed                  identity
+//   revolute               Rot(axis, s x[i] + o)             states {i}
+//   prismatic              Trans(axis (s x[i] + o))          states {i}
+//   planar                 Trans(x[i], x[j], 0) Rot(z, x[l])  states {i, j, l}
+//   floating_rpy           Trans(x[i..i+2]) Rz(yaw) Ry(pitch) Rx(roll), x[i+3..i+5] = roll
+//                          pitch yaw (URDF's convention)      states {i, .., i+5}
+//   floating_quaternion    Trans(x[i..i+2]) q(x[i+3..i+6] = qx qy qz qw)   states {i, .., i+6}
+// with s = scale, o = offset. Shapes (box, sphere, cylinder, capsule) sit in a frame; a shape
+// with `control` >= 0 is coloured by that control (zero now / used in the run / never used).
+// Effectors show a control u_j in their frame at `position` along unit `direction`:
+//   plume   exhaust of a thruster pushing along `direction`: a cone of length `length` u / max
+//           pointing against it, and nothing at all when u is 0
+//   rotor   a disc of `radius` normal to `direction` whose opacity and rod grow with u / max
+//   arrow   a force along `direction`, `length` u / max long (negative u points back)
+// Markers are spheres (a target), paths fixed polylines (a reference), traces the paths a
+// frame's origin takes over the run. The world is z-up; lengths in metres.
+//
+//   jetddp::Scene s;                                         // a cart-pole
+//   const int cart = s.addFrame("cart", -1, jetddp::SceneJoint::prismatic(0, {1, 0, 0}));
+//   s.addBox(cart, {0, 0, 0}, {0.4, 0.25, 0.15}, "#4c72b0");
+//   const int pole = s.addFrame("pole", cart, jetddp::SceneJoint::revolute(1, {0, -1, 0}));
+//   s.addCapsule(pole, {0, 0, 0}, {0, 0, -1}, 0.03, "#dd8452", 0);   // lit by u_0
+//   s.addArrow(cart, {0, 0, 0}, {1, 0, 0}, 0, 30.0, 0.6);
+//   std::string json = jetddp::sceneJson(s);
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace jetddp {
+
+struct SceneJoint {
+  enum class Type { Fixed, Revolute, Prismatic, Planar, FloatingRpy, FloatingQuaternion };
+  Type type = Type::Fixed;
+  std::vector<int> states;  // the state indices the motion reads (see the header comment)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double scale = 1.0, offset = 0.0;
+
+  static SceneJoint fixed() { return {}; }
+  static SceneJoint revolute(int state, const Eigen::Vector3d& axis, double scale = 1.0,
+                             double offset = 0.0) {
+    return {Type::Revolute, {state}, axis, scale, offset};
+  }
+  static SceneJoint prismatic(int state, const Eigen::Vector3d& axis, double scale = 1.0,
+                              double offset = 0.0) {
+    return {Type::Prismatic, {state}, axis, scale, offset};
+  }
+  static SceneJoint planar(int x, int y, int yaw) { return {Type::Planar, {x, y, yaw}}; }
+  static SceneJoint floatingRpy(int first);
+  static SceneJoint floatingQuaternion(int first);
+};
+
+const char* to_string(SceneJoint::Type type);
+
+struct SceneFrame {
+  std::string name;
+  int parent = -1;  // -1: the world
+  SceneJoint joint;
+  Eigen::Vector3d origin_position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond origin_rotation = Eigen::Quaterniond::Identity();
+};
+
+struct SceneShape {
+  enum class Type { Box, Sphere, Cylinder, Capsule };
+  Type type = Type::Box;
+  int frame = -1;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // box, sphere
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();    // box edge lengths
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(),
+                  to = Eigen::Vector3d::UnitZ();  // cylinder, capsule
+  double radius = 0.05;                           // sphere, cylinder, capsule
+  std::string colour = "#8a94a6";                 // CSS colour
+  double opacity = 1.0;
+  int control = -1;  // >= 0: coloured by this control (highlighted while it is non-zero)
+};
+
+struct SceneEffector {
+  enum class Type { Plume, Rotor, Arrow };
+  Type type = Type::Plume;
+  int frame = -1;
+  int control = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  double max = 1.0;     // the control value drawn at full `length` (its bound)
+  double length = 1.0;  // m at u = max
+  double radius = 0.05;
+};
+
+struct SceneMarker {
+  int frame = -1;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double radius = 0.05;
+  std::string colour = "#2ca02c";
+  std::string label;
+};
+
+struct ScenePath {
+  std::vector<Eigen::Vector3d> points;
+  std::string colour = "#7f7f7f";
+};
+
+struct Scene {
+  std::string title;
+  std::vector<SceneFrame> frames;
+  std::vector<SceneShape> shapes;
+  std::vector<SceneEffector> effectors;
+  std::vector<SceneMarker> markers;
+  std::vector<ScenePath> paths;
+  std::vector<int> traces;  // frames whose origin's path over the run is drawn
+  bool grid = true;         // a floor grid at z = grid_height
+  double grid_size = 10.0, grid_height = 0.0;
+  Eigen::Vector3d view_direction = Eigen::Vector3d(0.6, -1.0, 0.45);  // camera from the centre
+  double min_view = 1.0;  // m: the smallest extent the camera frames
+
+  // Each returns the index of what it added.
+  int addFrame(const std::string& name, int parent, const SceneJoint& joint,
+               const Eigen::Vector3d& origin_position = Eigen::Vector3d::Zero(),
+               const Eigen::Quaterniond& origin_rotation = Eigen::Quaterniond::Identity());
+  int addBox(int frame, const Eigen::Vector3d& center, const Eigen::Vector3d& size,
+             const std::string& colour, int control = -1);
+  int addSphere(int frame, const Eigen::Vector3d& center, double radius, const std::string& colour,
+                int control = -1);
+  int addCylinder(int frame, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius,
+                  const std::string& colour, int control = -1);
+  int addCapsule(int frame, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius,
+                 const std::string& colour, int control = -1);
+  int addPlume(int frame, const Eigen::Vector3d& position, const Eigen::Vector3d& push_direction,
+               int control, double max, double length, double radius);
+  int addRotor(int frame, const Eigen::Vector3d& position, const Eigen::Vector3d& normal,
+               int control, double max, double length, double radius);
+  int addArrow(int frame, const Eigen::Vector3d& position, const Eigen::Vector3d& direction,
+               int control, double max, double length, double radius = 0.02);
+  int addMarker(int frame, const Eigen::Vector3d& position, double radius,
+                const std::string& colour, const std::string& label = "");
+
+  // InvalidInput naming the culprit when an index is out of range for a model with nx states
+  // and nu controls, a parent comes after its child, a size is not positive or a number is
+  // not finite: "scene: frame 'pole' reads state 4, expected < 4".
+  void validate(int nx, int nu) const;
+};
+
+// The scene as JSON (the viewer's input, a run folder's scene.json).
+std::string sceneJson(const Scene& scene);
+
+}  // namespace jetddp
