@@ -27,7 +27,10 @@ import tempfile
 # Hues (degrees) of the scene colours the checks look for (view/model_scenes.cpp, viewer.js).
 POLE, CART, PLUME, ROTOR, MOVING, TARGET = 283, 214, 29, 215, 13, 120
 
-CHROMIUM_FLAGS = ["--headless=new", "--no-sandbox", "--use-gl=angle",
+# Software WebGL (SwiftShader through ANGLE: a context in 40 ms, where --use-angle=swiftshader
+# alone takes 1.4 s), no sandbox (root in a container), /tmp instead of a small /dev/shm, a
+# profile of its own (no lock shared with another Chromium).
+CHROMIUM_FLAGS = ["--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--use-gl=angle",
                   "--use-angle=swiftshader-webgl", "--enable-unsafe-swiftshader",
                   "--hide-scrollbars", "--window-size=1100,800", "--virtual-time-budget=4000"]
 failures = []
@@ -122,8 +125,10 @@ def view(jetddp, folder, page, extra=()):
 def selftest(browser, page, knots, probes):
     url = "file://%s#selftest=%s&probe=%s" % (page, ",".join(map(str, knots)),
                                               ",".join(map(str, probes)))
-    r = subprocess.run([browser, *CHROMIUM_FLAGS, "--enable-logging=stderr", "--v=0",
-                        "--dump-dom", url], capture_output=True, text=True, timeout=180)
+    with tempfile.TemporaryDirectory(prefix="jetddp-chromium-") as profile:
+        r = subprocess.run([browser, *CHROMIUM_FLAGS, "--user-data-dir=" + profile,
+                            "--enable-logging=stderr", "--v=0", "--dump-dom", url],
+                           capture_output=True, text=True, timeout=180)
     found = re.findall(r'<pre id="jetddp-selftest">(.*?)</pre>', r.stdout, re.S)
     console = [line for line in r.stderr.splitlines() if ":CONSOLE" in line and
                ("ERROR" in line or "Uncaught" in line)]
