@@ -168,6 +168,8 @@ MpcRun closedLoop(const Problem& problem, const Plant& plant, const RunSettings&
       .field("exact_zero_controls", exact)
       .field("max_abs_control", max_abs)
       .field("bounds_violation", violation)
+      .field("umin", std::vector<double>(problem.lower.data(), problem.lower.data() + NU))
+      .field("umax", std::vector<double>(problem.upper.data(), problem.upper.data() + NU))
       .field("cycles_converged", converged)
       .field("mean_iterations", static_cast<double>(total_iterations) / cycles)
       .field("solve_time_median_s", detail::percentile(times, 0.5))

@@ -10,7 +10,8 @@
 //   px' = v cos(theta), py' = v sin(theta), theta' = omega, v' = thrust - drag v,
 // explicit Euler; from the origin at rest heading +x to rest at (2, 2) heading +y in 4 s
 // (81 knots, dt 0.05 s), |u| <= 3; control cost lambda * sum l(u; beta) (pseudo-Huber by
-// default), terminal weight 100 on the state.
+// default), terminal weight 100 on the state. Its scene (a hull moved by px, py, heading, the
+// thrust as an arrow, the mooring) goes with every run, so jetddp.view(r) plays it.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@
 #include "costs/control_loss_cost.hpp"
 #include "costs/state_tracking_cost.hpp"
 #include "python/jetddp_python.hpp"
+#include "view/scene.hpp"
 
 namespace {
 
@@ -61,6 +63,21 @@ jetddp::ShootingProblem<Boat> makeBoatMooring(const BoatSettings& s) {
   return problem;
 }
 
+// What jetddp.view draws: the hull on the water, moved by (px, py, heading); the thrust as an
+// arrow along the hull; the mooring.
+jetddp::Scene boatScene() {
+  jetddp::Scene s;
+  s.title = "boat";
+  const int hull = s.addFrame("hull", -1, jetddp::SceneJoint::planar(0, 1, 2));
+  s.addBox(hull, {0.0, 0.0, 0.04}, {0.36, 0.14, 0.08}, "#4c72b0");
+  s.addArrow(hull, {-0.18, 0.0, 0.04}, {1.0, 0.0, 0.0}, 0, 3.0, 0.4, 0.015);
+  s.addMarker(-1, {mooring()[0], mooring()[1], 0.04}, 0.06, "#2ca02c", "mooring");
+  s.traces.push_back(hull);
+  s.grid_size = 6.0;
+  s.view_direction = {0.3, -1.0, 1.2};
+  return s;
+}
+
 jetddp::ProblemEntry boatEntry() {
   jetddp::ProblemEntry e;
   e.name = "boat";
@@ -79,7 +96,9 @@ jetddp::ProblemEntry boatEntry() {
   e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
     BoatSettings s;
     jetddp::takeRunSettings(s, run);
-    return jetddp::preparedProblem(makeBoatMooring(s), mooring(), run, jetddp::NoExtras{});
+    return jetddp::withScene<jetddp::ShootingProblem<Boat>>(
+        jetddp::preparedProblem(makeBoatMooring(s), mooring(), run, jetddp::NoExtras{}),
+        boatScene());
   };
   return e;
 }

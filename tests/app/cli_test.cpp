@@ -691,6 +691,10 @@ TEST(Cli, MpcSwingsUpAndBalancesWithModelErrorAndNoise) {
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 401);
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  // The bounds (drawn by jetddp view) and the scene go with the closed loop's folder.
+  EXPECT_NE(r.out.find("\"umin\": [-30]"), std::string::npos);
+  EXPECT_NE(r.out.find("\"umax\": [30]"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "scene.json"));
   std::filesystem::remove_all(dir);
   // A push the controller cannot absorb within the horizon: an honest miss (exit 3).
   const ProgramRun pushed =

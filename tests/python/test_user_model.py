@@ -1,5 +1,6 @@
 """A user's own C++ model as a module (examples/python_model/boat_module.cpp, built by CMake):
 solved, warm-started, gridded on threads and Dask, with the program's settings and errors."""
+import json
 import pickle
 
 import numpy as np
@@ -20,6 +21,16 @@ def test_the_boat_moors_with_sparse_controls():
     assert np.abs(r.U).max() <= 3.0 + 1e-12
     sparse = jetddp.solve(jetddp_boat.boat(loss="l1", lam=2.0))
     assert sparse.exact_zero_controls >= 40 and sparse.final_state_error < 0.05
+
+
+def test_the_boats_scene_goes_with_its_runs(tmp_path):
+    # The scene the module gives its entry (withScene) reaches the run folder and the page.
+    r = jetddp.solve(jetddp_boat.boat(), max_iter=20)
+    r.save(tmp_path / "run")
+    scene = json.loads((tmp_path / "run" / "scene.json").read_text())
+    assert scene["title"] == "boat" and scene["frames"][0]["joint"]["type"] == "planar"
+    page = open(jetddp.view(r, tmp_path / "boat.html")).read()
+    assert '"title": "boat"' in page and "var THREE=" in page
 
 
 def test_settings_errors_and_pickling_work_as_for_built_in_problems():

@@ -373,7 +373,7 @@
 
   // ---- the control plots: one row per control, bounds dashed, zero band shaded ----
   let plotImage = null;
-  const margin = {left: 86, right: 10};
+  const margin = {left: 86, right: 10};  // left: set to the longest name when drawn
   const rowH = NU <= 4 ? 64 : NU <= 12 ? 34 : 24;
   // The plots' size first (it sets the 3-D view's), their lines after the first frame.
   function sizePlots() {
@@ -393,9 +393,12 @@
     g.setTransform(ratio, 0, 0, ratio, 0, 0);
     g.fillStyle = "#ffffff";
     g.fillRect(0, 0, width, height);
+    g.font = "11px sans-serif";
+    let longest = 0;
+    for (let j = 0; j < NU; ++j) longest = Math.max(longest, g.measureText(nameOf(j)).width);
+    margin.left = Math.min(Math.max(60, longest + 10), width / 3);
     const x0 = margin.left, x1 = width - margin.right;
     const xOf = (k) => x0 + (x1 - x0) * (N > 1 ? k / (N - 1) : 0);
-    g.font = "11px sans-serif";
     for (let j = 0; j < NU; ++j) {
       const top = j * rowH + 4, bottom = top + rowH - 6;
       let lo = Infinity, hi = -Infinity;
@@ -404,11 +407,28 @@
           lo = Math.min(lo, control(k, j));
           hi = Math.max(hi, control(k, j));
         }
-      if (Number.isFinite(umin(j))) lo = Math.min(lo, umin(j));
-      if (Number.isFinite(umax(j))) hi = Math.max(hi, umax(j));
+      // The axis holds the controls and the bounds they come near; a bound far outside (|u| <= 10
+      // for controls of 0.7) would flatten the line: it is named in the label instead.
+      const span = Math.max(hi - lo, beta(j), 1e-12);
+      const offScale = [];
+      for (const bound of [umin(j), umax(j)]) {
+        if (!Number.isFinite(bound)) continue;
+        if (bound >= lo - span && bound <= hi + span) {
+          lo = Math.min(lo, bound);
+          hi = Math.max(hi, bound);
+        } else {
+          offScale.push(bound);
+        }
+      }
       if (!(hi > lo)) {
         lo = (Number.isFinite(lo) ? lo : 0) - 1;
         hi = lo + 2;
+      }
+      // A control that stays inside its zero band: the band takes half the row, not all of it.
+      if (hi - lo < 4 * beta(j)) {
+        const mid = 0.5 * (lo + hi);
+        lo = mid - 2 * beta(j);
+        hi = mid + 2 * beta(j);
       }
       const yOf = (u) => bottom - (bottom - top) * (u - lo) / (hi - lo);
       // The zero band, at least 2 px tall so that a beta of 1e-3 on a +-10 axis shows.
@@ -420,11 +440,13 @@
         bandBottom = mid + 1;
       }
       g.fillStyle = "rgba(44,160,44,0.22)";
-      g.fillRect(x0, bandTop, x1 - x0, bandBottom - bandTop);
+      bandTop = Math.max(bandTop, top);
+      bandBottom = Math.min(bandBottom, bottom);
+      if (bandBottom > bandTop) g.fillRect(x0, bandTop, x1 - x0, bandBottom - bandTop);
       g.strokeStyle = "#c4c9d1";
       g.setLineDash([4, 3]);
       for (const bound of [umin(j), umax(j)])
-        if (Number.isFinite(bound)) {
+        if (Number.isFinite(bound) && !offScale.includes(bound)) {
           g.beginPath();
           g.moveTo(x0, yOf(bound));
           g.lineTo(x1, yOf(bound));
@@ -445,6 +467,14 @@
       g.stroke();
       g.fillStyle = usedInRun[j] ? "#222" : "#9aa1ad";
       g.fillText(nameOf(j), 4, top + Math.min(rowH / 2 + 4, 14));
+      if (offScale.length) {
+        g.fillStyle = "#8a8f98";
+        const symmetric = offScale.length === 2 && offScale[0] === -offScale[1];
+        const note = (symmetric ? "|u| <= " + fmt(offScale[1], 3)
+                                : "bound " + offScale.map((v) => fmt(v, 3)).join(", ")) +
+                     " (off scale)";
+        g.fillText(note, x1 - g.measureText(note).width - 2, top + 10);
+      }
     }
     g.fillStyle = "#666";
     g.fillText("t = " + fmt(T[0], 3) + " s", x0, height - 2);
