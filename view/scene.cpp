@@ -92,8 +92,7 @@ void requireColour(const std::string& colour, const std::string& what) {
 }  // namespace
 
 int Scene::addFrame(const std::string& name, int parent, const SceneJoint& joint,
-                    const Eigen::Vector3d& origin_position,
-                    const Eigen::Quaterniond& origin_rotation) {
+                    const Eigen::Vector3d& origin_position, const SceneRotation& origin_rotation) {
   frames.push_back({name, parent, joint, origin_position, origin_rotation});
   return static_cast<int>(frames.size()) - 1;
 }
@@ -278,7 +277,7 @@ std::string sceneJson(const Scene& scene) {
     JsonWriter w;
     w.field("name", f.name).field("parent", f.parent).rawField("joint", joint.str());
     w.rawField("origin_position", vec(f.origin_position));
-    const Eigen::Quaterniond& q = f.origin_rotation;
+    const SceneRotation& q = f.origin_rotation;
     w.field("origin_quaternion", std::vector<double>{q.x(), q.y(), q.z(), q.w()});
     frames.push_back(w.str());
   }

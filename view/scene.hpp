@@ -38,6 +38,12 @@
 
 namespace jetddp {
 
+// An unaligned quaternion (x y z w): scenes cross the compiled library's interface, and a
+// consumer built with other SIMD flags than the library must see the same layout (an aligned
+// Eigen::Quaterniond is 16-byte aligned without AVX, 32 with it). Converts to and from
+// Eigen::Quaterniond.
+using SceneRotation = Eigen::Quaternion<double, Eigen::DontAlign>;
+
 struct SceneJoint {
   enum class Type { Fixed, Revolute, Prismatic, Planar, FloatingRpy, FloatingQuaternion };
   Type type = Type::Fixed;
@@ -66,7 +72,7 @@ struct SceneFrame {
   int parent = -1;  // -1: the world
   SceneJoint joint;
   Eigen::Vector3d origin_position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond origin_rotation = Eigen::Quaterniond::Identity();
+  SceneRotation origin_rotation = SceneRotation::Identity();
 };
 
 struct SceneShape {
@@ -124,7 +130,7 @@ struct Scene {
   // Each returns the index of what it added.
   int addFrame(const std::string& name, int parent, const SceneJoint& joint,
                const Eigen::Vector3d& origin_position = Eigen::Vector3d::Zero(),
-               const Eigen::Quaterniond& origin_rotation = Eigen::Quaterniond::Identity());
+               const SceneRotation& origin_rotation = SceneRotation::Identity());
   int addBox(int frame, const Eigen::Vector3d& center, const Eigen::Vector3d& size,
              const std::string& colour, int control = -1);
   int addSphere(int frame, const Eigen::Vector3d& center, double radius, const std::string& colour,
