@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <random>
 #include <sstream>
 #include <string>
@@ -184,28 +183,39 @@ MpcRun closedLoop(const Problem& problem, const Plant& plant, const RunSettings&
       .field("state_names", xn)
       .field("control_names", un);
   run.summary_json = w.str() + "\n";
-  char text[1024];
-  std::snprintf(
-      text, sizeof text,
-      "JetDDP mpc: %s on %s, horizon %d knots, %d cycles of %g s (%g s)\n"
-      "  plant          mass error %g, noise %g, push at %g s\n"
-      "  first solve    %s after %d iterations (%.3f s)\n"
-      "  goal           final error %.4g (tolerance %g): %s; tracking cost %.4g\n"
-      "  controls       %zu of %zu within beta of the reference, %zu exactly; max |u| %g, "
-      "bounds violation %g\n"
-      "  per cycle      %.2f iterations (budget %d), %zu converged; solve time median %.1f "
-      "us, p99 %.1f us, max %.1f us\n"
-      "  real time      %.1f x faster than real time (%.3f s of solves for %g s)\n",
-      s.solver.name.c_str(), s.problem.c_str(), problem.knots, cycles, dt, cycles * dt,
-      m.mass_error, m.noise, m.push.empty() ? -1.0 : m.push_time, to_string(initial.status).c_str(),
-      initial.iterations, initial_time, final_error, goal_tolerance,
-      run.goal_reached ? "reached" : "missed", tracking, zeros,
-      static_cast<std::size_t>(cycles) * NU, exact, max_abs, violation,
-      static_cast<double>(total_iterations) / cycles, m.iterations, converged,
-      1e6 * detail::percentile(times, 0.5), 1e6 * detail::percentile(times, 0.99),
-      1e6 * detail::percentile(times, 1.0), total > 0.0 ? cycles * dt / total : INFINITY, total,
-      cycles * dt);
-  run.summary_text = text;
+  // Budgeted cycles stop at their iteration budget by design: the count that converged
+  // within it is reported as such, not as a failure rate.
+  std::string pushed;
+  for (double v : m.push) pushed += (pushed.empty() ? "" : ", ") + concat(v);
+  std::ostringstream text;
+  text.precision(4);
+  text << "JetDDP mpc: " << s.solver.name << " on " << s.problem << ", horizon " << problem.knots
+       << " knots, " << cycles << " cycles of " << dt << " s (" << cycles * dt << " s)\n"
+       << "  plant          masses and inertias x " << 1.0 + m.mass_error << " (mass error "
+       << m.mass_error << "); input noise "
+       << (m.noise > 0.0 ? concat("sigma ", m.noise, " in each input's unit (seed ", m.seed, ")")
+                         : std::string("none"))
+       << "; "
+       << (m.push.empty() ? std::string("no push")
+                          : concat("push [", pushed, "] at ", m.push_time, " s"))
+       << "\n"
+       << "  first solve    " << to_string(initial.status) << " after " << initial.iterations
+       << " iterations (" << initial_time << " s)\n"
+       << "  goal           " << (run.goal_reached ? "reached" : "missed") << ": final error "
+       << final_error << (run.goal_reached ? " <= " : " > ") << goal_tolerance << "; tracking cost "
+       << tracking << "\n"
+       << "  controls       " << zeros << " of " << static_cast<std::size_t>(cycles) * NU
+       << " within beta of the reference, " << exact << " exactly; max |u| " << max_abs
+       << ", bounds violation " << violation << "\n"
+       << "  per cycle      " << static_cast<double>(total_iterations) / cycles
+       << " iterations of a budget of " << m.iterations << " (" << converged << " of " << cycles
+       << " cycles converged within it; the others used it all, as budgeted); solve time "
+       << "median " << 1e6 * detail::percentile(times, 0.5) << " us, p99 "
+       << 1e6 * detail::percentile(times, 0.99) << " us, max "
+       << 1e6 * detail::percentile(times, 1.0) << " us\n"
+       << "  real time      " << (total > 0.0 ? cycles * dt / total : INFINITY)
+       << " x faster than real time (" << total << " s of solves for " << cycles * dt << " s)\n";
+  run.summary_text = text.str();
   run.closed_loop_csv = csv.str();
   return run;
 }

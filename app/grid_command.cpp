@@ -26,6 +26,7 @@
 #include "app/run_settings.hpp"
 #include "app/scoped_interrupt.hpp"
 #include "app/work_limits.hpp"
+#include "core/version.hpp"
 #include "io/output_files.hpp"
 #include "io/run_summary.hpp"
 
@@ -93,7 +94,7 @@ std::string joined(const std::vector<double>& values) {
 GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& entry,
                                     const RunSettings& s, bool warm) {
   GridConfiguration c;
-  c.add("version", JETDDP_VERSION);
+  c.add("version", kVersion);
   c.add("problem", s.problem);
   c.add("solver", s.solver.name);
   c.add("T", std::to_string(s.knots));

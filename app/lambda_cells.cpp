@@ -62,6 +62,11 @@ PathCell pathCellOf(ProblemRun run, double lambda) {
   out.lambda = lambda;
   out.summary = std::move(run.summary);
   out.controls = std::move(run.controls);
+  out.states = std::move(run.states);
+  out.gains = std::move(run.gains);
+  out.nx = run.nx;
+  out.nu = run.nu;
+  out.ndx = run.ndx;
   out.history = std::move(run.result.history);
   out.trajectory_csv = std::move(run.trajectory_csv);
   out.scene_json = std::move(run.scene_json);
@@ -95,7 +100,8 @@ void writeCellFolder(const std::string& dir, const PathCell& cell, const std::st
 
 const char* const kPathHeader =
     "lambda,start,solves,status,converged,iterations,cost,task_cost,control_cost,zero_controls,"
-    "exact_zero_controls,num_controls,final_state_error,solve_time_s";
+    "exact_zero_controls,num_controls,final_state_error,solve_time_s,bounds_violation,"
+    "task_reached,repriced";
 
 namespace {
 std::string number(double v) {
@@ -121,7 +127,9 @@ std::string pathCsvRow(const PathCell& c) {
       << (s.converged ? 1 : 0) << ',' << s.iterations << ',' << number(s.cost) << ','
       << number(s.task_cost) << ',' << number(s.control_cost) << ',' << s.zero_controls << ','
       << s.exact_zero_controls << ',' << s.num_controls << ',' << number(s.final_state_error) << ','
-      << number(s.solve_time_s) << '\n';
+      << number(s.solve_time_s) << ',' << number(s.bounds_violation) << ','
+      << (s.taskJudged() ? (s.taskReached() ? "1" : "0") : "") << ',' << (c.repriced ? 1 : 0)
+      << '\n';
   return out.str();
 }
 

@@ -51,7 +51,9 @@ void writeCellFolder(const std::string& dir, const PathCell& cell,
 // "<who>: 3/25  lambda 10 (forward)  converged, 68 iterations, cost 0.6097, 88 zeros\n".
 std::string pathProgressLine(const std::string& who, const PathCell& cell, int done, int total);
 
-// "lambda,start,solves,status,..." and one row per cell: the columns of path.csv.
+// "lambda,start,solves,status,..." and one row per cell: the columns of path.csv (after the
+// solve's numbers: bounds_violation, task_reached 1 / 0 / empty when not judged, and repriced 1
+// for a warm start the solve left as it was).
 extern const char* const kPathHeader;
 std::string pathCsvRow(const PathCell& cell);
 

@@ -13,6 +13,7 @@
 //   ProblemRun run = p.solve(SolverChoice::parse("boxfddp"), {}, {});
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -73,10 +74,16 @@ struct ProblemEntry {
   std::string description;  // one line, for the help
   LossKind default_loss = LossKind::Huber;
   bool integrator_choice = true;  // false: --integrator does not apply (fixed scheme)
-  std::vector<FlagSpec> flags;    // flags of this problem only (e.g. --urdf)
+  // What the summary names as the integrator; empty: the scheme's name (the problem's or
+  // --integrator's). A model that integrates itself (app/problem_from_factory.hpp) says so.
+  std::string integrator_label;
+  std::vector<FlagSpec> flags;  // flags of this problem only (e.g. --urdf)
   // The largest --T: every knot holds its derivative blocks, so memory grows with T times the
   // model's size squared; the bound keeps a typo from allocating without limit.
   int max_knots = 100000;
+  // The task counts as reached when its measure (the final state error, or the problem's own:
+  // SummaryExtras::task_measure) is at most this (--task-tolerance overrides; NaN: not judged).
+  double task_tolerance = NAN;
   std::function<ProblemDefaults(LossKind)> defaults;
   std::function<PreparedProblem(const ArgParser&, const RunSettings&)> prepare;
   // Closed-loop simulation (jetddp mpc) with the defaults below; empty: not offered.

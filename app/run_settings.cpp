@@ -29,34 +29,46 @@ std::string joined(const std::vector<double>& v) {
 
 // "1000; satellite=200, valkyrie=500": the most common value of the problems' defaults, then
 // the problems that differ.
-std::string perProblem(const std::function<std::string(const ProblemEntry&)>& value) {
+std::string perProblem(const std::vector<ProblemEntry>& entries,
+                       const std::function<std::string(const ProblemEntry&)>& value) {
   std::map<std::string, std::vector<std::string>> by_value;
-  for (const ProblemEntry& e : problemRegistry()) by_value[value(e)].push_back(e.name);
+  for (const ProblemEntry& e : entries) by_value[value(e)].push_back(e.name);
   if (by_value.empty()) return "";
   auto common = by_value.begin();
   for (auto it = by_value.begin(); it != by_value.end(); ++it)
     if (it->second.size() > common->second.size()) common = it;
   std::string out = common->first;
   std::string others;
-  for (const ProblemEntry& e : problemRegistry()) {
+  for (const ProblemEntry& e : entries) {
     const std::string v = value(e);
     if (v != common->first) others += (others.empty() ? "" : ", ") + e.name + "=" + v;
   }
   return others.empty() ? out : out + "; " + others;
 }
 
-std::string defaultOf(const std::function<std::string(const ProblemDefaults&)>& field) {
-  return perProblem([&](const ProblemEntry& e) { return field(e.defaults(e.default_loss)); });
+std::string defaultOf(const std::vector<ProblemEntry>& entries,
+                      const std::function<std::string(const ProblemDefaults&)>& field) {
+  return perProblem(entries,
+                    [&](const ProblemEntry& e) { return field(e.defaults(e.default_loss)); });
 }
 
-std::string lambdaHelp() {
-  return perProblem([](const ProblemEntry& e) {
+std::string lambdaHelp(const std::vector<ProblemEntry>& entries) {
+  return perProblem(entries, [](const ProblemEntry& e) {
     std::string out;
     for (LossKind loss : LossKind::all())
       out += (out.empty() ? "" : " ") + to_string(loss) + "=" +
              joined(e.defaults(loss).control.lambdaOrDefault());
     return "(" + out + ")";
   });
+}
+
+// The paper's cart-pole when it is registered (the program), else the first problem (a
+// user's own program over its own problems: app/problem_from_factory.hpp).
+std::string defaultProblemName() {
+  const std::vector<ProblemEntry>& all = problemRegistry();
+  const bool cartpole = std::any_of(all.begin(), all.end(),
+                                    [](const ProblemEntry& e) { return e.name == "cartpole"; });
+  return cartpole || all.empty() ? "cartpole" : all.front().name;
 }
 
 std::string problemHelp() {
@@ -87,26 +99,33 @@ bool isProblemFlag(const std::string& flag, const ProblemEntry& entry) {
 
 }  // namespace
 
-void declareRunFlags(ArgParser& args, const std::string& command) {
-  args.declare({"--problem", "P", problemHelp(), "cartpole"});
+void declareRunFlags(ArgParser& args, const std::string& command, const ProblemEntry* only) {
+  // The defaults and problem flags of every problem, or of `only`.
+  const std::vector<ProblemEntry> one =
+      only ? std::vector<ProblemEntry>{*only} : std::vector<ProblemEntry>{};
+  const std::vector<ProblemEntry>& entries = only ? one : problemRegistry();
+  args.declare({"--problem", "P", only ? only->name + ": " + only->description : problemHelp(),
+                only ? only->name : defaultProblemName()});
   if (command != "compare")
-    args.declare({"--solver", "S",
-                  "ddp | ilqr | fddp | boxddp | boxfddp | lbfgs | nlopt:<ALGORITHM> (any "
-                  "gradient-based NLopt algorithm, e.g. nlopt:LD_MMA)",
-                  defaultOf([](const ProblemDefaults& d) { return to_string(d.options.kind); })});
+    args.declare(
+        {"--solver", "S",
+         "ddp | ilqr | fddp | boxddp | boxfddp | lbfgs | nlopt:<ALGORITHM> (any "
+         "gradient-based NLopt algorithm, e.g. nlopt:LD_MMA)",
+         defaultOf(entries, [](const ProblemDefaults& d) { return to_string(d.options.kind); })});
   args.declare(
       {"--solver-options", "NAME=V[,..]",
        "any SolverOptions field by name, after the flags above (" + solverOptionNames() + ")", ""});
   args.declare(
       {"--loss", "L",
        "control loss: " + lossNames(" | ") + " (l1l2: the elastic net lambda |u| + lambda2 u^2)",
-       perProblem([](const ProblemEntry& e) { return to_string(e.default_loss); })});
-  args.declare({"--beta", "B[,B..]", "loss shape, one value or one per control",
-                defaultOf([](const ProblemDefaults& d) { return joined(d.control.beta); })});
+       perProblem(entries, [](const ProblemEntry& e) { return to_string(e.default_loss); })});
+  args.declare(
+      {"--beta", "B[,B..]", "loss shape, one value or one per control",
+       defaultOf(entries, [](const ProblemDefaults& d) { return joined(d.control.beta); })});
   args.declare({"--lambda", "L[,L..]",
                 "loss weight, one value or one per control; default per "
                 "problem and loss: " +
-                    lambdaHelp(),
+                    lambdaHelp(entries),
                 ""});
   args.declare({"--lambda2", "L[,L..]",
                 "the elastic net's quadratic weight (--loss l1l2 only), one value or one per "
@@ -123,58 +142,63 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
                 "the backward-pass subproblem: exact zeros), taylor (its floored second-order "
                 "model, as in the paper) or auto (exact for l1 only)",
                 "auto"});
-  args.declare({"--T", "N", "number of knots",
-                defaultOf([](const ProblemDefaults& d) { return std::to_string(d.knots); })});
+  args.declare({"--T", "N", "number of knots", defaultOf(entries, [](const ProblemDefaults& d) {
+                  return std::to_string(d.knots);
+                })});
   args.declare({"--dt", "DT", "time step in s",
-                defaultOf([](const ProblemDefaults& d) { return format(d.dt); })});
-  args.declare({"--integrator", "I",
-                "euler | semi-implicit-euler | rk4 (fixed for the rigid bodies)",
-                defaultOf([](const ProblemDefaults& d) { return to_string(d.integrator); })});
+                defaultOf(entries, [](const ProblemDefaults& d) { return format(d.dt); })});
+  args.declare(
+      {"--integrator", "I", "euler | semi-implicit-euler | rk4 (fixed for the rigid bodies)",
+       defaultOf(entries, [](const ProblemDefaults& d) { return to_string(d.integrator); })});
   args.declare({"--umin", "U[,U..]", "lower control bounds, one value or one per control",
-                defaultOf([](const ProblemDefaults& d) { return joined(d.umin); })});
+                defaultOf(entries, [](const ProblemDefaults& d) { return joined(d.umin); })});
   args.declare(
       {"--umax", "U[,U..]",
        "upper control bounds; the box solvers and lbfgs enforce them, the others with --clamp",
-       defaultOf([](const ProblemDefaults& d) { return joined(d.umax); })});
+       defaultOf(entries, [](const ProblemDefaults& d) { return joined(d.umax); })});
   args.declare({"--max-iter", "N", "iteration limit (NLopt: 5 evaluations per iteration)",
-                defaultOf([](const ProblemDefaults& d) {
+                defaultOf(entries, [](const ProblemDefaults& d) {
                   return std::to_string(d.options.max_iterations);
                 })});
-  args.declare(
-      {"--gradient-tol", "G",
-       "stop when the expected improvement < G; NLopt: projected gradient needed to "
-       "call a stop converged",
-       defaultOf([](const ProblemDefaults& d) { return format(d.options.gradient_tolerance); })});
-  args.declare(
-      {"--cost-tol", "C", "stop when an accepted step changes J by < C max(1, |J|)",
-       defaultOf([](const ProblemDefaults& d) { return format(d.options.cost_tolerance); })});
+  args.declare({"--gradient-tol", "G",
+                "stop when the expected improvement < G; NLopt: projected gradient needed to "
+                "call a stop converged",
+                defaultOf(entries, [](const ProblemDefaults& d) {
+                  return format(d.options.gradient_tolerance);
+                })});
+  args.declare({"--cost-tol", "C", "stop when an accepted step changes J by < C max(1, |J|)",
+                defaultOf(entries, [](const ProblemDefaults& d) {
+                  return format(d.options.cost_tolerance);
+                })});
   args.declare({"--stationarity-tol", "S",
                 "a stop is converged only when the projected gradient of J(u) has fallen to S "
                 "times its value at the initial controls (DDP family), stalled otherwise",
-                defaultOf([](const ProblemDefaults& d) {
+                defaultOf(entries, [](const ProblemDefaults& d) {
                   return format(d.options.stationarity_tolerance);
                 })});
   args.declare({"--threads", "N",
                 "threads that compute the knots of each iteration (0: the cores available; the "
                 "result is the same for every N, bitwise; grid: the cores / --jobs)",
                 "0"});
-  args.declare({"--reg-init", "R", "initial regularisation",
-                defaultOf([](const ProblemDefaults& d) { return format(d.options.reg_init); })});
+  args.declare(
+      {"--reg-init", "R", "initial regularisation",
+       defaultOf(entries, [](const ProblemDefaults& d) { return format(d.options.reg_init); })});
   args.declare({"--smoothing-stages", "N",
                 "smoothing continuation: solve up to N versions with the sparse loss smoothed "
                 "(widths a sixth of the control range times RHO^k) before the problem itself "
                 "(0: off; never from --init FILE or grid --warm-start)",
-                defaultOf([](const ProblemDefaults& d) {
+                defaultOf(entries, [](const ProblemDefaults& d) {
                   return std::to_string(d.options.smoothing_stages);
                 })});
   args.declare({"--smoothing-ratio", "RHO", "width ratio of successive smoothing stages, in (0, 1)",
                 format(SolverOptions{}.smoothing_ratio)});
-  args.declare(
-      {"--smoothing-tol", "C",
-       "a smoothing stage ends when a step changes its cost by less than C (relative)",
-       defaultOf([](const ProblemDefaults& d) { return format(d.options.smoothing_tolerance); })});
+  args.declare({"--smoothing-tol", "C",
+                "a smoothing stage ends when a step changes its cost by less than C (relative)",
+                defaultOf(entries, [](const ProblemDefaults& d) {
+                  return format(d.options.smoothing_tolerance);
+                })});
   args.declare({"--smoothing-iter", "N", "iterations per smoothing stage at most",
-                defaultOf([](const ProblemDefaults& d) {
+                defaultOf(entries, [](const ProblemDefaults& d) {
                   return std::to_string(d.options.smoothing_stage_iterations);
                 })});
   args.declare({"--nlopt-ftol", "F", "NLopt's relative function tolerance",
@@ -196,14 +220,23 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
       {"--group-lambda", "W[,W..]", "the group lasso's weights, one or one per group", "1"});
   args.declare({"--clamp", "", "clamp controls to their limits in the forward pass", ""});
   args.declare({"--zero-tol", "TOL", "tolerance of zero_controls_tol", "0.01"});
+  args.declare(
+      {"--task-tolerance", "E",
+       "the task counts as reached when its error is at most E (the final state's "
+       "distance from the goal, unless the problem measures its task otherwise)",
+       perProblem(entries, [](const ProblemEntry& e) { return format(e.task_tolerance); })});
   args.declare({"--out", "DIR", "output directory", ""});
   args.declare({"--json", "", "the summary as JSON on stdout", ""});
   args.declare({"--verbose", "", "one line per iteration on stderr (DDP family)", ""});
   args.declare({"--help", "", "this text", ""});
+  if (only) {
+    for (const FlagSpec& f : only->flags) args.declare(f);
+    return;
+  }
   // Problem flags: the same name may serve several problems (--target, --urdf).
   std::map<std::string, std::pair<FlagSpec, std::string>> problem_flags;
   std::vector<std::string> order;
-  for (const ProblemEntry& e : problemRegistry())
+  for (const ProblemEntry& e : entries)
     for (const FlagSpec& f : e.flags) {
       auto [it, fresh] = problem_flags.try_emplace(f.name, f, std::string());
       if (fresh) order.push_back(f.name);
@@ -219,7 +252,7 @@ void declareRunFlags(ArgParser& args, const std::string& command) {
 }
 
 const ProblemEntry& chosenProblem(const ArgParser& args) {
-  return findProblem(args.value("--problem", "cartpole"));
+  return findProblem(args.value("--problem", defaultProblemName()));
 }
 
 RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
@@ -293,7 +326,9 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
                      " (it integrates with " + to_string(d.integrator) + ")");
   s.integrator = args.has("--integrator") ? parsed(parseIntegrator, args.value("--integrator", ""))
                                           : d.integrator;
+  s.integrator_label = problem.integrator_label;
   s.zero_tol = args.number("--zero-tol", 1e-2, nonNegative());
+  s.task_tolerance = args.number("--task-tolerance", problem.task_tolerance, nonNegative());
   s.groups = args.value("--groups", "");
   if (args.has("--groups") && s.groups.empty())
     throw UsageError("--groups needs at least one group");

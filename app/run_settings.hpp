@@ -41,9 +41,11 @@ struct RunSettings {
   int knots = 0;
   double dt = 0.0;
   Integrator integrator = Integrator::ExplicitEuler;
+  std::string integrator_label;    // ProblemEntry::integrator_label
   std::vector<double> umin, umax;  // the problem's bounds unless given
   InitChoice init;
   double zero_tol = 1e-2;
+  double task_tolerance = NAN;  // --task-tolerance or the problem's (ProblemEntry)
   // --groups / --group-lambda: a group lasso over named controls added to the running costs
   // ("a+b,c+d"; empty: none), one weight per group or one for all.
   std::string groups;
@@ -55,8 +57,10 @@ struct RunSettings {
 };
 
 // `command` is "solve", "compare" or "grid": compare takes --solvers instead of --solver,
-// grid takes axes for --loss, --beta and --lambda (declared by the command itself).
-void declareRunFlags(ArgParser& args, const std::string& command);
+// grid takes axes for --loss, --beta and --lambda (declared by the command itself). The help
+// gives every problem's defaults and flags, or with `only` that problem's alone.
+void declareRunFlags(ArgParser& args, const std::string& command,
+                     const ProblemEntry* only = nullptr);
 
 // With `loss_from_caller`, --loss, --beta and --lambda are left to the caller (jetddp grid,
 // whose values are lists and ranges).

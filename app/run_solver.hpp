@@ -20,6 +20,7 @@
 #include "app/run_settings.hpp"
 #include "app/scoped_interrupt.hpp"
 #include "costs/group_lasso_cost.hpp"
+#include "io/solver_options_json.hpp"
 #include "io/summarize.hpp"
 #include "io/trajectory_csv.hpp"
 #include "models/integrators.hpp"
@@ -42,6 +43,10 @@ inline IterationCallback stopOnSignal(const IterationCallback& callback) {
 struct SummaryExtras {
   std::vector<std::pair<std::string, std::vector<double>>> numbers;
   std::vector<std::pair<std::string, std::vector<std::string>>> names;
+  // The task's own measure when it is not the final state error (Valkyrie: the palm's
+  // distance from its target), judged against RunSettings::task_tolerance; empty: none.
+  std::string task_measure;
+  double task_error = 0.0;
 };
 
 // The problem's scene (view/scene.hpp), checked against its sizes, on every run it solves:
@@ -203,11 +208,13 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     }
     ProblemRun run;
     auto trajectory = std::make_shared<Trajectory<Problem::NX, NU>>();
+    std::string options_json;  // what the solve ran with, for summary.json
     if (!solver.isNlopt()) {
       // A warm start (grid --warm-start, --init FILE) already lies in a basin: no smoothing.
       SolverOptions options =
           !start.empty() || use_states_from_file ? warmStartOptions(s.options) : s.options;
       options.kind = solver.kind;
+      options_json = solverOptionsJson(options);
       DdpSolver<Model> ddp(p, options);
       ddp.setCallback(stopOnSignal(callback));
       run.result = ddp.solve(initial, use_states);
@@ -222,6 +229,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     } else {
       NloptOptions options = s.nlopt;
       options.algorithm = solver.nlopt_algorithm;
+      options_json = solverOptionsJson(options);
       NloptShootingSolver<Model> nlopt(p, options);
       nlopt.setCallback(stopOnSignal(callback));
       run.result = nlopt.solve(initial);
@@ -229,9 +237,11 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
       *trajectory = nlopt.solution();
     }
     RunLabels labels;
+    labels.solver_options_json = std::move(options_json);
+    labels.task_tolerance = s.task_tolerance;
     labels.problem = s.problem;
     labels.solver = solver.name;
-    labels.integrator = to_string(s.integrator);
+    labels.integrator = s.integrator_label.empty() ? to_string(s.integrator) : s.integrator_label;
     labels.zero_tolerance = s.zero_tol;
     labels.clamp = s.options.clamp_controls;
     run.summary = summarize(p, run.result, *trajectory, goal, labels);
@@ -239,6 +249,10 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     SummaryExtras more = extras(p, *trajectory);
     run.summary.extras = std::move(more.numbers);
     run.summary.name_extras = std::move(more.names);
+    if (!more.task_measure.empty()) {
+      run.summary.task_measure = more.task_measure;
+      run.summary.task_error = more.task_error;
+    }
     run.nx = Problem::NX;
     run.ndx = Problem::NDX;
     run.nu = NU;

@@ -56,6 +56,9 @@ struct IterationRecord {
   int zeros_within_beta = 0;
   int at_bound = 0;
   int support_changes = 0;
+  // The smoothing continuation's stage the iteration belongs to, 1 .. smoothing_stages (its
+  // losses smoothed); 0: the problem itself (every iteration of a solve without smoothing).
+  int smoothing_stage = 0;
 };
 
 // f(name, &IterationRecord::member) for the per-iteration columns, in their order: the one
@@ -75,6 +78,7 @@ void forEachIterationField(F&& f) {
   f("zeros_exact", &IterationRecord::zeros_exact);
   f("at_bound", &IterationRecord::at_bound);
   f("support_changes", &IterationRecord::support_changes);
+  f("smoothing_stage", &IterationRecord::smoothing_stage);
 }
 
 // Where a DDP-family solve spent its wall time (seconds, summed over the iterations): the
@@ -98,11 +102,12 @@ struct SolverResult {
   int evaluations = 0;  // cost evaluations: rollouts (DDP line search) or objective calls
   double cost = 0.0;
   double gap = 0.0;
-  // The first-order stationarity measure a Converged status was tested with, at the final
-  // trajectory for converged and stalled stops, at the last evaluated one otherwise; NaN when
-  // none was evaluated (open gaps, no iteration). DDP family: the projected gradient of J(u)
-  // relative to its value at the initial controls (DdpSolver, dimensionless); NLopt: the
-  // projected gradient's infinity norm, compared with gradient_tolerance.
+  // The first-order stationarity measure, one meaning for every solver: the projected
+  // gradient of J(u) relative to its value at the initial controls (dimensionless), at the
+  // final trajectory for converged and stalled stops, at the last evaluated one otherwise; NaN
+  // when none was evaluated (open gaps, no iteration). The DDP family's Converged status is
+  // tested with it (DdpSolver); NLopt's with gradient_norm against its absolute
+  // gradient_tolerance (NloptOptions), as its message says.
   double stationarity = NAN;
   // The infinity norm of the projected gradient of J(u) (a bound the gradient pushes against
   // counts as satisfied), in cost units per control unit.

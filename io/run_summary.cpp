@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "core/version.hpp"
 #include "io/json_writer.hpp"
 
 namespace jetddp {
@@ -33,6 +34,10 @@ std::string summaryJson(const SolveSummary& s) {
       .field("final_state_error", s.final_state_error)
       .field("final_state", s.final_state)
       .field("goal", s.goal)
+      .field("task_measure", s.task_measure)
+      .field("task_error", s.task_error)
+      .field("task_tolerance", s.task_tolerance)
+      .rawField("task_reached", s.taskJudged() ? (s.taskReached() ? "true" : "false") : "null")
       .field("zero_controls", s.zero_controls)
       .field("zero_controls_tol", s.zero_controls_tol)
       .field("exact_zero_controls", s.exact_zero_controls)
@@ -56,6 +61,11 @@ std::string summaryJson(const SolveSummary& s) {
       w.field(name, values);
   }
   for (const auto& [name, values] : s.name_extras) w.field(name, values);
+  // Indented one level further, as a member of this object.
+  std::string options;
+  for (char c : s.solver_options_json)
+    options += c == '\n' ? std::string("\n  ") : std::string(1, c);
+  w.rawField("solver_options", options).field("version", kVersion);
   return w.str() + "\n";
 }
 
@@ -94,13 +104,16 @@ std::string summaryText(const SolveSummary& s) {
       << "  status         " << s.status << ": " << s.message << "\n"
       << "  iterations     " << s.iterations << " (" << s.evaluations << " cost evaluations) in "
       << s.solve_time_s << " s (" << s.time_per_iteration_s * 1e6 << " us per iteration)\n"
-      << "  stationarity   " << s.stationarity << " (projected gradient " << s.gradient_norm
-      << ")\n"
+      << "  stationarity   " << s.stationarity << " relative to the start (projected gradient "
+      << s.gradient_norm << ")\n"
       << "  cost           " << s.cost << " (task " << s.task_cost << ", control " << s.control_cost
       << ")\n"
       << "  final state    [" << list(s.final_state) << "], error " << s.final_state_error
-      << " from goal [" << list(s.goal) << "]\n"
-      << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " (" << pct
+      << " from goal [" << list(s.goal) << "]\n";
+  if (s.taskJudged())
+    out << "  task           " << (s.taskReached() ? "reached: " : "missed: ") << s.task_measure
+        << " " << s.task_error << (s.taskReached() ? " <= " : " > ") << s.task_tolerance << "\n";
+  out << "  zero controls  " << s.zero_controls << " of " << s.num_controls << " (" << pct
       << "%) with |u| <= beta; " << s.zero_controls_tol << " with |u| <= " << s.zero_tolerance
       << "; " << s.exact_zero_controls << " exactly 0\n"
       << "  pattern        " << s.support_changes_recent << " zero or bound changes in the last "

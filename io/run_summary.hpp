@@ -3,15 +3,17 @@
 //
 // JSON field names are a public contract: problem, solver, loss, beta, lambda, status,
 // converged, iterations, stationarity, gradient_norm, cost, task_cost, control_cost,
-// final_state_error, zero_controls, zero_controls_tol, exact_zero_controls, num_controls,
-// max_abs_control, support_changes_last_10, support_unchanged_iterations, solve_time_s,
-// state_names, control_names, and more (summaryJson lists them all).
+// final_state_error, task_error, task_tolerance, task_reached, zero_controls, zero_controls_tol,
+// exact_zero_controls, num_controls, max_abs_control, support_changes_last_10,
+// support_unchanged_iterations, solve_time_s, state_names, control_names, version, solver_options,
+// and more (summaryJson lists them all).
 //
 //   jetddp::SolveSummary s = jetddp::summarize(problem, result, solver.solution(), goal, labels);
 //   std::cout << jetddp::summaryText(s);
 //   jetddp::writeFileAtomically(dir / "summary.json", jetddp::summaryJson(s));
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -38,6 +40,17 @@ struct SolveSummary {
   double stationarity = 0.0, gradient_norm = 0.0;
   double final_state_error = 0.0;
   std::vector<double> final_state, goal;
+  // Whether the task was reached: `task_error` (the problem's measure, named by task_measure:
+  // the final state's distance from the goal unless the problem says otherwise, e.g.
+  // Valkyrie's palm error) within `task_tolerance`. NaN tolerance: not judged (a user's
+  // model that sets none).
+  std::string task_measure = "final state error";
+  double task_error = 0.0;      // the task's measure at the solution
+  double task_tolerance = NAN;  // within it the task counts as reached; NaN: not judged
+  // Whether the task was judged at all (a tolerance given).
+  bool taskJudged() const { return !std::isnan(task_tolerance); }
+  // Judged, and the error within the tolerance.
+  bool taskReached() const { return taskJudged() && task_error <= task_tolerance; }
   std::size_t zero_controls = 0, zero_controls_tol = 0, exact_zero_controls = 0, num_controls = 0;
   double zero_tolerance = 1e-2;
   // How settled the sparsity pattern was at the end (solvers/support_tracker.hpp; from the
@@ -52,6 +65,9 @@ struct SolveSummary {
   std::vector<double> control_reference;  // the loss's u_ref (zeros count |u - u_ref|)
   double solve_time_s = 0.0, time_per_iteration_s = 0.0;
   std::vector<std::string> state_names, control_names;
+  // The settings the solve ran with, a JSON object (io/solver_options_json.hpp): every
+  // SolverOptions field by name (NLopt: NloptOptions'); "{}" when not known.
+  std::string solver_options_json = "{}";
   // Problem-specific fields (name, values), e.g. the satellite's thruster impulses.
   std::vector<std::pair<std::string, std::vector<double>>> extras;
   std::vector<std::pair<std::string, std::vector<std::string>>> name_extras;  // e.g. joint names

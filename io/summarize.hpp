@@ -3,6 +3,7 @@
 //
 //   cost, task_cost, control_cost   from the problem's terms (ShootingProblem::breakdown)
 //   final_state_error               |difference(goal, x_N)| on the model's state space
+//   task_error, task_reached        the final state error, within labels.task_tolerance
 //   loss, beta, lambda, curvature   from the problem's first ControlLossCost (else "none")
 //   zero_controls                   |u - u_ref| <= beta (the paper's criterion; u_ref the
 //                                   loss's reference, 0 unless set), zero_controls_tol with
@@ -36,6 +37,11 @@ struct RunLabels {
   std::string integrator;  // e.g. "euler"; "" when the model integrates itself
   double zero_tolerance = 1e-2;
   bool clamp = false;  // the forward pass clamped the controls
+  // The settings the solve ran with, a JSON object (io/solver_options_json.hpp); "{}": unknown.
+  std::string solver_options_json = "{}";
+  // The final state error at which the task counts as reached (SolveSummary::task_tolerance);
+  // NaN: not judged.
+  double task_tolerance = NAN;
 };
 
 namespace detail {
@@ -62,6 +68,7 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
   s.solver = labels.solver;
   s.integrator = labels.integrator;
   s.clamp = labels.clamp;
+  s.solver_options_json = labels.solver_options_json;
   s.knots = problem.knots;
   s.dt = problem.dt;
   s.loss = "none";
@@ -93,6 +100,8 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
   s.task_cost = breakdown.task;
   s.control_cost = breakdown.control;
   s.final_state_error = Problem::StateSpace::difference(goal, traj.X.back()).norm();
+  s.task_error = s.final_state_error;
+  s.task_tolerance = labels.task_tolerance;
   for (int i = 0; i < NX; ++i) {
     s.final_state.push_back(traj.X.back()[i]);
     s.goal.push_back(goal[i]);

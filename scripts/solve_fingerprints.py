@@ -6,7 +6,8 @@ bench/bench_sparse_convergence.cpp (and a few that reach the other parts of the 
 solver kind, exact L1, the elastic net, a group lasso, a start from states), and records of
 each summary everything but the times (status, message, iterations, evaluations, cost, task
 cost, stationarity, zero counts, the final state, as exact decimal strings: repr of a double)
-and digests of its trajectory.csv and of its iterations.csv without the time column.
+and digests of its trajectory.csv and of its iterations.csv's arithmetic columns (not the times,
+not columns added later).
 
   scripts/solve_fingerprints.py record [--jetddp build/jetddp] [--out fingerprints.json]
   scripts/solve_fingerprints.py compare BEFORE.json AFTER.json
@@ -68,13 +69,20 @@ KEEP = ["status", "message", "iterations", "evaluations", "cost", "task_cost", "
         "bounds_violation"]
 
 
-def digest(path, drop_column=None):
-    """sha256 of a CSV file, without one column (the wall times of iterations.csv)."""
+# The columns of iterations.csv that the solver's arithmetic writes (not the wall times, and
+# not the columns added since, so that a new column leaves the fingerprints comparable).
+ITERATION_COLUMNS = ["iteration", "cost", "gap", "regularization", "step_length",
+                     "expected_improvement", "stop_measure", "stationarity",
+                     "zeros_within_beta", "zeros_exact", "at_bound", "support_changes"]
+
+
+def digest(path, columns=None):
+    """sha256 of a CSV file, or of the named columns of it only."""
     with open(path) as f:
         rows = list(csv.reader(f))
-    if drop_column is not None and rows:
-        k = rows[0].index(drop_column)
-        rows = [r[:k] + r[k + 1:] for r in rows]
+    if columns is not None and rows:
+        keep = [rows[0].index(c) for c in columns]
+        rows = [[r[k] for k in keep] for r in rows]
     return hashlib.sha256("\n".join(",".join(r) for r in rows).encode()).hexdigest()
 
 
@@ -88,7 +96,7 @@ def fingerprint(jetddp, flags):
         # Floats as repr: the shortest string that reads back to the same double.
         prints = {k: repr(summary[k]) for k in KEEP if k in summary}
         prints["trajectory_csv"] = digest(os.path.join(out, "trajectory.csv"))
-        prints["iterations_csv"] = digest(os.path.join(out, "iterations.csv"), "time_s")
+        prints["iterations_csv"] = digest(os.path.join(out, "iterations.csv"), ITERATION_COLUMNS)
     return prints
 
 

@@ -313,6 +313,7 @@ class DdpSolver {
     record.expected_improvement = dg_ + 0.5 * dq_;
     record.stop_measure = std::abs(dg_ + 0.5 * dq_);
     record.stationarity = stationarity_;
+    record.smoothing_stage = finalStage() ? 0 : static_cast<int>(stage_) + 1;
     return record;
   }
   // The record after the iteration's step of length alpha (0: none): cost, gap (a step of

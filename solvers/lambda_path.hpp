@@ -35,7 +35,14 @@ struct PathCell {
   std::string start;             // "cold", "forward" (from lambda_{k-1}), "backward" (lambda_{k+1})
   SolveSummary summary;          // status, iterations, costs, zeros, final error, time
   std::vector<double> controls;  // U, knot-major (the next cell's warm start)
-  int solves = 1;                // solves this cell took (2 with both directions)
+  // The solution's states X, knot-major (knots x nx values), and the DDP family's feedback
+  // gains K_t, knot-major, each nu x ndx row-major (empty for NLopt); nx, nu, ndx their sizes.
+  std::vector<double> states, gains;
+  int nx = 0, nu = 0, ndx = 0;
+  int solves = 1;  // solves this cell took (2 with both directions)
+  // A warm start the solve left exactly as it was: the neighbour's solution priced at this
+  // lambda (it may still be converged there), not a solution of its own.
+  bool repriced = false;
   std::vector<IterationRecord> history;         // the solver's iterations
   std::function<std::string()> trajectory_csv;  // the trajectory.csv text (may be empty)
   std::string scene_json;  // the model's scene.json text (view/scene.hpp); empty: none
@@ -78,6 +85,7 @@ inline PathResult solveLambdaPath(const std::vector<double>& lambdas, const Path
     PathCell cell = solve(lambdas[static_cast<std::size_t>(k)], start);
     cell.lambda = lambdas[static_cast<std::size_t>(k)];
     cell.start = how;
+    cell.repriced = !start.empty() && cell.controls == start;
     ++out.solves;
     if (options.progress) options.progress(cell, out.solves, total);
     return cell;

@@ -123,6 +123,7 @@ class NloptShootingSolver {
     history_.reserve(static_cast<std::size_t>(std::min(options_.max_evaluations, 4096)) + 8);
     error_.clear();
     stopped_ = false;
+    start_gradient_ = NAN;
     support_.reset(guess.U);
     start_ = Clock::now();
     double final_cost = HUGE_VAL;
@@ -139,19 +140,13 @@ class NloptShootingSolver {
     if (error_.empty()) {
       std::vector<double> g(n);
       evaluate(n, u.data(), g.data());
-      projected_gradient_ = 0.0;
-      for (unsigned k = 0; k < n; ++k) {
-        // A bound that the gradient pushes against is optimal for that component.
-        const double left = u[k] <= lower[k] ? -INFINITY : g[k];
-        const double right = u[k] >= upper[k] ? INFINITY : g[k];
-        projected_gradient_ = std::max(projected_gradient_, subgradientResidual(left, right));
-      }
+      projected_gradient_ = projectedGradient(n, u.data(), g.data());
       history_.pop_back();  // the check is not one of NLopt's evaluations
     }
     problem_.rollout(traj_);
     result.cost = problem_.cost(traj_);
     result.evaluations = result.iterations;
-    result.stationarity = projected_gradient_;
+    result.stationarity = relativeToStart(projected_gradient_);
     result.gradient_norm = projected_gradient_;
     result.history = history_;
     result.wall_time_s = std::chrono::duration<double>(Clock::now() - start_).count();
@@ -264,6 +259,15 @@ class NloptShootingSolver {
     record.zeros_within_beta = support.within_beta;
     record.at_bound = support.at_bound;
     record.support_changes = support.changed;
+    if (grad != nullptr && finite) {
+      // The same stationarity as the DDP family's (solvers/stationarity_measure.hpp): the
+      // projected gradient relative to its value at the start, NLopt's first evaluation.
+      record.stop_measure = projectedGradient(n, u, grad);
+      if (history_.empty() && opt_ != nullptr) start_gradient_ = record.stop_measure;
+      record.stationarity = relativeToStart(record.stop_measure);
+    } else {
+      record.stop_measure = record.stationarity = NAN;
+    }
     // After the callback's stop NLopt may evaluate a few more times: answered, not recorded
     // (the history ends where the stop was asked).
     if (stopped_) return finite ? cost : HUGE_VAL;
@@ -281,6 +285,25 @@ class NloptShootingSolver {
     return cost;
   }
 
+  // |g|_inf with a component that a bound it pushes against makes optimal counted as zero.
+  double projectedGradient(unsigned n, const double* u, const double* g) const {
+    double largest = 0.0;
+    for (unsigned k = 0; k < n; ++k) {
+      const int i = static_cast<int>(k % NU);
+      const bool at_lower = problem_.has_bounds && u[k] <= problem_.lower[i];
+      const bool at_upper = problem_.has_bounds && u[k] >= problem_.upper[i];
+      largest = std::max(
+          largest, subgradientResidual(at_lower ? -INFINITY : g[k], at_upper ? INFINITY : g[k]));
+    }
+    return largest;
+  }
+
+  // A projected gradient over the start's (0 when both are 0: the start was stationary).
+  double relativeToStart(double projected) const {
+    if (!(start_gradient_ > 0.0)) return projected == 0.0 && start_gradient_ == 0.0 ? 0.0 : NAN;
+    return projected / start_gradient_;
+  }
+
   Problem problem_;
   NloptOptions options_;
   nlopt_algorithm algorithm_;
@@ -291,7 +314,8 @@ class NloptShootingSolver {
   SupportTracker<Traits::NU> support_;  // the support per evaluation
   std::string error_;
   double projected_gradient_ = NAN;
-  nlopt_opt opt_ = nullptr;  // the optimiser of the running solve(), for force_stop
+  double start_gradient_ = NAN;  // the projected gradient at the start (NLopt's first point)
+  nlopt_opt opt_ = nullptr;      // the optimiser of the running solve(), for force_stop
   Callback callback_;
   bool stopped_ = false;  // the callback asked to stop the running solve()
   Clock::time_point start_;

@@ -13,6 +13,7 @@ ProblemEntry cartPoleEntry() {
   ProblemEntry e;
   e.name = "cartpole";
   e.description = "swing-up, 200 knots, |u| <= 30 N (the paper's experiment A)";
+  e.task_tolerance = 0.05;  // reached: the swung-up pole within about 3 degrees and 0.05 of rest
   e.defaults = [](LossKind loss) {
     CartPoleSwingUpSettings s;
     s.control.loss = loss;

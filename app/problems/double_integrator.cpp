@@ -11,6 +11,7 @@ ProblemEntry doubleIntegratorEntry() {
   ProblemEntry e;
   e.name = "double-integrator";
   e.description = "2-D point mass to the origin, 100 knots, |u| <= 2";
+  e.task_tolerance = 0.05;  // reached: within 5 cm of the origin, nearly at rest
   e.defaults = [](LossKind loss) {
     DoubleIntegratorReachSettings s;
     s.control.loss = loss;

@@ -13,6 +13,7 @@ ProblemEntry pendulumEntry() {
   ProblemEntry e;
   e.name = "pendulum";
   e.description = "swing-up, 100 knots, |u| <= 5 N m";
+  e.task_tolerance = 0.05;  // reached: upright within about 3 degrees, nearly at rest
   e.defaults = [](LossKind loss) {
     PendulumSwingUpSettings s;
     s.control.loss = loss;

@@ -11,6 +11,7 @@ ProblemEntry quadrotorEntry() {
   ProblemEntry e;
   e.name = "quadrotor";
   e.description = "flight to a hover pose, 101 knots, rotor thrusts in [0, 2.5 x hover]";
+  e.task_tolerance = 0.05;  // reached: the hover pose within 5 cm and 0.05 rad, nearly at rest
   e.integrator_choice = false;
   e.flags = {{"--target", "X,Y,Z", "hover position to reach in m", "1,0.5,0.3"},
              {"--yaw", "RAD", "heading to reach about z", "0.5"}};

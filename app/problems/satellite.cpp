@@ -53,6 +53,8 @@ ProblemEntry satelliteEntry() {
   ProblemEntry e;
   e.name = "satellite";
   e.description = "18 thrusters tracking 4 stages on SE(3), 1400 knots (the paper's experiment B)";
+  e.task_tolerance =
+      0.05;  // reached: the last stage's pose and twist within 0.05 (m, rad, m/s, rad/s)
   e.integrator_choice = false;
   e.flags = {{"--urdf", "PATH",
               "the model (default: the shipped numbers, as in data/satellite/satellite.urdf)", ""},

@@ -22,6 +22,9 @@ SummaryExtras treeReachExtras(
   extras.names = {{"active_joint_names", r.active_joints},
                   {"hold_links", r.hold_links},
                   {"coordinate_names", r.coordinate_names}};
+  // The reach is the task: the palm's distance from its target, not the whole state's.
+  extras.task_measure = "palm error (m)";
+  extras.task_error = r.reach_error;
   return extras;
 }
 
@@ -30,6 +33,7 @@ ProblemEntry valkyrieEntry() {
   e.name = "valkyrie";
   e.max_knots = 5000;  // 76 states: about 0.5 MB of derivative blocks per knot
   e.description = "38-DoF humanoid reach, 21 knots (the paper's experiment C)";
+  e.task_tolerance = 0.01;  // reached: the palm within 1 cm of its target
   e.default_loss = LossKind::L2;
   e.integrator_choice = false;
   e.flags = {

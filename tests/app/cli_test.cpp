@@ -83,13 +83,14 @@ TEST(Cli, DefaultSolveIsTheSparseCartPoleAndConverges) {
 
 // --threads changes who computes the knots, never the answer: the satellite (its knots split
 // on 2 threads by default) and the cart-pole with every loop split give the same summary,
-// but for the times, on 1 and 2 threads.
+// but for the times and the thread count it records, on 1 and 2 threads.
 TEST(Cli, ThreadsGiveTheSameSummaryBitwise) {
   const auto without_times = [](std::string json) {
     std::istringstream in(json);
     std::string line, kept;
     while (std::getline(in, line))
-      if (line.find("time") == std::string::npos) kept += line + "\n";
+      if (line.find("time") == std::string::npos && line.find("\"threads\": ") == std::string::npos)
+        kept += line + "\n";
     return kept;
   };
   for (const std::string problem : {"--problem satellite --T 300 --max-iter 15",
@@ -515,7 +516,10 @@ TEST(Cli, PathWritesItsRowsAndBeatsColdSolves) {
   // The path runs from the largest lambda down; the grid's rows go up.
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const auto& c = cold[rows.size() - k];
-    ASSERT_EQ(rows[k].size(), 14u);
+    ASSERT_EQ(rows[k].size(), 17u);
+    EXPECT_EQ(rows[k][14], "0");  // bounds_violation: the box solver keeps the bounds
+    EXPECT_EQ(rows[k][15], std::stod(rows[k][12]) <= 0.05 ? "1" : "0");  // task_reached
+    EXPECT_TRUE(rows[k][16] == "0" || rows[k][16] == "1");               // repriced
     EXPECT_DOUBLE_EQ(std::stod(rows[k][0]), std::stod(c[2]));
     EXPECT_EQ(rows[k][3], "converged") << rows[k][0];
     EXPECT_EQ(rows[k][2], "2");

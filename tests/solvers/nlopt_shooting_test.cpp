@@ -113,6 +113,28 @@ TEST(NloptShooting, CartPoleL2WithinOnePercentOfBoxFddpAndInsideBounds) {
             << to_string(r.status) << ", " << r.evaluations << " evaluations)\n";
 }
 
+// One stationarity for every solver: NLopt's is the projected gradient relative to its value
+// at the start (the first evaluation), as the DDP family's; its converged test stays on the
+// absolute projected gradient (gradient_norm) against gradient_tolerance.
+TEST(NloptShooting, StationarityIsRelativeToTheStartLikeTheDdpFamilys) {
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::L2;
+  s.knots = 60;
+  NloptShootingSolver<CartPoleModel> lbfgs(makeCartPoleSwingUp(s));
+  const SolverResult r = lbfgs.solve();
+  ASSERT_GT(r.history.size(), 2u);
+  const double start = r.history.front().stop_measure;
+  ASSERT_GT(start, 0.0);
+  EXPECT_DOUBLE_EQ(r.history.front().stationarity, 1.0);
+  EXPECT_DOUBLE_EQ(r.stationarity, r.gradient_norm / start);
+  EXPECT_LT(r.stationarity, 1e-3) << r.message;
+  for (const IterationRecord& e : r.history) {
+    EXPECT_TRUE(std::isfinite(e.stationarity)) << e.iteration;
+    EXPECT_DOUBLE_EQ(e.stationarity, e.stop_measure / start) << e.iteration;
+  }
+  EXPECT_EQ(r.converged(), r.gradient_norm <= NloptOptions{}.gradient_tolerance) << r.message;
+}
+
 TEST(NloptShooting, CallbackSeesEveryEvaluationAndStopsTheSolve) {
   CartPoleSwingUpSettings s;
   s.control.loss = LossKind::L2;

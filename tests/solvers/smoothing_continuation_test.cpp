@@ -60,6 +60,28 @@ TEST(SmoothingContinuation, EverySparseSettingReachesItsBestKnownOptimum) {
 }
 
 // The paper's settings stop 3-15% above for Huber 25 (measured 0.3776 after 728 iterations).
+// Every iteration says which stage it belongs to: 1 .. S while smoothed, then 0 (the problem
+// itself), never back; the figure marks the changes.
+TEST(SmoothingContinuation, IterationsRecordTheirStage) {
+  DdpSolver<CartPoleModel> solver(problemOf(kSettings[0]), cartPoleSwingUpSolverOptions());
+  const SolverResult& r = solver.solve();
+  ASSERT_FALSE(r.history.empty());
+  EXPECT_EQ(r.history.front().smoothing_stage, 1);
+  EXPECT_EQ(r.history.back().smoothing_stage, 0);
+  int stages_seen = 1;
+  for (std::size_t k = 1; k < r.history.size(); ++k) {
+    const int before = r.history[k - 1].smoothing_stage, now = r.history[k].smoothing_stage;
+    EXPECT_TRUE(now == before || now == before + 1 || (before > 0 && now == 0)) << k;
+    stages_seen += now != before ? 1 : 0;
+  }
+  EXPECT_GE(stages_seen, 3);
+  EXPECT_LE(stages_seen, cartPoleSwingUpSolverOptions().smoothing_stages + 1);
+  SolverOptions plain = cartPoleSwingUpSolverOptions();
+  plain.smoothing_stages = 0;
+  DdpSolver<CartPoleModel> unsmoothed(problemOf(kSettings[0]), plain);
+  for (const IterationRecord& e : unsmoothed.solve().history) EXPECT_EQ(e.smoothing_stage, 0);
+}
+
 TEST(SmoothingContinuation, ThePaperSettingsStopHigher) {
   const Setting& huber = kSettings[0];
   DdpSolver<CartPoleModel> paper(problemOf(huber), paperCartPoleSwingUpSolverOptions());

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "io/solver_options_json.hpp"
 
 namespace jetddp {
 namespace {
@@ -35,6 +36,36 @@ TEST(SolverOptionFields, EachNameSetsItsOwnFieldOnly) {
     });
   });
   EXPECT_EQ(fields, 27);
+}
+
+// summary.json's "solver_options": every field by the name --solver-options takes, each value
+// as set; and the library's defaults that docs/library.md quotes.
+TEST(SolverOptionFields, SummaryJsonRecordsEveryFieldAndTheQuotedDefaults) {
+  SolverOptions o;
+  o.max_iterations = 321;
+  o.settle_support = false;
+  o.armijo_fraction = 0.25;
+  const std::string json = solverOptionsJson(o);
+  int fields = 0;
+  forEachSolverOption([&](const char* name, auto) {
+    ++fields;
+    EXPECT_NE(json.find(std::string("\"") + name + "\": "), std::string::npos) << name;
+  });
+  EXPECT_EQ(fields, 27);
+  EXPECT_NE(json.find("\"max_iterations\": 321"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"settle_support\": false"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"armijo_fraction\": 0.25"), std::string::npos) << json;
+  EXPECT_NE(solverOptionsJson(NloptOptions{}).find("\"algorithm\": \"LD_LBFGS\""),
+            std::string::npos);
+  // docs/library.md: "BoxFDDP, 1000 iterations, gradient tolerance 1e-5, cost tolerance 1e-6,
+  // regularisation 0.1, no smoothing continuation".
+  const SolverOptions d;
+  EXPECT_EQ(d.kind, SolverKind::BoxFddp);
+  EXPECT_EQ(d.max_iterations, 1000);
+  EXPECT_EQ(d.gradient_tolerance, 1e-5);
+  EXPECT_EQ(d.cost_tolerance, 1e-6);
+  EXPECT_EQ(d.reg_init, 0.1);
+  EXPECT_EQ(d.smoothing_stages, 0);
 }
 
 TEST(SolverOptionFields, ListsParseAndBadValuesAreRefused) {
