@@ -43,7 +43,9 @@ set_target_properties(jetddp_app_parsers jetddp_program jetddp_builtin_problems
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The commands (app/command_table.cpp lists them), apart from main.cpp so that the tests of the
-# program layer link them.
+# program layer link them, and the Python module runs the comparison, the closed loop and the
+# lambda search they are made of (compareSolvers, closedLoopRun, searchForTarget). Installed as
+# jetddp::commands: a user's own program over the registry (its own problems registered).
 add_library(jetddp_commands STATIC
   command_table.cpp
   solve_command.cpp
@@ -51,14 +53,16 @@ add_library(jetddp_commands STATIC
   grid_command.cpp
   path_command.cpp
   selection_run.cpp
+  target_search.cpp
   mpc_command.cpp
   view_command.cpp)
-target_compile_definitions(jetddp_commands PRIVATE JETDDP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(jetddp_commands PUBLIC jetddp_program PRIVATE jetddp_warnings)
+target_link_libraries(jetddp_commands PUBLIC jetddp_program
+  PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
+set_target_properties(jetddp_commands PROPERTIES EXPORT_NAME commands
+  POSITION_INDEPENDENT_CODE ON)
 
 add_executable(jetddp_cli main.cpp)
 set_target_properties(jetddp_cli PROPERTIES OUTPUT_NAME jetddp
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(jetddp_cli PRIVATE JETDDP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(jetddp_cli PRIVATE jetddp_commands jetddp_builtin_problems jetddp_program
   jetddp_warnings)

@@ -1,6 +1,10 @@
 #include "app/command_table.hpp"
 
+#include <csignal>
+#include <cstdio>
+#include <exception>
 #include <iostream>
+#include <string>
 
 #include "app/compare_command.hpp"
 #include "app/grid_command.hpp"
@@ -10,6 +14,7 @@
 #include "app/view_command.hpp"
 #include "core/data_files.hpp"
 #include "core/error.hpp"
+#include "core/version.hpp"
 
 namespace jetddp {
 
@@ -84,6 +89,53 @@ std::string programUsage() {
       "\n  jetddp <command> --help   flags of a command\n"
       "  jetddp --version          print the version\n";
   return out;
+}
+
+namespace {
+
+int dispatch(int argc, char** argv) {
+  try {
+    if (argc < 2) {
+      std::cerr << "jetddp: missing command (try jetddp solve, or jetddp --help)\n";
+      return 2;
+    }
+    const std::string command = argv[1];
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << programUsage();
+      return 0;
+    }
+    if (command == "--version") {
+      std::cout << "jetddp " << kVersion << "\n";
+      return 0;
+    }
+    if (const CommandEntry* c = findCommand(command)) return c->run(argc, argv, 2);
+    std::cerr << "jetddp: unknown command '" << command << "' (try jetddp --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "jetddp: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+int runProgram(int argc, char** argv) {
+  // A closed pipe (jetddp solve | head -1) and a file-size limit are write errors to report,
+  // not signals to die by.
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
+  const int code = dispatch(argc, argv);
+  // Output that was lost (a full disk, a closed pipe) is a failure, whatever the command did.
+  std::cout.flush();
+  const bool out_lost = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (out_lost) {
+    std::cerr << "jetddp: error: the standard output could not be written (a full disk or a "
+                 "closed pipe); its results are lost\n";
+    return 1;
+  }
+  std::cerr.flush();
+  if (!std::cerr || std::fflush(stderr) != 0 || std::ferror(stderr)) return 1;
+  return code;
 }
 
 }  // namespace jetddp

@@ -14,14 +14,12 @@
 
 namespace jetddp {
 
-namespace {
 void declareCompareFlags(ArgParser& args) {
   args.declare({"--solvers", "LIST",
                 "comma-separated: ddp, ilqr, fddp, boxddp, boxfddp, lbfgs, nlopt:<ALGORITHM>",
                 "boxfddp,fddp,ddp,lbfgs"});
   declareRunFlags(args, "compare");
 }
-}  // namespace
 
 std::string compareUsage() {
   ArgParser args;
@@ -48,16 +46,25 @@ std::string fileSafe(std::string name) {
   return name;
 }
 
+std::string taskWord(const SolveSummary& s) {
+  return s.taskJudged() ? (s.taskReached() ? "reached" : "missed") : "-";
+}
+
+// One column per question a user asks of each solver: did it stop properly (status, the
+// stationarity: the same relative projected gradient for every solver), at what cost, within
+// the bounds (their largest violation), with the task reached, how sparse, how fast.
 std::string table(const std::vector<SolveSummary>& rows) {
   std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-26s %-20s %6s %7s %13s %11s %7s %9s\n", "solver", "status",
-                "iters", "evals", "cost", "task_cost", "zeros", "time_s");
+  char line[320];
+  std::snprintf(line, sizeof line, "%-26s %-20s %6s %7s %13s %11s %9s %9s %8s %7s %9s\n", "solver",
+                "status", "iters", "evals", "cost", "task_cost", "station.", "bound_vio", "task",
+                "zeros", "time_s");
   out += line;
   for (const auto& s : rows) {
-    std::snprintf(line, sizeof line, "%-26s %-20s %6d %7d %13.6e %11.3e %7zu %9.4f\n",
-                  s.solver.c_str(), s.status.c_str(), s.iterations, s.evaluations, s.cost,
-                  s.task_cost, s.zero_controls, s.solve_time_s);
+    std::snprintf(
+        line, sizeof line, "%-26s %-20s %6d %7d %13.6e %11.3e %9.2e %9.2e %8s %7zu %9.4f\n",
+        s.solver.c_str(), s.status.c_str(), s.iterations, s.evaluations, s.cost, s.task_cost,
+        s.stationarity, s.bounds_violation, taskWord(s).c_str(), s.zero_controls, s.solve_time_s);
     out += line;
   }
   return out;
@@ -69,14 +76,16 @@ std::string compareCsv(const std::vector<SolveSummary>& rows,
   out.precision(17);
   out << "solver,status,converged,iterations,evaluations,cost,task_cost,control_cost,"
          "final_state_error,zero_controls,zero_controls_tol,num_controls,max_abs_control,"
-         "bounds_violation,solve_time_s,same_as\n";
+         "bounds_violation,solve_time_s,stationarity,gradient_norm,task_error,task_reached,"
+         "same_as\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const SolveSummary& s = rows[i];
     out << s.solver << ',' << s.status << ',' << (s.converged ? 1 : 0) << ',' << s.iterations << ','
         << s.evaluations << ',' << s.cost << ',' << s.task_cost << ',' << s.control_cost << ','
         << s.final_state_error << ',' << s.zero_controls << ',' << s.zero_controls_tol << ','
         << s.num_controls << ',' << s.max_abs_control << ',' << s.bounds_violation << ','
-        << s.solve_time_s << ',' << same[i] << '\n';
+        << s.solve_time_s << ',' << s.stationarity << ',' << s.gradient_norm << ',' << s.task_error
+        << ',' << (s.taskJudged() ? (s.taskReached() ? "1" : "0") : "") << ',' << same[i] << '\n';
   }
   return out.str();
 }
@@ -124,67 +133,74 @@ std::string convergenceCsv(const std::vector<IterationRecord>& history) {
 
 }  // namespace
 
+Comparison compareSolvers(const ProblemEntry& entry, const ArgParser& args,
+                          const IterationCallback& each) {
+  Comparison c;
+  c.settings = readRunSettings(args, entry);
+  const RunSettings& settings = c.settings;
+  std::vector<SolverChoice> solvers;
+  for (const std::string& name : splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs")))
+    solvers.push_back(SolverChoice::parse(name));
+  if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
+  c.same_as = sameComputations(solvers, settings);
+  const PreparedProblem problem = entry.prepare(args, settings);
+  for (std::size_t i = 0; i < solvers.size(); ++i) {
+    c.solvers.push_back(solvers[i].name);
+    if (!c.same_as[i].empty()) {  // its twin's result, under its own name
+      const std::size_t twin = static_cast<std::size_t>(
+          std::find_if(solvers.begin(), solvers.end(),
+                       [&](const SolverChoice& s) { return s.name == c.same_as[i]; }) -
+          solvers.begin());
+      c.rows.push_back(c.rows[twin]);
+      c.rows.back().solver = solvers[i].name;
+      c.histories.push_back(c.histories[twin]);
+      c.notes +=
+          solvers[i].name + " is the same computation as " + c.same_as[i] + " on this problem (" +
+          whySame(solvers[i].kind, parseSolverKind(c.same_as[i]), settings) + "): solved once\n";
+      continue;
+    }
+    ProblemRun run = problem.solve(solvers[i], {}, each);
+    c.rows.push_back(run.summary);
+    c.histories.push_back(std::move(run.result.history));
+  }
+  c.table = "jetddp compare on " + settings.problem + ", loss " + to_string(settings.control.loss) +
+            "\n" + table(c.rows);
+  return c;
+}
+
+std::vector<OutputFile> comparisonFiles(const std::filesystem::path& dir, const Comparison& c) {
+  std::vector<OutputFile> files;
+  for (std::size_t i = 0; i < c.solvers.size(); ++i)
+    files.push_back(
+        {dir / ("convergence_" + fileSafe(c.solvers[i]) + ".csv"), convergenceCsv(c.histories[i])});
+  files.push_back({dir / "compare.csv", compareCsv(c.rows, c.same_as)});
+  return files;
+}
+
 int runCompareCommand(int argc, const char* const* argv, int first) {
   return runCommand(
       "compare", declareCompareFlags, compareUsage, argc, argv, first, [&](const ArgParser& args) {
-        const ProblemEntry& entry = chosenProblem(args);
-        const RunSettings settings = readRunSettings(args, entry);
-        std::vector<SolverChoice> solvers;
-        for (const std::string& name : splitList(args.value("--solvers", "boxfddp,fddp,ddp,lbfgs")))
-          solvers.push_back(SolverChoice::parse(name));
-        if (solvers.empty()) throw UsageError("--solvers needs at least one solver");
         // Every solve runs before any file is touched: a run that fails part way leaves the
         // previous run's files as they were.
-        std::vector<SolveSummary> rows;
-        std::vector<std::string> convergence;
-        const std::vector<std::string> same = sameComputations(solvers, settings);
-        const PreparedProblem problem = entry.prepare(args, settings);
-        for (std::size_t i = 0; i < solvers.size(); ++i) {
-          if (!same[i].empty()) {  // its twin's result, under its own name
-            const std::size_t twin = static_cast<std::size_t>(
-                std::find_if(solvers.begin(), solvers.end(),
-                             [&](const SolverChoice& c) { return c.name == same[i]; }) -
-                solvers.begin());
-            rows.push_back(rows[twin]);
-            rows.back().solver = solvers[i].name;
-            convergence.push_back(convergence[twin]);
-            continue;
-          }
-          const ProblemRun run = problem.solve(solvers[i], {}, nullptr);
-          rows.push_back(run.summary);
-          convergence.push_back(convergenceCsv(run.result.history));
-        }
-        const std::filesystem::path dir =
-            makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out);
-        std::vector<OutputFile> files;
-        for (std::size_t i = 0; i < solvers.size(); ++i)
-          files.push_back(
-              {dir / ("convergence_" + fileSafe(solvers[i].name) + ".csv"), convergence[i]});
-        files.push_back({dir / "compare.csv", compareCsv(rows, same)});
-        writeFilesTogether(files);
+        const Comparison c = compareSolvers(chosenProblem(args), args);
+        const RunSettings& settings = c.settings;
+        writeFilesTogether(comparisonFiles(
+            makeOutputDirectory(settings.out.empty() ? "jetddp_compare" : settings.out), c));
         if (settings.json) {
           std::cout << "[\n";
-          for (std::size_t i = 0; i < rows.size(); ++i) {
-            std::string json = summaryJson(rows[i]);
+          for (std::size_t i = 0; i < c.rows.size(); ++i) {
+            std::string json = summaryJson(c.rows[i]);
             json.pop_back();  // the trailing newline
-            std::cout << json << (i + 1 < rows.size() ? ",\n" : "\n");
+            std::cout << json << (i + 1 < c.rows.size() ? ",\n" : "\n");
           }
           std::cout << "]\n";
         } else {
-          std::cout << "jetddp compare on " << settings.problem << ", loss "
-                    << to_string(settings.control.loss) << "\n"
-                    << table(rows);
+          std::cout << c.table;
         }
-        // With --json the note goes to stderr: stdout stays one JSON document.
-        for (std::size_t i = 0; i < solvers.size(); ++i)
-          if (!same[i].empty())
-            (settings.json ? std::cerr : std::cout)
-                << solvers[i].name << " is the same computation as " << same[i]
-                << " on this problem ("
-                << whySame(solvers[i].kind, parseSolverKind(same[i]), settings)
-                << "): solved once\n";
+        // With --json the notes go to stderr: stdout stays one JSON document.
+        (settings.json ? std::cerr : std::cout) << c.notes;
         // The program's exit-code contract: 0 only when every solver converged.
-        const bool all_converged = std::all_of(rows.begin(), rows.end(),
+        const bool all_converged = std::all_of(c.rows.begin(), c.rows.end(),
                                                [](const SolveSummary& r) { return r.converged; });
         return all_converged ? 0 : 3;
       });

@@ -30,6 +30,8 @@ std::string perMpcProblem(const std::function<std::string(const ProblemEntry&)>&
   return out;
 }
 
+}  // namespace
+
 void declareMpcFlags(ArgParser& args) {
   args.declare(
       {"--horizon", "N", "knots of the receding horizon",
@@ -54,8 +56,6 @@ void declareMpcFlags(ArgParser& args) {
   declareRunFlags(args, "mpc");
 }
 
-}  // namespace
-
 std::string mpcUsage() {
   ArgParser args;
   declareMpcFlags(args);
@@ -73,58 +73,66 @@ Exit code: 0 goal reached, 3 missed, 2 bad usage, 1 other errors.
 )";
 }
 
+MpcRun closedLoopRun(const ProblemEntry& entry, const ArgParser& args, RunSettings* used) {
+  for (const char* flag : {"--T", "--init"})
+    if (args.has(flag))
+      throw UsageError(std::string(flag) +
+                       " does not apply to mpc (the horizon is --horizon; "
+                       "each cycle starts from the last solution)");
+  if (!entry.mpc)
+    throw UsageError("mpc: --problem " + entry.name + " has no closed loop (choose one of " +
+                     problemsWithMpc() + ")");
+  RunSettings settings = readRunSettings(args, entry);
+  if (!settings.groups.empty())
+    throw UsageError("--groups does not apply to mpc (its problems are built per cycle)");
+  if (settings.solver.isNlopt())
+    throw UsageError("mpc: --solver " + settings.solver.name + " is not a DDP-family solver");
+  MpcSettings m;
+  m.horizon = args.integer("--horizon", entry.mpc_horizon, 2, entry.max_knots);
+  settings.knots = m.horizon;
+  // At most 1e4 s: a million control cycles of the cart-pole (dt 0.01 s), minutes of work.
+  m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e4, true});
+  // Cycles are counted before any is run: --dt 1e-6 with --duration 1e4 would ask for 1e10.
+  const double cycles = std::round(m.duration / settings.dt);
+  if (cycles > kMaxMpcCycles)
+    throw UsageError(concat("--duration ", m.duration, " / --dt ", settings.dt, " = ",
+                            static_cast<long long>(std::min(cycles, 1e18)),
+                            " control cycles, more than the ",
+                            static_cast<long long>(kMaxMpcCycles), " an mpc run may have"));
+  m.iterations = args.integer("--iterations", m.iterations, 1, 100000);
+  m.max_time = args.number("--max-time", m.max_time, {0.0, HUGE_VAL, true});
+  m.mass_error = args.number("--mass-error", 0.0, {-1.0, 100.0, true});
+  m.noise = args.number("--noise", 0.0, nonNegative());
+  m.seed = static_cast<unsigned long long>(args.integer("--seed", 1, 0, INT_MAX));
+  m.push = args.numbers("--push", {});
+  m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0, nonNegative());
+  const std::string reg =
+      args.value("--regularization", entry.mpc_carry_regularization ? "carry" : "restart");
+  if (reg != "carry" && reg != "restart")
+    throw UsageError("--regularization: expected restart or carry, got '" + reg + "'");
+  m.carry_regularization = reg == "carry";
+  MpcRun run = entry.mpc(args, settings, m);
+  if (used != nullptr) *used = std::move(settings);
+  return run;
+}
+
+std::vector<OutputFile> closedLoopFiles(const std::filesystem::path& dir, const MpcRun& run) {
+  std::vector<OutputFile> files = {{dir / "closed_loop.csv", run.closed_loop_csv}};
+  if (!run.scene_json.empty()) files.push_back({dir / "scene.json", run.scene_json});
+  files.push_back({dir / "summary.json", run.summary_json});
+  return files;
+}
+
 int runMpcCommand(int argc, const char* const* argv, int first) {
-  return runCommand(
-      "mpc", declareMpcFlags, mpcUsage, argc, argv, first, [&](const ArgParser& args) {
-        for (const char* flag : {"--T", "--init"})
-          if (args.has(flag))
-            throw UsageError(std::string(flag) +
-                             " does not apply to mpc (the horizon is --horizon; "
-                             "each cycle starts from the last solution)");
-        const ProblemEntry& entry = chosenProblem(args);
-        if (!entry.mpc)
-          throw UsageError("mpc: --problem " + entry.name + " has no closed loop (choose one of " +
-                           problemsWithMpc() + ")");
-        RunSettings settings = readRunSettings(args, entry);
-        if (!settings.groups.empty())
-          throw UsageError("--groups does not apply to mpc (its problems are built per cycle)");
-        if (settings.solver.isNlopt())
-          throw UsageError("mpc: --solver " + settings.solver.name + " is not a DDP-family solver");
-        MpcSettings m;
-        m.horizon = args.integer("--horizon", entry.mpc_horizon, 2, entry.max_knots);
-        settings.knots = m.horizon;
-        // At most 1e4 s: a million control cycles of the cart-pole (dt 0.01 s), minutes of work.
-        m.duration = args.number("--duration", entry.mpc_duration, {0.0, 1e4, true});
-        // Cycles are counted before any is run: --dt 1e-6 with --duration 1e4 would ask for 1e10.
-        const double cycles = std::round(m.duration / settings.dt);
-        if (cycles > kMaxMpcCycles)
-          throw UsageError(concat("--duration ", m.duration, " / --dt ", settings.dt, " = ",
-                                  static_cast<long long>(std::min(cycles, 1e18)),
-                                  " control cycles, more than the ",
-                                  static_cast<long long>(kMaxMpcCycles), " an mpc run may have"));
-        m.iterations = args.integer("--iterations", m.iterations, 1, 100000);
-        m.max_time = args.number("--max-time", m.max_time, {0.0, HUGE_VAL, true});
-        m.mass_error = args.number("--mass-error", 0.0, {-1.0, 100.0, true});
-        m.noise = args.number("--noise", 0.0, nonNegative());
-        m.seed = static_cast<unsigned long long>(args.integer("--seed", 1, 0, INT_MAX));
-        m.push = args.numbers("--push", {});
-        m.push_time = args.number("--push-time", m.push.empty() ? -1.0 : 0.0, nonNegative());
-        const std::string reg =
-            args.value("--regularization", entry.mpc_carry_regularization ? "carry" : "restart");
-        if (reg != "carry" && reg != "restart")
-          throw UsageError("--regularization: expected restart or carry, got '" + reg + "'");
-        m.carry_regularization = reg == "carry";
-        const MpcRun run = entry.mpc(args, settings, m);
-        if (!settings.out.empty()) {
-          const std::filesystem::path dir = makeOutputDirectory(settings.out);
-          std::vector<OutputFile> files = {{dir / "closed_loop.csv", run.closed_loop_csv}};
-          if (!run.scene_json.empty()) files.push_back({dir / "scene.json", run.scene_json});
-          files.push_back({dir / "summary.json", run.summary_json});
-          writeFilesTogether(files);
-        }
-        std::cout << (settings.json ? run.summary_json : run.summary_text);
-        return run.goal_reached ? 0 : 3;
-      });
+  return runCommand("mpc", declareMpcFlags, mpcUsage, argc, argv, first,
+                    [&](const ArgParser& args) {
+                      RunSettings settings;
+                      const MpcRun run = closedLoopRun(chosenProblem(args), args, &settings);
+                      if (!settings.out.empty())
+                        writeFilesTogether(closedLoopFiles(makeOutputDirectory(settings.out), run));
+                      std::cout << (settings.json ? run.summary_json : run.summary_text);
+                      return run.goal_reached ? 0 : 3;
+                    });
 }
 
 }  // namespace jetddp

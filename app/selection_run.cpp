@@ -53,8 +53,25 @@ std::vector<std::vector<int>> parseGroups(const std::string& text,
 
 }  // namespace
 
-int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
-                       const RunSettings& settings) {
+void declareSelectionFlags(ArgParser& args) {
+  args.declare({"--select-joints", "",
+                "(alias --select-controls) the controls the task needs at all: reweighted L1 "
+                "across warm-started solves (needs --loss l1), then a refit on the selected ones",
+                ""});
+  args.declare({"--select-controls", "", "same as --select-joints", ""});
+  args.declare({"--select-rounds", "N", "reweighting rounds of --select-joints at most", "8"});
+  args.declare({"--select-groups", "A+B,C+D",
+                "--select-joints selects these groups of controls (named, '+' within a group) "
+                "as units; the others alone",
+                ""});
+}
+
+bool asksForSelection(const ArgParser& args) {
+  return args.has("--select-joints") || args.has("--select-controls");
+}
+
+SelectionRun selectionFor(const ArgParser& args, const ProblemEntry& entry,
+                          const RunSettings& settings) {
   if (settings.control.loss != LossKind::L1)
     throw UsageError(
         "--select-joints needs --loss l1 (its exact zeros decide the selection), got " +
@@ -83,33 +100,46 @@ int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
     cell.control.lambda = lambdas;
     return pathCellOf(entry.prepare(*parsed, cell).solve(cell.solver, start, nullptr));
   };
-  const ControlSelection selection = selectControls(cells, 0, options);
+  SelectionRun run;
+  run.selection = selectControls(cells, 0, options);
+  const ControlSelection& selection = run.selection;
   const int nu = static_cast<int>(selection.selected.size());
   const SolveSummary& s = selection.final.summary;
-  std::vector<std::string> names;
   for (int j = 0; j < nu; ++j)
     if (selection.selected[static_cast<std::size_t>(j)])
-      names.push_back(j < static_cast<int>(s.control_names.size()) ? s.control_names[j]
-                                                                   : "u" + std::to_string(j));
-  if (!settings.out.empty()) writeCellFolder(settings.out, selection.final);
-  if (settings.json) {
-    std::ostringstream fields;
-    fields << ",\n  \"selected_controls\": " << quotedList(names)
-           << ",\n  \"selection_rounds\": " << selection.rounds.size()
-           << ",\n  \"selection_solves\": " << selection.solves
-           << ",\n  \"selection_time_s\": " << selection.time_s;
-    std::cout << summaryJsonWith(s, fields.str());
-  } else {
-    std::cout << summaryText(s) << "  selection      " << selection.message << "; "
-              << selection.solves << " solves in " << selection.time_s << " s\n"
-              << "  selected       ";
-    for (std::size_t i = 0; i < names.size(); ++i) std::cout << (i ? ", " : "") << names[i];
-    std::cout << "\n  per round      ";
-    for (std::size_t r = 0; r < selection.rounds.size(); ++r)
-      std::cout << (r ? ", " : "") << selection.rounds[r].selected;
-    std::cout << " controls used\n";
-  }
-  return s.converged ? 0 : 3;
+      run.names.push_back(j < static_cast<int>(s.control_names.size()) ? s.control_names[j]
+                                                                       : "u" + std::to_string(j));
+  return run;
+}
+
+std::string SelectionRun::json() const {
+  std::ostringstream fields;
+  fields << ",\n  \"selected_controls\": " << quotedList(names)
+         << ",\n  \"selection_rounds\": " << selection.rounds.size()
+         << ",\n  \"selection_solves\": " << selection.solves
+         << ",\n  \"selection_time_s\": " << selection.time_s;
+  return summaryJsonWith(selection.final.summary, fields.str());
+}
+
+std::string SelectionRun::text() const {
+  std::ostringstream out;
+  out << summaryText(selection.final.summary) << "  selection      " << selection.message << "; "
+      << selection.solves << " solves in " << selection.time_s << " s\n"
+      << "  selected       ";
+  for (std::size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
+  out << "\n  per round      ";
+  for (std::size_t r = 0; r < selection.rounds.size(); ++r)
+    out << (r ? ", " : "") << selection.rounds[r].selected;
+  out << " controls used\n";
+  return out.str();
+}
+
+int solveWithSelection(const ArgParser& args, const ProblemEntry& entry,
+                       const RunSettings& settings) {
+  const SelectionRun run = selectionFor(args, entry, settings);
+  if (!settings.out.empty()) writeCellFolder(settings.out, run.selection.final);
+  std::cout << (settings.json ? run.json() : run.text());
+  return run.selection.final.summary.converged ? 0 : 3;
 }
 
 }  // namespace jetddp

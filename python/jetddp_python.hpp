@@ -4,17 +4,12 @@
 // Dask) and jetddp.plot take like a built-in one; the settings are the program's run flags
 // (loss, beta, lam, T, dt, umin, umax, max_iter, ...) and the entry's own.
 //
+//   #include "app/problem_from_factory.hpp"
 //   #include "python/jetddp_python.hpp"
+//   jetddp::ShootingProblem<Boat> makeBoat(const jetddp::ProblemSettings& s);  // knots, dt, loss
 //   jetddp::ProblemEntry boatEntry() {
-//     jetddp::ProblemEntry e;
-//     e.name = "boat";
-//     e.description = "moor a boat";
-//     e.defaults = [](jetddp::LossKind loss) { ...; return jetddp::defaultsOf(s, o, lo, hi); };
-//     e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
-//       BoatSettings s;  jetddp::takeRunSettings(s, run);
-//       return jetddp::preparedProblem(makeBoatMooring(s), goal, run, jetddp::NoExtras{});
-//     };
-//     return e;
+//     jetddp::FactoryProblem defaults;  defaults.knots = 81;  defaults.dt = 0.05;
+//     return jetddp::problemFromFactory<Boat>("boat", "moor a boat", makeBoat, goal, defaults);
 //   }
 //   PYBIND11_MODULE(my_models, m) { jetddp::python::exposeProblem(m, boatEntry()); }
 //

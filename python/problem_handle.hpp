@@ -16,8 +16,9 @@
 
 namespace jetddp::python {
 
+// A problem entry as the Python object jetddp's functions take.
 struct ProblemHandle {
-  ProblemEntry entry;
+  ProblemEntry entry;  // a built-in problem's or a user's model's
 };
 
 // The name of the factory function: a problem name with '-' as '_'.

@@ -11,12 +11,15 @@
 // explicit Euler; from the origin at rest heading +x to rest at (2, 2) heading +y in 4 s
 // (81 knots, dt 0.05 s), |u| <= 3; control cost lambda * sum l(u; beta) (pseudo-Huber by
 // default), terminal weight 100 on the state. Its scene (a hull moved by px, py, heading, the
-// thrust as an arrow, the mooring) goes with every run, so jetddp.view(r) plays it.
+// thrust as an arrow, the mooring) goes with every run, so jetddp.view(r) plays it. The
+// problem is a plain factory of the run's settings, made an entry by problemFromFactory
+// (app/problem_from_factory.hpp); docs/tutorial.md walks through the same steps.
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/problem_from_factory.hpp"
 #include "costs/control_loss_cost.hpp"
 #include "costs/state_tracking_cost.hpp"
 #include "python/jetddp_python.hpp"
@@ -43,16 +46,10 @@ struct Boat {
   std::vector<std::string> controlNames() const { return {"thrust", "turn"}; }
 };
 
-// What the run settings set: the horizon, the step and the control loss.
-struct BoatSettings {
-  int knots = 81;
-  double dt = 0.05;
-  jetddp::ControlLossSettings control;
-};
-
 Eigen::Vector4d mooring() { return {2.0, 2.0, M_PI / 2, 0.0}; }
 
-jetddp::ShootingProblem<Boat> makeBoatMooring(const BoatSettings& s) {
+// The problem from the run's horizon, step and control loss: a plain factory.
+jetddp::ShootingProblem<Boat> makeBoatMooring(const jetddp::ProblemSettings& s) {
   jetddp::ShootingProblem<Boat> problem(Boat{}, s.knots, s.dt, Eigen::Vector4d::Zero());
   problem.running.push_back(std::make_shared<jetddp::ControlLossCost<4, 4, 2>>(
       Eigen::Vector2d::Zero(), s.control.makeLoss<2>()));
@@ -79,28 +76,18 @@ jetddp::Scene boatScene() {
 }
 
 jetddp::ProblemEntry boatEntry() {
-  jetddp::ProblemEntry e;
-  e.name = "boat";
-  e.description = "moor a boat at rest at (2, 2) heading +y, 81 knots, |u| <= 3";
-  e.default_loss = jetddp::LossKind::PseudoHuber;
-  e.integrator_choice = false;
-  e.defaults = [](jetddp::LossKind loss) {
-    BoatSettings s;
-    s.control.loss = loss;
-    s.control.beta = {1e-2};
-    s.control.lambda = {0.5};
-    jetddp::SolverOptions options;
-    options.max_iterations = 500;
-    return jetddp::defaultsOf(s, options, {-3.0}, {3.0}, jetddp::Integrator::ExplicitEuler);
-  };
-  e.prepare = [](const jetddp::ArgParser&, const jetddp::RunSettings& run) {
-    BoatSettings s;
-    jetddp::takeRunSettings(s, run);
-    return jetddp::withScene<jetddp::ShootingProblem<Boat>>(
-        jetddp::preparedProblem(makeBoatMooring(s), mooring(), run, jetddp::NoExtras{}),
-        boatScene());
-  };
-  return e;
+  jetddp::FactoryProblem defaults;  // what the settings default to
+  defaults.knots = 81;
+  defaults.dt = 0.05;
+  defaults.loss = jetddp::LossKind::PseudoHuber;
+  defaults.beta = {1e-2};
+  defaults.lambda = {0.5};
+  defaults.options.max_iterations = 500;
+  defaults.task_tolerance = 0.01;  // moored: within 1 cm (and 0.01 rad, 0.01 m/s)
+  defaults.scene = boatScene();
+  return jetddp::problemFromFactory<Boat>(
+      "boat", "moor a boat at rest at (2, 2) heading +y, 81 knots, |u| <= 3", makeBoatMooring,
+      mooring(), defaults);
 }
 
 }  // namespace
