@@ -19,15 +19,22 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "app/compare_command.hpp"
 #include "app/grid_file.hpp"
 #include "app/lambda_cells.hpp"
+#include "app/mpc_command.hpp"
 #include "app/run_settings.hpp"
+#include "app/scoped_interrupt.hpp"
+#include "app/selection_run.hpp"
+#include "app/target_search.hpp"
 #include "app/work_limits.hpp"
 #include "core/data_files.hpp"
+#include "core/version.hpp"
 #include "python/problem_handle.hpp"
 #include "view/view_page.hpp"
 
@@ -36,10 +43,13 @@ namespace py = pybind11;
 namespace jetddp::python {
 namespace {
 
-// The run flags of `jetddp solve` (no --out, --json: Python has Result.save) and the entry's own.
-ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& flags) {
+// The flags `declare` declares and the entry's own, parsed (no --out, --json: Python has
+// Result.save and the summary; no --problem: the factory names it).
+template <class Declare>
+ArgParser parsedWith(const ProblemHandle& h, const std::vector<std::string>& flags,
+                     Declare&& declare) {
   ArgParser args;
-  declareRunFlags(args, "solve");
+  declare(args);
   for (const FlagSpec& f : h.entry.flags) args.declare(f);
   std::vector<const char*> argv = {"jetddp", "solve"};
   for (const std::string& f : flags) {
@@ -56,6 +66,28 @@ ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& fl
   if (args.has("--problem"))
     throw UsageError("problem= does not apply: the factory (jetddp.cartpole, ...) names it");
   return args;
+}
+
+// The run flags of `jetddp solve`: one solve's settings.
+ArgParser parsedFlags(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  return parsedWith(h, flags, [](ArgParser& a) { declareRunFlags(a, "solve"); });
+}
+
+bool onMainThread() {
+  const py::module_ threading = py::module_::import("threading");
+  return threading.attr("current_thread")().is(threading.attr("main_thread")());
+}
+
+// Runs the program's own code (a comparison, a closed loop, a lambda search) with the GIL
+// released and Ctrl-C served as the program serves it: on the main thread the program's
+// handlers stand in for Python's while it runs (app/scoped_interrupt.hpp: the running solve
+// stops at its next iteration), and Interrupted becomes KeyboardInterrupt.
+template <class Work>
+auto interruptibly(Work&& work) {
+  std::optional<ScopedInterrupt> handlers;
+  if (onMainThread()) handlers.emplace();
+  py::gil_scoped_release released;
+  return work();
 }
 
 // Set by jetddp.grid when it is interrupted or a cell fails: every solve running in its worker
@@ -146,31 +178,115 @@ std::vector<double> startOf(const py::object& init, int knots) {
   return start;
 }
 
+// What jetddp.Result is made of: summary, arrays, the run folder's texts.
+py::dict resultOf(const PathCell& cell) {
+  const std::size_t knots = static_cast<std::size_t>(cell.summary.knots);
+  const std::size_t nu = static_cast<std::size_t>(cell.nu);
+  py::dict out;
+  out["summary_json"] = summaryJson(cell.summary);
+  out["summary_text"] = summaryText(cell.summary);
+  out["trajectory_csv"] = cell.trajectory_csv ? cell.trajectory_csv() : std::string();
+  out["iterations_csv"] = iterationsCsv(cell.history);
+  out["scene_json"] = cell.scene_json;
+  out["X"] = matrix(cell.states, knots, static_cast<std::size_t>(cell.nx));
+  out["U"] = matrix(cell.controls, knots - 1, nu);
+  if (cell.gains.empty()) {
+    out["K"] = py::none();
+  } else {
+    py::array_t<double> K({knots - 1, nu, static_cast<std::size_t>(cell.ndx)});
+    std::memcpy(K.mutable_data(), cell.gains.data(), cell.gains.size() * 8);
+    out["K"] = K;
+  }
+  out["history"] = historyOf(cell.history);
+  return out;
+}
+
 py::dict solve(const ProblemHandle& h, const std::vector<std::string>& flags,
                const py::object& init, const py::object& callback) {
   const ArgParser args = parsedFlags(h, flags);
   const RunSettings settings = readRunSettings(args, h.entry);
   const std::vector<double> start = startOf(init, settings.knots);
   const PreparedProblem problem = h.entry.prepare(args, settings);
-  const ProblemRun run = solveReleased(problem, settings.solver, start, callback);
-  const std::size_t knots = static_cast<std::size_t>(settings.knots);
-  const std::size_t nu = static_cast<std::size_t>(run.nu);
-  py::dict out;
-  out["summary_json"] = summaryJson(run.summary);
-  out["summary_text"] = summaryText(run.summary);
-  out["trajectory_csv"] = run.trajectory_csv();
-  out["iterations_csv"] = iterationsCsv(run.result.history);
-  out["scene_json"] = run.scene_json;
-  out["X"] = matrix(run.states, knots, static_cast<std::size_t>(run.nx));
-  out["U"] = matrix(run.controls, knots - 1, nu);
-  if (run.gains.empty()) {
-    out["K"] = py::none();
-  } else {
-    py::array_t<double> K({knots - 1, nu, static_cast<std::size_t>(run.ndx)});
-    std::memcpy(K.mutable_data(), run.gains.data(), run.gains.size() * 8);
-    out["K"] = K;
+  return resultOf(pathCellOf(solveReleased(problem, settings.solver, start, callback)));
+}
+
+// `jetddp solve --target-zeros F | --max-task-cost C` (app/target_search.hpp): the shown
+// cell as a result, the search's outcome and every solve as path.csv rows.
+py::dict search(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  const ArgParser args = parsedWith(h, flags, [](ArgParser& a) {
+    declareTargetFlags(a);
+    declareRunFlags(a, "solve");
+  });
+  if (!asksForTarget(args)) throw UsageError("search: give target_zeros= or max_task_cost=");
+  const RunSettings settings = readRunSettings(args, h.entry);
+  const TargetSearch t = interruptibly([&] { return searchForTarget(h.entry, args, settings); });
+  py::dict out = resultOf(t.shown());
+  out["summary_json"] = t.json();
+  out["summary_text"] = t.text();
+  py::list rows;
+  for (const PathCell& cell : t.search.cells) rows.append(pathCsvRow(cell));
+  out["search_rows"] = rows;
+  out["search_csv"] = t.searchCsv();
+  out["succeeded"] = t.succeeded();
+  return out;
+}
+
+// `jetddp solve --select-joints` (app/selection_run.hpp): the refit as a result, the selected
+// controls' names and the rounds.
+py::dict select(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  const ArgParser args = parsedWith(h, flags, [](ArgParser& a) {
+    declareSelectionFlags(a);
+    declareRunFlags(a, "solve");
+  });
+  if (!asksForSelection(args)) throw UsageError("select: give select_joints=True");
+  const RunSettings settings = readRunSettings(args, h.entry);
+  const SelectionRun run = interruptibly([&] { return selectionFor(args, h.entry, settings); });
+  py::dict out = resultOf(run.selection.final);
+  out["summary_json"] = run.json();
+  out["summary_text"] = run.text();
+  out["selected"] = run.names;
+  py::list rounds;
+  for (const SelectionRound& r : run.selection.rounds) rounds.append(r.selected);
+  out["rounds"] = rounds;
+  return out;
+}
+
+// `jetddp compare` (app/compare_command.hpp): every summary, the table, compare.csv and the
+// convergence files by name.
+py::dict compare(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  const ArgParser args = parsedWith(h, flags, [](ArgParser& a) { declareCompareFlags(a); });
+  const Comparison c = interruptibly([&] { return compareSolvers(h.entry, args); });
+  py::list summaries, histories, files;
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    summaries.append(summaryJson(c.rows[i]));
+    histories.append(historyOf(c.histories[i]));
   }
-  out["history"] = historyOf(run.result.history);
+  for (const OutputFile& f : comparisonFiles("", c))
+    files.append(py::make_tuple(f.path.string(), py::bytes(f.text)));
+  py::dict out;
+  out["solvers"] = c.solvers;
+  out["summaries"] = summaries;
+  out["same_as"] = c.same_as;
+  out["histories"] = histories;
+  out["table"] = c.table;
+  out["notes"] = c.notes;
+  out["files"] = files;
+  return out;
+}
+
+// `jetddp mpc` (app/mpc_command.hpp): the closed loop's summary and files.
+py::dict mpc(const ProblemHandle& h, const std::vector<std::string>& flags) {
+  const ArgParser args = parsedWith(h, flags, [](ArgParser& a) { declareMpcFlags(a); });
+  const MpcRun run = interruptibly([&] { return closedLoopRun(h.entry, args); });
+  py::list files;
+  for (const OutputFile& f : closedLoopFiles("", run))
+    files.append(py::make_tuple(f.path.string(), py::bytes(f.text)));
+  py::dict out;
+  out["summary_json"] = run.summary_json;
+  out["summary_text"] = run.summary_text;
+  out["closed_loop_csv"] = run.closed_loop_csv;
+  out["goal_reached"] = run.goal_reached;
+  out["files"] = files;
   return out;
 }
 
@@ -246,10 +362,10 @@ void check(const ProblemHandle& h, const std::vector<std::string>& flags) {
   h.entry.prepare(args, settings);
 }
 
+// The settings of this problem alone: its defaults and its own flags.
 std::string flagHelp(const ProblemHandle& h) {
   ArgParser args;
-  declareRunFlags(args, "solve");
-  for (const FlagSpec& f : h.entry.flags) args.declare(f);
+  declareRunFlags(args, "solve", &h.entry);
   return args.help();
 }
 
@@ -269,6 +385,8 @@ PYBIND11_MODULE(_jetddp, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const OutputError& e) {
       PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const Interrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, concat("jetddp: ", e.what()).c_str());
     }
   });
   py::class_<ProblemHandle>(m, "ProblemHandle")
@@ -290,6 +408,10 @@ PYBIND11_MODULE(_jetddp, m) {
         py::arg("beta"), py::arg("lam"), py::arg("solve") = true);
   m.def("path", &python::path, py::arg("handle"), py::arg("flags"), py::arg("lambdas"),
         py::arg("upwards"), py::arg("both_directions"), py::arg("progress"));
+  m.def("search", &python::search, py::arg("handle"), py::arg("flags"));
+  m.def("select", &python::select, py::arg("handle"), py::arg("flags"));
+  m.def("compare", &python::compare, py::arg("handle"), py::arg("flags"));
+  m.def("mpc", &python::mpc, py::arg("handle"), py::arg("flags"));
   m.def("check", &python::check, py::arg("handle"), py::arg("flags"));
   m.def("flag_help", &python::flagHelp, py::arg("handle"));
   m.def("data_file", &findDataFile, py::arg("relative"));
@@ -334,5 +456,5 @@ PYBIND11_MODULE(_jetddp, m) {
   m.attr("max_axis_values") = kMaxAxisValues;
   m.attr("grid_header") = std::string(kGridHeader);
   m.attr("path_header") = std::string(kPathHeader);
-  m.attr("__version__") = JETDDP_VERSION;
+  m.attr("__version__") = std::string(kVersion);
 }

@@ -3,6 +3,7 @@ before, as `jetddp path` solves it (docs/lambda_paths.md); the rows of its path.
 
     t = jetddp.path(jetddp.cartpole(loss="huber", beta=1e-3), np.logspace(2, -2, 25))
     t["lambda"], t["cost"], t["zero_controls"], t["start"]      # "cold", "forward", "backward"
+    t["task_reached"], t["bounds_violation"], t["repriced"]     # a warm start left as it was
 
 The lambdas are swept from the largest down (a warm start stays in its neighbour's basin, and
 the sparse ones serve the denser problems well); upwards=True sweeps up, both_directions=True
@@ -16,7 +17,8 @@ from .tables import dtype_of, parse_row, table
 
 DTYPE = dtype_of(_jetddp.path_header, {
     "start": "U8", "solves": "i8", "status": "U24", "converged": "?", "iterations": "i8",
-    "zero_controls": "i8", "exact_zero_controls": "i8", "num_controls": "i8"})
+    "zero_controls": "i8", "exact_zero_controls": "i8", "num_controls": "i8",
+    "task_reached": "U1", "repriced": "?"})
 
 
 def path(problem, lambdas, upwards=False, both_directions=False, progress=True, output=None,

@@ -34,8 +34,9 @@ def _text(name, value):
         raise ValueError("%s: expected a str, not bytes (%r)" % (name, value))
     if isinstance(value, dict):
         # solver_options={"armijo_fraction": 0.2, "settle_support": False}: NAME=VALUE pairs.
+        # None: the field as it is (summary.json's null for an infinite max_time_s).
         return ",".join("%s=%s" % (key, int(v) if isinstance(v, bool) else _text(key, v))
-                        for key, v in value.items())
+                        for key, v in value.items() if v is not None)
     if isinstance(value, bool):
         raise ValueError("%s: a switch takes True or False, not a value" % name)
     if isinstance(value, numbers.Real):
@@ -54,29 +55,34 @@ def _text(name, value):
     return ",".join(_text(name, v) for v in items)
 
 
-# Flags of `jetddp solve` that are whole searches, not settings of one solve: not keywords
-# (README, "Python"); each names what does the job from Python.
-PROGRAM_ONLY = {
-    "target_zeros": "the lambda search; from Python, jetddp.path over a range of lambdas "
-                    "finds it (or run `jetddp solve --target-zeros F`)",
-    "max_task_cost": "the lambda search; from Python, jetddp.path over a range of lambdas "
-                     "finds it (or run `jetddp solve --max-task-cost C`)",
-    "exact": "a setting of the lambda search (`jetddp solve --target-zeros F --exact`)",
-    "max_solves": "a setting of the lambda search (`jetddp solve --max-solves N`)",
-    "select_joints": "the control selection (`jetddp solve --select-joints`)",
-    "select_controls": "the control selection (`jetddp solve --select-controls`)",
-    "select_rounds": "a setting of the control selection (`jetddp solve --select-rounds N`)",
-    "select_groups": "a setting of the control selection (`jetddp solve --select-groups G`)",
+# Keywords of jetddp.solve that make it a whole search, not one solve (the flags of `jetddp
+# solve` they are): not settings of a problem.
+SEARCH_KEYWORDS = {
+    "target_zeros": "the lambda search: jetddp.solve(problem, target_zeros=F)",
+    "max_task_cost": "the lambda search: jetddp.solve(problem, max_task_cost=C)",
+    "exact": "a setting of the lambda search: jetddp.solve(problem, target_zeros=F, exact=True)",
+    "max_solves": "a setting of the lambda search: jetddp.solve(problem, target_zeros=F, "
+                  "max_solves=N)",
+    "select_joints": "the control selection: jetddp.solve(problem, select_joints=True)",
+    "select_controls": "the control selection: jetddp.solve(problem, select_controls=True)",
+    "select_rounds": "a setting of the control selection: jetddp.solve(problem, "
+                     "select_joints=True, select_rounds=N)",
+    "select_groups": "a setting of the control selection: jetddp.solve(problem, "
+                     "select_joints=True, select_groups=G)",
 }
+TARGET_KEYWORDS = ("target_zeros", "max_task_cost", "exact", "max_solves")
+SELECTION_KEYWORDS = ("select_joints", "select_controls", "select_rounds", "select_groups")
 
 
-def flags_of(settings):
+def flags_of(settings, search=False):
     """The program's flags for a dict of settings (None and False leave a flag out), each as
-    one word: '--max-iter=500', '--clamp'."""
+    one word: '--max-iter=500', '--clamp'. With `search`, the keywords of a lambda search or a
+    control selection (SEARCH_KEYWORDS) are flags too."""
     flags = []
     for name, value in settings.items():
-        if name in PROGRAM_ONLY:
-            raise ValueError("%s= is not a setting of one solve but %s" % (name, PROGRAM_ONLY[name]))
+        if name in SEARCH_KEYWORDS and not search:
+            raise ValueError("%s= is not a setting of a problem but %s"
+                             % (name, SEARCH_KEYWORDS[name]))
         if value is None or value is False:
             continue
         # NAME=VALUE in one word: a value given to a switch (clamp=1.5) is then the program's

@@ -17,7 +17,32 @@ import numpy as np
 from . import _jetddp
 
 
-class Result:
+class SummaryFields:
+    """The fields of `self.summary` (a dict of summary.json) as attributes too."""
+
+    def __getattr__(self, name):
+        # Only reached for names that are not attributes: the summary's fields.
+        summary = self.__dict__.get("summary")
+        if summary is not None and name in summary:
+            return summary[name]
+        raise AttributeError("%s has no attribute or summary field %r"
+                             % (type(self).__name__, name))
+
+    def __dir__(self):
+        return sorted(set(object.__dir__(self)) | set(self.__dict__.get("summary", {})))
+
+
+def history_array(columns):
+    """The per-iteration columns (name: numpy array) as one structured array."""
+    dtype = [(name, values.dtype) for name, values in columns.items()]
+    n = len(next(iter(columns.values()))) if columns else 0
+    history = np.zeros(n, dtype=dtype)
+    for name, values in columns.items():
+        history[name] = values
+    return history
+
+
+class Result(SummaryFields):
     def __init__(self, raw):
         self.summary = json.loads(raw["summary_json"])
         self.X = raw["X"]
@@ -25,28 +50,13 @@ class Result:
         # K[t] maps a state deviation to a control change: u = U[t] + K[t] (x (-) X[t]);
         # None for NLopt (single shooting has no gains).
         self.K = raw["K"]
-        columns = raw["history"]
-        dtype = [(name, values.dtype) for name, values in columns.items()]
-        n = len(next(iter(columns.values()))) if columns else 0
-        self.history = np.zeros(n, dtype=dtype)
-        for name, values in columns.items():
-            self.history[name] = values
+        self.history = history_array(raw["history"])
         self._text = raw["summary_text"]
         self._files = {"summary.json": raw["summary_json"],
                        "trajectory.csv": raw["trajectory_csv"],
                        "iterations.csv": raw["iterations_csv"]}
         if raw.get("scene_json"):
             self._files["scene.json"] = raw["scene_json"]
-
-    def __getattr__(self, name):
-        # Only reached for names that are not attributes: the summary's fields.
-        summary = self.__dict__.get("summary")
-        if summary is not None and name in summary:
-            return summary[name]
-        raise AttributeError("Result has no attribute or summary field %r" % name)
-
-    def __dir__(self):
-        return sorted(set(object.__dir__(self)) | set(self.summary))
 
     def __str__(self):
         return self._text

@@ -21,12 +21,29 @@ CASES = [
     (lambda: jetddp.cartpole(T=True), ValueError, "flag --T needs a value"),  # True: a switch
     (lambda: jetddp.cartpole(clamp=1.5), ValueError, "flag --clamp takes no value"),
     (lambda: jetddp.cartpole(T=float("nan")), ValueError, "T must be finite"),
-    # The searches are not settings of one solve: the message says what does the job.
-    (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=0.8), ValueError,
-     "target_zeros= is not a setting of one solve but the lambda search"),
-    (lambda: jetddp.solve(jetddp.cartpole(), max_task_cost=1.0), ValueError, "the lambda search"),
-    (lambda: jetddp.solve(jetddp.valkyrie(), select_joints=True), ValueError,
-     "the control selection"),
+    # The searches are keywords of jetddp.solve, not settings of a problem: the message says
+    # where they go; the program's own checks of them are the program's messages.
+    (lambda: jetddp.cartpole(target_zeros=0.8), ValueError,
+     "target_zeros= is not a setting of a problem but the lambda search: "
+     "jetddp.solve(problem, target_zeros=F)"),
+    (lambda: jetddp.valkyrie(select_joints=True), ValueError, "the control selection"),
+    (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=0.8, max_task_cost=1.0), ValueError,
+     "--target-zeros and --max-task-cost exclude each other"),
+    (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=1.5), ValueError,
+     "--target-zeros must be"),
+    (lambda: jetddp.solve(jetddp.cartpole(), exact=True), ValueError,
+     "exact= applies to target_zeros= only"),
+    (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=0.5, init="hold"), ValueError,
+     "init= does not apply to a lambda search"),
+    (lambda: jetddp.solve(jetddp.cartpole(), select_joints=True), ValueError,
+     "--select-joints needs --loss l1"),
+    (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=0.5, select_joints=True), ValueError,
+     "the lambda search and the control selection exclude each other"),
+    (lambda: jetddp.compare(jetddp.cartpole(), []), ValueError, "solvers needs at least one"),
+    (lambda: jetddp.compare(jetddp.cartpole(), ["boxfddp", "newton"]), ValueError, "newton"),
+    (lambda: jetddp.mpc(jetddp.double_integrator()), ValueError,
+     "mpc: --problem double-integrator has no closed loop"),
+    (lambda: jetddp.mpc(jetddp.cartpole(), noise=-1), ValueError, "--noise must be"),
     # Bounded work, as the program bounds it.
     (lambda: jetddp.path(jetddp.cartpole(T=20), np.logspace(-2, 2, 20001), progress=False),
      ValueError, "20001 lambdas, more than the 10000 a path may have"),

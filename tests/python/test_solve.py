@@ -14,7 +14,7 @@ import jetddp
 
 HISTORY_COLUMNS = ("iteration,cost,gap,regularization,step_length,expected_improvement,"
                    "stop_measure,time_s,stationarity,zeros_within_beta,zeros_exact,at_bound,"
-                   "support_changes").split(",")
+                   "support_changes,smoothing_stage").split(",")
 
 
 @pytest.mark.parametrize("kwargs,flags", [
@@ -186,6 +186,26 @@ def test_an_interpreter_without_numpy_borrows_the_build_interpreters_packages():
     cost, numpy_file = done.stdout.split()
     assert float(cost) == jetddp.solve(jetddp.cartpole()).cost
     assert numpy_file.startswith(tuple(jetddp._build.SITE_PACKAGES))
+
+
+def test_numpy_imported_before_jetddp_in_an_interpreter_without_numpy():
+    # The start-up hook of the build's Python folder (python/sitecustomize.py), run as Python
+    # runs it at start-up, in an interpreter with no site packages: numpy first, then jetddp.
+    folder = os.path.dirname(os.path.dirname(jetddp.__file__))
+    assert os.path.isfile(os.path.join(folder, "sitecustomize.py"))
+    done = subprocess.run([sys.executable, "-S", "-c",
+                           "import sys; sys.path.insert(0, %r); import sitecustomize; "
+                           "import numpy, jetddp; print(numpy.__file__)" % folder],
+                          capture_output=True, text=True, env=dict(os.environ))
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip().startswith(tuple(jetddp._build.SITE_PACKAGES))
+
+
+def test_help_lists_the_problems_own_settings_only():
+    cartpole, valkyrie = jetddp.cartpole.__doc__, jetddp.valkyrie.__doc__
+    assert "--urdf" not in cartpole and "--srdf" in valkyrie and "--target" in valkyrie
+    assert "satellite=" not in cartpole and "valkyrie" not in cartpole
+    assert "--T N" in cartpole and "(default 200)" in cartpole, cartpole
 
 
 def test_settings_and_pickling():

@@ -56,3 +56,16 @@ def test_a_user_model_grids_on_dask_like_on_threads():
     np.testing.assert_array_equal(dask["cost"], threads["cost"])
     np.testing.assert_array_equal(dask["zero_controls"], threads["zero_controls"])
     assert list(threads["loss"]) == ["pseudohuber", "pseudohuber", "l1", "l1"]
+
+
+def test_the_boat_reaches_every_command_from_its_plain_factory():
+    # problemFromFactory (app/problem_from_factory.hpp): the task judged, the model's own step
+    # named, and the twins of compare and the lambda search working on a user's model.
+    r = jetddp.solve(jetddp_boat.boat())
+    assert r.task_reached and r.task_tolerance == 0.01 and r.integrator == "the model's own step"
+    c = jetddp.compare(jetddp_boat.boat(), ["boxfddp", "lbfgs"], output="numpy")
+    assert list(c.table["solver"]) == ["boxfddp", "lbfgs"]
+    assert c["boxfddp"].cost == r.cost and (c.table["bounds_violation"] <= 1e-12).all()
+    s = jetddp.solve(jetddp_boat.boat(loss="l1", lam=2.0), target_zeros=0.5, exact=True)
+    assert s.target_met and s.exact_zero_controls >= 0.5 * s.num_controls
+    assert len(s.search) == s.target_solves and s.problem == "boat"
