@@ -45,6 +45,10 @@ find_package(urdfdom REQUIRED)
 # urdfdom parses with TinyXML (its own dependency): the SRDF reader uses it too.
 find_path(JETDDP_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(JETDDP_TINYXML_LIBRARY tinyxml REQUIRED)
+# TinyXML as a target, so that the exported jetddp::urdf names it rather than this machine's
+# path to the library (the installed package's config finds it anew: jetddpConfig.cmake).
+add_library(jetddp_tinyxml::tinyxml UNKNOWN IMPORTED)
+set_target_properties(jetddp_tinyxml::tinyxml PROPERTIES IMPORTED_LOCATION ${JETDDP_TINYXML_LIBRARY})
 
 add_library(jetddp_warnings INTERFACE)
 target_compile_options(jetddp_warnings INTERFACE -Wall -Wextra
@@ -79,8 +83,11 @@ add_library(jetddp_core STATIC
 add_library(jetddp::core ALIAS jetddp_core)
 set_target_properties(jetddp_core PROPERTIES EXPORT_NAME core OUTPUT_NAME jetddp_core)
 target_compile_features(jetddp_core PUBLIC cxx_std_17)
+# core/version.hpp, written from this file's project() line: the version's one source.
+configure_file(core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/core/version.hpp @ONLY)
 target_include_directories(jetddp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${JETDDP_INSTALL_INCLUDE_DIR}>)
 target_include_directories(jetddp_core SYSTEM PUBLIC $<BUILD_INTERFACE:${JETDDP_CERES_INCLUDE_DIR}>)
 target_link_libraries(jetddp_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:jetddp_warnings>)
@@ -107,7 +114,7 @@ add_library(jetddp::urdf ALIAS jetddp_urdf)
 set_target_properties(jetddp_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME jetddp_urdf)
 target_include_directories(jetddp_urdf PRIVATE ${JETDDP_TINYXML_INCLUDE_DIR})
 target_link_libraries(jetddp_urdf PUBLIC jetddp_core urdfdom::urdfdom_model
-  PRIVATE ${JETDDP_TINYXML_LIBRARY} $<BUILD_INTERFACE:jetddp_warnings>)
+  PRIVATE jetddp_tinyxml::tinyxml $<BUILD_INTERFACE:jetddp_warnings>)
 
 # --- view: scene descriptions and the run viewer's self-contained HTML page ---
 # The page inlines view/assets/ (three.js, the viewer): compiled in as string literals, so the
@@ -194,16 +201,36 @@ if(JETDDP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# The API reference (Doxygen, Debian doxygen; scripts/setup --docs): `cmake --build build
+# --target docs` writes build/docs/html, failing on a warning not in docs/api/undocumented.txt.
+find_program(JETDDP_DOXYGEN doxygen)
+find_program(JETDDP_DOC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+configure_file(docs/api/Doxyfile.in ${PROJECT_BINARY_DIR}/docs/Doxyfile @ONLY)
+if(JETDDP_DOXYGEN)
+  add_custom_target(docs COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_api_docs ${PROJECT_BINARY_DIR}
+    COMMENT "API reference in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)
+endif()
+
+# What the README's first command builds (scripts/setup): the program and, when it is built,
+# the Python module with its libraries; nothing for the tests.
+add_custom_target(jetddp_first)
+add_dependencies(jetddp_first jetddp_cli)
+if(JETDDP_BUILD_PYTHON)
+  add_dependencies(jetddp_first _jetddp)
+endif()
+
 # --- install: headers, data, libraries, the program, the package files ---
 install(DIRECTORY core autodiff losses models costs solvers problems io view app
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/generated/core/version.hpp
+  DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR}/core)
 # A user's own Python model module (find_package(jetddp COMPONENTS python)).
 install(FILES python/jetddp_python.hpp python/problem_handle.hpp
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR}/python)
 install(FILES cmake/jetddpPython.cmake DESTINATION ${JETDDP_INSTALL_CMAKE_DIR})
 install(DIRECTORY data/ DESTINATION ${JETDDP_INSTALL_DATA_DIR})
 install(TARGETS jetddp_core jetddp_urdf jetddp_view jetddp_nlopt jetddp_problems jetddp jetddp_app_parsers
-  jetddp_program
+  jetddp_program jetddp_commands
   EXPORT jetddpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -217,3 +244,29 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/jetddpConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/jetddpConfig.cmake ${PROJECT_BINARY_DIR}/jetddpConfigVersion.cmake
   DESTINATION ${JETDDP_INSTALL_CMAKE_DIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+install(FILES README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# --- a Debian package of the whole install: `cpack -G DEB` in the build directory gives
+# jetddp_<version>_<arch>.deb, installed under /usr (scripts/test_deb installs it with apt and
+# runs it). Its run-time libraries (NLopt, urdfdom, TinyXML, OpenMP) are found by
+# dpkg-shlibdeps; what building against the headers needs is recommended.
+set(CPACK_PACKAGE_NAME jetddp)
+set(CPACK_PACKAGE_VENDOR "JetDDP developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "sparsity-inducing optimal control by DDP, differentiated with Ceres Jets")
+set(CPACK_PACKAGE_DESCRIPTION "The method of Dinev, Merkt et al., Sparsity-Inducing Optimal \
+Control via Differential Dynamic Programming (ICRA 2021): the program jetddp, the C++ headers and \
+libraries, the Python package jetddp, and the reference problems' data.")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "JetDDP developers")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+if(JETDDP_BUILD_PYTHON)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "${JETDDP_PYTHON_DEPENDS}")  # the module's interpreter
+endif()
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake, g++, libeigen3-dev, libceres-dev, libnlopt-cxx-dev, \
+liburdfdom-dev, libtinyxml-dev, pybind11-dev, python3-dev, python3-matplotlib")
+include(CPack)
