@@ -101,3 +101,20 @@ endif()
 add_test(NAME package.install_and_consume
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install ${PROJECT_BINARY_DIR})
 set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# The API reference builds with no warning beyond the listed ones (scripts/check_api_docs).
+if(JETDDP_DOXYGEN)
+  add_test(NAME docs.api_reference
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_api_docs ${PROJECT_BINARY_DIR})
+  set_tests_properties(docs.api_reference PROPERTIES TIMEOUT 300)
+endif()
+# docs/tutorial.md as a reader runs it: install, a model of one's own, its program and Python
+# module, every command of the page (scripts/run_tutorial; the build must be <source>/build).
+# And the README quotes the first command's summary as the program prints it
+# (scripts/check_readme). Both use the README's build/.
+if(PROJECT_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build" AND JETDDP_BUILD_PYTHON)
+  add_test(NAME docs.tutorial COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_tutorial)
+  set_tests_properties(docs.tutorial PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  add_test(NAME docs.readme_summary COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_readme README.md
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.readme_summary PROPERTIES TIMEOUT 300)
+endif()
