@@ -182,6 +182,17 @@ set_target_properties(jetddp_core jetddp_urdf jetddp_view jetddp_solver_instance
 
 add_subdirectory(app)
 
+# The API reference (Doxygen, Debian doxygen; scripts/setup --docs): `cmake --build build
+# --target docs` writes build/docs/html, failing on a warning not in docs/api/undocumented.txt;
+# found before tests/ is added, which tests it (docs.api_reference).
+find_program(JETDDP_DOXYGEN doxygen)
+find_program(JETDDP_DOC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+configure_file(docs/api/Doxyfile.in ${PROJECT_BINARY_DIR}/docs/Doxyfile @ONLY)
+if(JETDDP_DOXYGEN)
+  add_custom_target(docs COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_api_docs ${PROJECT_BINARY_DIR}
+    COMMENT "API reference in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)
+endif()
+
 if(JETDDP_BUILD_EXAMPLES OR JETDDP_BUILD_TESTS)
   enable_testing()
 endif()
@@ -199,16 +210,6 @@ if(JETDDP_BUILD_TESTS OR JETDDP_FUZZ)
 endif()
 if(JETDDP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
-endif()
-
-# The API reference (Doxygen, Debian doxygen; scripts/setup --docs): `cmake --build build
-# --target docs` writes build/docs/html, failing on a warning not in docs/api/undocumented.txt.
-find_program(JETDDP_DOXYGEN doxygen)
-find_program(JETDDP_DOC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-configure_file(docs/api/Doxyfile.in ${PROJECT_BINARY_DIR}/docs/Doxyfile @ONLY)
-if(JETDDP_DOXYGEN)
-  add_custom_target(docs COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_api_docs ${PROJECT_BINARY_DIR}
-    COMMENT "API reference in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)
 endif()
 
 # What the README's first command builds (scripts/setup): the program and, when it is built,
