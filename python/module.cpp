@@ -227,7 +227,6 @@ py::dict search(const ProblemHandle& h, const std::vector<std::string>& flags) {
   for (const PathCell& cell : t.search.cells) rows.append(pathCsvRow(cell));
   out["search_rows"] = rows;
   out["search_csv"] = t.searchCsv();
-  out["succeeded"] = t.succeeded();
   return out;
 }
 

@@ -18,7 +18,7 @@ import numpy as np
 from . import _jetddp
 from .problems import Problem, flags_of
 from .result import SummaryFields, history_array
-from .tables import table
+from .tables import dtype_of, parse_row, table
 
 # compare.csv's columns that are not float64.
 _TYPES = {"solver": "U40", "status": "U24", "converged": "?", "iterations": "i8",
@@ -51,15 +51,8 @@ class Comparison:
         self._files = [(name, bytes(text)) for name, text in raw["files"]]
         csv = dict(self._files)["compare.csv"].decode()
         header, *rows = csv.splitlines()
-        dtype = np.dtype([(c, _TYPES.get(c, "f8")) for c in header.split(",")])
-        parsed = []
-        for row in rows:
-            fields = row.split(",")
-            parsed.append(tuple(
-                (f == "1") if dtype[c].kind == "b" else
-                f if dtype[c].kind == "U" else
-                int(f) if dtype[c].kind == "i" else float(f)
-                for c, f in zip(dtype.names, fields)))
+        dtype = dtype_of(header, _TYPES)
+        parsed = [parse_row(row, dtype) for row in rows]
         self.table = table(parsed, dtype, output)
 
     @property

@@ -20,6 +20,7 @@ import numpy as np
 from . import _jetddp
 from .problems import Problem, flags_of
 from .result import SummaryFields
+from .tables import dtype_of, parse_row
 
 
 class ClosedLoop(SummaryFields):
@@ -32,15 +33,9 @@ class ClosedLoop(SummaryFields):
         self._text = raw["summary_text"]
         self._files = [(name, bytes(text)) for name, text in raw["files"]]
         text = raw["closed_loop_csv"]
-        header = text.split("\n", 1)[0].split(",")
-        types = {"status": "U24", "iterations": "i8"}
-        dtype = np.dtype([(c, types.get(c, "f8")) for c in header])
-        rows = []
-        for line in text.splitlines()[1:]:
-            fields = line.split(",")
-            rows.append(tuple(f if dtype[c].kind == "U" else int(f) if dtype[c].kind == "i"
-                              else float(f) for c, f in zip(header, fields)))
-        self.trajectory = np.array(rows, dtype=dtype)
+        header, *rows = text.splitlines()
+        dtype = dtype_of(header, {"status": "U24", "iterations": "i8"})
+        self.trajectory = np.array([parse_row(row, dtype) for row in rows], dtype=dtype)
 
     def __str__(self):
         return self._text
