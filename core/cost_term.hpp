@@ -26,9 +26,9 @@ enum class CostKind { Task, Control };
 template <int NX, int NDX, int NU>
 class CostTerm {
  public:
-  using State = Eigen::Matrix<double, NX, 1>;
-  using Control = Eigen::Matrix<double, NU, 1>;
-  using Derivatives = CostDerivatives<NX, NDX, NU>;
+  using State = Eigen::Matrix<double, NX, 1>;        // x (NX)
+  using Control = Eigen::Matrix<double, NU, 1>;      // u (NU)
+  using Derivatives = CostDerivatives<NX, NDX, NU>;  // the blocks addDerivatives() adds to
 
   virtual ~CostTerm() = default;
 

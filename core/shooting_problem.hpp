@@ -2,6 +2,8 @@
 //
 //   min_U  J = sum_{t=0}^{N-2} dt * sum_i l_i(t, x_t, u_t)  +  sum_j h_j(x_{N-1})
 //   s.t.   x_0 = x0,  x_{t+1} = model.step(x_t, u_t, dt),  lo <= u_t <= hi (optional)
+//          c_k(t, x_t, u_t) = 0 or <= 0 at t = 0 .. N-2 (`constraints`, optional),
+//          c_k(x_{N-1}) = 0 or <= 0 (`terminal_constraints`, optional)
 //
 // N knots (x_0 .. x_{N-1}), N-1 controls. Running terms are integrated over the step
 // (multiplied by dt), the terminal terms are not (docs/problems.md, section 1). Per-knot references
@@ -12,14 +14,18 @@
 //   p.terminal.push_back(goal_cost);
 //   p.setControlBounds(Vec1(-30), Vec1(30));
 //   p.validate();   // solvers call it too; throws InvalidInput naming the culprit
+// A problem with constraints (core/constraint_term.hpp) is solved by the augmented-Lagrangian
+// solver (solvers/augmented_lagrangian.hpp); the DDP solvers alone refuse it.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/constraint_term.hpp"
 #include "core/cost_term.hpp"
 #include "core/error.hpp"
 #include "core/model_traits.hpp"
@@ -40,6 +46,8 @@ struct ShootingProblem {
   using Term = CostTerm<NX, NDX, NU>;
   using TermPtr = std::shared_ptr<const Term>;
   using TrajectoryType = Trajectory<NX, NU>;
+  using Constraint = ConstraintTerm<NX, NDX, NU>;           // a constraint of this problem
+  using ConstraintPtr = std::shared_ptr<const Constraint>;  // as the lists hold it
 
   ShootingProblem(Model model_, int knots_, double dt_, const State& x0_)
       : model(std::move(model_)), knots(knots_), dt(dt_), x0(x0_) {}
@@ -53,6 +61,11 @@ struct ShootingProblem {
   bool has_bounds = false;
   Control lower = Control::Constant(-INFINITY);
   Control upper = Control::Constant(INFINITY);
+  std::vector<ConstraintPtr> constraints;           // at the knots 0 .. N-2, with u_t
+  std::vector<ConstraintPtr> terminal_constraints;  // at x_{N-1}, called with u = 0
+
+  // True when either list holds a constraint (the problem is then for the augmented Lagrangian).
+  bool hasConstraints() const { return !constraints.empty() || !terminal_constraints.empty(); }
 
   void setControlBounds(const Control& lo, const Control& hi) {
     lower = lo;
@@ -75,6 +88,13 @@ struct ShootingProblem {
       require(term != nullptr, "ShootingProblem: a terminal cost term is null");
       term->validate(knots);
     }
+    for (const auto* list : {&constraints, &terminal_constraints})
+      for (const auto& c : *list) {
+        require(c != nullptr, "ShootingProblem: a constraint is null");
+        require(c->rows() >= 1, "ShootingProblem: constraint '", c->name(), "' has ", c->rows(),
+                " rows, expected at least 1");
+        c->validate(knots);
+      }
     if (has_bounds) {
       for (int i = 0; i < NU; ++i) {
         require(!std::isnan(lower[i]) && !std::isnan(upper[i]), "ShootingProblem: control bound ",
@@ -132,6 +152,20 @@ struct ShootingProblem {
     double total = terminalCost(traj.X.back());
     for (int t = 0; t + 1 < knots; ++t) total += runningCost(t, traj.X[t], traj.U[t]);
     return total;
+  }
+
+  // The largest constraint violation along `traj` (infinity norm of |h| and max(0, g) over
+  // every knot and term); 0 without constraints, NaN when a residual is NaN.
+  double constraintViolation(const TrajectoryType& traj) const {
+    double v = 0.0;
+    const auto take = [&v](double knot_violation) {
+      v = std::isnan(knot_violation) || std::isnan(v) ? NAN : std::max(v, knot_violation);
+    };
+    for (const auto& c : constraints)
+      for (int t = 0; t + 1 < knots; ++t) take(c->violation(t, traj.X[t], traj.U[t]));
+    const Control zero = Control::Zero();
+    for (const auto& c : terminal_constraints) take(c->violation(knots - 1, traj.X.back(), zero));
+    return v;
   }
 
   // The cost split into task (state) and control parts, as the reports give them.

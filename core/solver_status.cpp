@@ -13,6 +13,7 @@ std::string to_string(SolverStatus status) {
     case SolverStatus::TimeLimit: return "time_limit";
     case SolverStatus::RoundoffLimited: return "roundoff_limited";
     case SolverStatus::Stalled: return "stalled";
+    case SolverStatus::Infeasible: return "infeasible";
     case SolverStatus::Failed: return "failed";
   }
   return "unknown";

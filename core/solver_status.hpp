@@ -25,12 +25,14 @@ enum class SolverStatus {
   TimeLimit,            // the wall-time budget (SolverOptions::max_time_s) ran out first
   RoundoffLimited,      // (NLopt) no further progress possible in floating point
   Stalled,              // a stopping rule fired but the projected gradient is not small
+  Infeasible,           // (augmented Lagrangian) constraints still violated at the largest penalty
   Failed,               // (NLopt) any other failure, with NLopt's code in the message
                         // (keep Failed last: isSolverStatusName walks the enum up to it)
 };
 
 // "converged", "max_iterations", "line_search_failed", "regularization_limit",
-// "non_finite", "stopped_by_callback", "time_limit", "roundoff_limited", "stalled", "failed".
+// "non_finite", "stopped_by_callback", "time_limit", "roundoff_limited", "stalled", "infeasible",
+// "failed".
 std::string to_string(SolverStatus status);
 // True when `name` is to_string of some status (e.g. a status column read back from a file).
 bool isSolverStatusName(const std::string& name);
@@ -59,6 +61,12 @@ struct IterationRecord {
   // The smoothing continuation's stage the iteration belongs to, 1 .. smoothing_stages (its
   // losses smoothed); 0: the problem itself (every iteration of a solve without smoothing).
   int smoothing_stage = 0;
+  // The constraint violation after the iteration (infinity norm of |h| and max(0, g): the
+  // augmented-Lagrangian solver's inner iterations); 0 for a problem without constraints.
+  double constraint_violation = 0.0;
+  // The augmented Lagrangian's outer iteration the inner iteration belongs to, 1 ..; 0 for a
+  // problem without constraints.
+  int outer_iteration = 0;
 };
 
 // f(name, &IterationRecord::member) for the per-iteration columns, in their order: the one
@@ -79,6 +87,8 @@ void forEachIterationField(F&& f) {
   f("at_bound", &IterationRecord::at_bound);
   f("support_changes", &IterationRecord::support_changes);
   f("smoothing_stage", &IterationRecord::smoothing_stage);
+  f("constraint_violation", &IterationRecord::constraint_violation);
+  f("outer_iteration", &IterationRecord::outer_iteration);
 }
 
 // Where a DDP-family solve spent its wall time (seconds, summed over the iterations): the
@@ -113,6 +123,12 @@ struct SolverResult {
   // counts as satisfied), in cost units per control unit.
   double gradient_norm = NAN;
   double wall_time_s = 0.0;
+  // Constraints (solvers/augmented_lagrangian.hpp): the largest violation at the solution
+  // (infinity norm of |h| and max(0, g)), the largest multiplier |lambda| and the outer
+  // iterations; 0, 0 and 0 for a problem without constraints.
+  double constraint_violation = 0.0;  // the largest violation at the solution
+  double multiplier_norm = 0.0;       // the largest |lambda|
+  int outer_iterations = 0;           // the augmented Lagrangian's outer iterations
   SolvePhaseTimes phases;
   std::vector<IterationRecord> history;
 

@@ -47,6 +47,11 @@ std::string summaryJson(const SolveSummary& s) {
       .field("support_changes_last_10", s.support_changes_recent)
       .field("support_unchanged_iterations", s.support_unchanged_iterations)
       .field("bounds_violation", s.bounds_violation)
+      .field("constraints", s.constraints)
+      .field("constraint_violation", s.constraint_violation)
+      .field("constraint_tolerance", s.constraint_tolerance)
+      .field("multiplier_norm", s.multiplier_norm)
+      .field("outer_iterations", s.outer_iterations)
       .field("umin", s.umin)
       .field("umax", s.umax)
       .field("control_reference", s.control_reference)
@@ -124,6 +129,15 @@ std::string summaryText(const SolveSummary& s) {
     out << " within [" << list(s.umin) << "] .. [" << list(s.umax) << "], bounds violation "
         << s.bounds_violation;
   out << "\n";
+  if (!s.constraints.empty()) {
+    out << "  constraints    ";
+    for (std::size_t i = 0; i < s.constraints.size(); ++i)
+      out << (i ? ", " : "") << s.constraints[i];
+    out << "\n                 violation " << s.constraint_violation
+        << (s.constraint_violation <= s.constraint_tolerance ? " <= " : " > ")
+        << s.constraint_tolerance << ", largest multiplier " << s.multiplier_norm << ", "
+        << s.outer_iterations << " outer iterations\n";
+  }
   for (const auto& [name, values] : s.extras) {
     std::string label = "  " + name;
     label.resize(std::max<std::size_t>(label.size() + 1, 17), ' ');

@@ -6,6 +6,7 @@
 // final_state_error, task_error, task_tolerance, task_reached, zero_controls, zero_controls_tol,
 // exact_zero_controls, num_controls, max_abs_control, support_changes_last_10,
 // support_unchanged_iterations, solve_time_s, state_names, control_names, version, solver_options,
+// constraints, constraint_violation, constraint_tolerance, multiplier_norm, outer_iterations,
 // and more (summaryJson lists them all).
 //
 //   jetddp::SolveSummary s = jetddp::summarize(problem, result, solver.solution(), goal, labels);
@@ -62,6 +63,15 @@ struct SolveSummary {
   double max_abs_control = 0.0;
   double bounds_violation = 0.0;  // largest amount by which a control leaves its box
   std::vector<double> umin, umax;
+  // Constraints (core/constraint_term.hpp): their names ("track_limit (inequality, running)"),
+  // the largest violation at the solution (infinity norm of |h| and max(0, g)), the tolerance
+  // the solve was held to, the largest multiplier and the augmented-Lagrangian outer
+  // iterations; none, 0, NaN, 0 and 0 for a problem without constraints.
+  std::vector<std::string> constraints;   // "name (type, running | terminal)"
+  double constraint_violation = 0.0;      // the largest, at the solution
+  double constraint_tolerance = NAN;      // the violation converged allows; NaN: no constraints
+  double multiplier_norm = 0.0;           // the largest |lambda|
+  int outer_iterations = 0;               // of the augmented Lagrangian
   std::vector<double> control_reference;  // the loss's u_ref (zeros count |u - u_ref|)
   double solve_time_s = 0.0, time_per_iteration_s = 0.0;
   std::vector<std::string> state_names, control_names;

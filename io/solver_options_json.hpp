@@ -12,14 +12,14 @@
 #include <type_traits>
 
 #include "io/json_writer.hpp"
+#include "solvers/augmented_lagrangian_options.hpp"
 #include "solvers/nlopt_options.hpp"
 #include "solvers/solver_option_fields.hpp"
 
 namespace jetddp {
 
 // The DDP family's settings: every SolverOptions field by name.
-inline std::string solverOptionsJson(const SolverOptions& options) {
-  JsonWriter w;
+inline void writeSolverOptions(JsonWriter& w, const SolverOptions& options) {
   forEachSolverOption([&](const char* name, auto member) {
     using Value = std::decay_t<decltype(options.*member)>;
     if constexpr (std::is_same_v<Value, bool>)
@@ -29,6 +29,32 @@ inline std::string solverOptionsJson(const SolverOptions& options) {
     else
       w.field(name, static_cast<double>(options.*member));
   });
+}
+// The same as a JSON object of its own.
+inline std::string solverOptionsJson(const SolverOptions& options) {
+  JsonWriter w;
+  writeSolverOptions(w, options);
+  return w.str();
+}
+
+// A problem with constraints: the inner solves' SolverOptions and, under
+// "augmented_lagrangian", the outer loop's settings.
+inline std::string solverOptionsJson(const SolverOptions& options,
+                                     const AugmentedLagrangianOptions& al) {
+  JsonWriter outer;
+  outer.field("max_outer_iterations", al.max_outer_iterations)
+      .field("constraint_tolerance", al.constraint_tolerance)
+      .field("penalty_initial", al.penalty_initial)
+      .field("penalty_scale", al.penalty_scale)
+      .field("penalty_max", al.penalty_max)
+      .field("violation_decrease", al.violation_decrease)
+      .field("multiplier_max", al.multiplier_max)
+      .field("warm_max_iterations", al.warm_max_iterations);
+  std::string nested;
+  for (char c : outer.str()) nested += c == '\n' ? std::string("\n  ") : std::string(1, c);
+  JsonWriter w;
+  writeSolverOptions(w, options);
+  w.rawField("augmented_lagrangian", nested);
   return w.str();
 }
 

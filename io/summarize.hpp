@@ -12,6 +12,9 @@
 //   support_changes_last_10, support_unchanged_iterations
 //                                   from the result's history (IterationRecord::support_changes)
 //   state_names, control_names      from the model (core/model_names.hpp)
+//   constraints, constraint_violation  the problem's constraint terms and their violation at
+//                                   the trajectory; multiplier_norm, outer_iterations from the
+//                                   result (solvers/augmented_lagrangian.hpp)
 // Problem-specific fields go into `extras` / `name_extras` afterwards.
 //
 //   jetddp::RunLabels labels;  labels.problem = "unicycle";  labels.solver = "boxfddp";
@@ -42,6 +45,9 @@ struct RunLabels {
   // The final state error at which the task counts as reached (SolveSummary::task_tolerance);
   // NaN: not judged.
   double task_tolerance = NAN;
+  // The violation the constraints were held to (AugmentedLagrangianOptions::
+  // constraint_tolerance); NaN: the problem has none.
+  double constraint_tolerance = NAN;
 };
 
 namespace detail {
@@ -120,6 +126,14 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
       s.bounds_violation = std::max(
           {s.bounds_violation, (problem.lower - u).maxCoeff(), (u - problem.upper).maxCoeff()});
   }
+  for (const auto* list : {&problem.constraints, &problem.terminal_constraints})
+    for (const auto& c : *list)
+      s.constraints.push_back(c->name() + " (" + to_string(c->type()) + ", " +
+                              (list == &problem.constraints ? "running" : "terminal") + ")");
+  s.constraint_violation = problem.constraintViolation(traj);
+  s.constraint_tolerance = labels.constraint_tolerance;
+  s.multiplier_norm = result.multiplier_norm;
+  s.outer_iterations = result.outer_iterations;
   for (int i = 0; i < NU && problem.has_bounds; ++i) {
     s.umin.push_back(problem.lower[i]);
     s.umax.push_back(problem.upper[i]);

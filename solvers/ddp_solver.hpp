@@ -61,7 +61,7 @@ class DdpSolver {
   using Callback = std::function<bool(const IterationRecord&)>;
 
   DdpSolver(const Problem& problem, const SolverOptions& options = SolverOptions())
-      : problem_(validated(problem)),
+      : problem_(unconstrained(validated(problem))),
         options_(validated(options)),
         variant_(options_.resolvedVariant()),
         box_(variant_.box_subproblem && problem_.has_bounds),
@@ -104,6 +104,12 @@ class DdpSolver {
             "DdpSolver::setInitialRegularization: needs a finite value >= 0, got ", mu);
     options_.reg_init = mu;
   }
+  // The iteration budget of the next solve (SolverOptions::max_iterations), e.g. a short one
+  // for an inexact inner solve of an outer loop (solvers/augmented_lagrangian.hpp).
+  void setMaxIterations(int iterations) {
+    require(iterations >= 1, "DdpSolver::setMaxIterations: needs at least 1, got ", iterations);
+    options_.max_iterations = iterations;
+  }
   // The regularisation at the end of the last solve.
   double regularization() const { return mu_.value(); }
 
@@ -123,6 +129,15 @@ class DdpSolver {
 
  private:
   using Stage = CostStage<NX, NDX, NU>;
+
+  // A problem with constraints needs their multipliers: AugmentedLagrangianSolver.
+  static const Problem& unconstrained(const Problem& problem) {
+    require(!problem.hasConstraints(), "DdpSolver: the problem has ",
+            problem.constraints.size() + problem.terminal_constraints.size(),
+            " constraint terms; solve it with AugmentedLagrangianSolver "
+            "(solvers/augmented_lagrangian.hpp)");
+    return problem;
+  }
 
   // The problem and the options, validated before any buffer is sized from them.
   template <class T>

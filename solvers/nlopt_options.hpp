@@ -25,12 +25,18 @@ struct NloptOptions {
   double ftol_abs = 0.0;
   double xtol_rel = 0.0;
   int lbfgs_memory = 20;  // L-BFGS pairs kept; 0: NLopt's heuristic (slow for large n)
+  // A problem with constraints (LD_SLSQP; LD_MMA and LD_CCSAQ for inequalities only): NLopt's
+  // tolerance per constraint row, and the violation a converged status allows.
+  double constraint_tolerance = 1e-6;
 
   void validate() const {
     require(max_evaluations > 0, "NloptOptions: max_evaluations must be > 0, got ",
             max_evaluations);
     require(std::isfinite(gradient_tolerance) && gradient_tolerance >= 0.0,
             "NloptOptions: gradient_tolerance must be finite and >= 0, got ", gradient_tolerance);
+    require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0.0,
+            "NloptOptions: constraint_tolerance must be finite and > 0, got ",
+            constraint_tolerance);
     require(ftol_rel >= 0.0 && ftol_abs >= 0.0 && xtol_rel >= 0.0,
             "NloptOptions: tolerances must be >= 0");
     // NLopt allocates the pairs up front (2 m n doubles): a million pairs on the cart-pole

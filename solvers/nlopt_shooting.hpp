@@ -10,7 +10,17 @@
 // Control limits become NLopt bound constraints; a start point outside them is projected.
 // Any gradient-based NLopt algorithm may be named ("LD_LBFGS" default, "LD_MMA",
 // "LD_SLSQP", "LD_TNEWTON_PRECOND_RESTART", "LD_VAR2", ...); derivative-free ones are
-// rejected. Nothing throws out of the objective callback: a non-finite value is recorded,
+// rejected. Constraints of the problem (core/constraint_term.hpp) become NLopt's vector
+// constraints, one row per constraint row and knot, with gradients from the forward
+// sensitivities S_t = dx_t/dU (S_0 = 0, S_{t+1} = Fx_t S_t + Fu_t E_t, E_t selecting u_t):
+//   dc/dU = Cx_t S_t + Cu_t E_t
+// for LD_SLSQP (equalities and inequalities), LD_MMA and LD_CCSAQ (inequalities only); others
+// refuse a constrained problem. Converged then also needs the violation within
+// NloptOptions::constraint_tolerance and the Lagrangian stationary: multipliers of the
+// equalities and near-active inequalities by least squares, the projected residual
+// |dJ/dU + A' lambda| below gradient_tolerance and no inequality multiplier below 0 (Stalled
+// otherwise, Infeasible when NLopt stopped with the constraints violated).
+// Nothing throws out of the objective callback: a non-finite value is recorded,
 // NLopt is told to stop, and the result says so. Return codes map onto SolverStatus.
 //
 //   jetddp::NloptOptions o;  o.algorithm = "LD_LBFGS";  o.max_evaluations = 2000;
@@ -21,6 +31,7 @@
 
 #include <nlopt.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,6 +64,7 @@ class NloptShootingSolver {
     problem_.validate();
     options_.validate();
     traj_ = TrajectoryType(problem_.knots);
+    prepareConstraints();
     support_ = supportTrackerFor(problem_, problem_.has_bounds);
     const std::size_t n = static_cast<std::size_t>(problem_.knots - 1);
     Fx_.resize(n);
@@ -106,6 +118,15 @@ class NloptShootingSolver {
       return result;
     }
     nlopt_set_min_objective(opt, &NloptShootingSolver::objective, this);
+    const std::vector<double> row_tolerance(static_cast<std::size_t>(std::max(rows_[0], rows_[1])),
+                                            options_.constraint_tolerance);
+    if (rows_[kEquality] > 0)
+      nlopt_add_equality_mconstraint(opt, static_cast<unsigned>(rows_[kEquality]),
+                                     &NloptShootingSolver::equalities, this, row_tolerance.data());
+    if (rows_[kInequality] > 0)
+      nlopt_add_inequality_mconstraint(opt, static_cast<unsigned>(rows_[kInequality]),
+                                       &NloptShootingSolver::inequalities, this,
+                                       row_tolerance.data());
     if (problem_.has_bounds) {
       nlopt_set_lower_bounds(opt, lower.data());
       nlopt_set_upper_bounds(opt, upper.data());
@@ -140,11 +161,14 @@ class NloptShootingSolver {
     if (error_.empty()) {
       std::vector<double> g(n);
       evaluate(n, u.data(), g.data());
+      if (problem_.hasConstraints()) lagrangianResidual(n, u.data(), g);
       projected_gradient_ = projectedGradient(n, u.data(), g.data());
       history_.pop_back();  // the check is not one of NLopt's evaluations
     }
     problem_.rollout(traj_);
     result.cost = problem_.cost(traj_);
+    result.constraint_violation = problem_.constraintViolation(traj_);
+    result.multiplier_norm = multiplier_norm_;
     result.evaluations = result.iterations;
     result.stationarity = relativeToStart(projected_gradient_);
     result.gradient_norm = projected_gradient_;
@@ -164,10 +188,20 @@ class NloptShootingSolver {
       r.message = error_ + " (NLopt " + name + ")";
     } else if (code == NLOPT_FTOL_REACHED || code == NLOPT_XTOL_REACHED ||
                code == NLOPT_STOPVAL_REACHED || code == NLOPT_SUCCESS) {
-      const bool stationary = projected_gradient_ <= options_.gradient_tolerance;
-      r.status = stationary ? SolverStatus::Converged : SolverStatus::Stalled;
+      const bool stationary =
+          projected_gradient_ <= options_.gradient_tolerance && !negative_multiplier_;
+      const bool feasible = !(r.constraint_violation > options_.constraint_tolerance);
+      r.status = !feasible    ? SolverStatus::Infeasible
+                 : stationary ? SolverStatus::Converged
+                              : SolverStatus::Stalled;
       r.message = concat("NLopt ", name, ", projected gradient ", projected_gradient_,
-                         stationary ? " <= " : " > ", options_.gradient_tolerance);
+                         projected_gradient_ <= options_.gradient_tolerance ? " <= " : " > ",
+                         options_.gradient_tolerance);
+      if (problem_.hasConstraints())
+        r.message += concat(" (of the Lagrangian",
+                            negative_multiplier_ ? ", an inequality multiplier < 0" : "",
+                            "), constraint violation ", r.constraint_violation,
+                            feasible ? " <= " : " > ", options_.constraint_tolerance);
     } else if (code == NLOPT_MAXEVAL_REACHED || code == NLOPT_MAXTIME_REACHED) {
       r.status = SolverStatus::MaxIterations;
       r.message = concat("NLopt ", name, " after ", history_.size(), " evaluations");
@@ -285,6 +319,141 @@ class NloptShootingSolver {
     return cost;
   }
 
+  static constexpr int kEquality = 0, kInequality = 1;
+  static constexpr int NDX = Traits::NDX;
+
+  // Checks that the algorithm takes the problem's constraints; counts their rows and sizes the
+  // buffers of their gradients once.
+  void prepareConstraints() {
+    if (!problem_.hasConstraints()) return;
+    const auto count = [this](const auto& list, int knots) {
+      for (const auto& c : list)
+        rows_[c->type() == ConstraintType::Equality ? kEquality : kInequality] += c->rows() * knots;
+    };
+    count(problem_.constraints, problem_.knots - 1);
+    count(problem_.terminal_constraints, 1);
+    const std::string& a = options_.algorithm;
+    require(a == "LD_SLSQP" || a == "LD_MMA" || a == "LD_CCSAQ", "NLopt algorithm ", a,
+            " takes no constraints; this problem has ",
+            problem_.constraints.size() + problem_.terminal_constraints.size(),
+            " constraint terms: use LD_SLSQP (or LD_MMA, LD_CCSAQ for inequalities only)");
+    require(rows_[kEquality] == 0 || a == "LD_SLSQP", "NLopt algorithm ", a,
+            " takes inequality constraints only; this problem has ", rows_[kEquality],
+            " equality rows: use LD_SLSQP");
+    int widest = 0;
+    for (const auto* list : {&problem_.constraints, &problem_.terminal_constraints})
+      for (const auto& c : *list) widest = std::max(widest, c->rows());
+    const int n = (problem_.knots - 1) * NU;
+    c_.resize(static_cast<std::size_t>(widest));
+    cx_.resize(static_cast<std::size_t>(widest * NDX));
+    cu_.resize(static_cast<std::size_t>(widest * NU));
+    S_.setZero(NDX, n);
+    S_next_.setZero(NDX, n);
+    ctraj_ = TrajectoryType(problem_.knots);
+  }
+
+  static void equalities(unsigned m, double* result, unsigned n, const double* u, double* grad,
+                         void* data) {
+    constraintsCallback(kEquality, m, result, n, u, grad, data);
+  }
+  static void inequalities(unsigned m, double* result, unsigned n, const double* u, double* grad,
+                           void* data) {
+    constraintsCallback(kInequality, m, result, n, u, grad, data);
+  }
+  static void constraintsCallback(int type, unsigned m, double* result, unsigned n, const double* u,
+                                  double* grad, void* data) {
+    auto* self = static_cast<NloptShootingSolver*>(data);
+    try {
+      self->constraintRows(type, result, n, u, grad);
+      return;
+    } catch (const std::exception& e) {
+      self->error_ = std::string("exception in a constraint: ") + e.what();
+    } catch (...) {
+      self->error_ = "unknown exception in a constraint";
+    }
+    for (unsigned i = 0; i < m; ++i) result[i] = HUGE_VAL;
+    self->stop(grad, m * n);
+  }
+
+  // The rows of one type (equality or inequality), knot by knot (running terms in order, then
+  // terminal ones), and, with `grad` (row-major, rows x n), their gradients by the forward
+  // sensitivities. Allocates nothing: the buffers were sized by prepareConstraints().
+  void constraintRows(int type, double* result, unsigned n, const double* u, double* grad) {
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    const int last = problem_.knots - 1;
+    for (int t = 0; t < last; ++t)
+      for (int i = 0; i < NU; ++i) ctraj_.U[t][i] = u[t * NU + i];
+    ctraj_.X[0] = problem_.x0;
+    if (grad != nullptr) S_.setZero();
+    int row = 0;
+    const auto rowsAt = [&](const auto& list, int t, const typename Traits::Control& ut) {
+      for (const auto& c : list) {
+        if ((c->type() == ConstraintType::Equality ? kEquality : kInequality) != type) continue;
+        const int r = c->rows();
+        c->residualJacobian(t, ctraj_.X[t], ut, c_.data(), cx_.data(), cu_.data());
+        for (int i = 0; i < r; ++i) result[row + i] = c_[static_cast<std::size_t>(i)];
+        if (grad != nullptr) {
+          Eigen::Map<RowMajor> G(grad + static_cast<std::size_t>(row) * n, r, n);
+          const Eigen::Map<const Eigen::MatrixXd> Cx(cx_.data(), r, NDX);
+          const Eigen::Map<const Eigen::MatrixXd> Cu(cu_.data(), r, NU);
+          G.setZero();
+          // x_t depends on u_0 .. u_{t-1} only; u_t enters through Cu (none at the terminal knot).
+          G.leftCols(t * NU).noalias() = Cx * S_.leftCols(t * NU);
+          if (t < last) G.middleCols(t * NU, NU) = Cu;
+        }
+        row += r;
+      }
+    };
+    for (int t = 0; t < last; ++t) {
+      rowsAt(problem_.constraints, t, ctraj_.U[t]);
+      if (grad == nullptr) {
+        ctraj_.X[t + 1] = problem_.model.step(ctraj_.X[t], ctraj_.U[t], problem_.dt);
+        continue;
+      }
+      DynamicsDerivatives<Model>::firstOrder(problem_.model, ctraj_.X[t], ctraj_.U[t], problem_.dt,
+                                             ctraj_.X[t + 1], Fx_[t], Fu_[t]);
+      S_next_.leftCols((t + 1) * NU).noalias() = Fx_[t] * S_.leftCols((t + 1) * NU);
+      S_next_.middleCols(t * NU, NU) += Fu_[t];
+      S_.leftCols((t + 1) * NU) = S_next_.leftCols((t + 1) * NU);
+    }
+    rowsAt(problem_.terminal_constraints, last, Traits::Control::Zero());
+  }
+
+  // dJ/dU into the Lagrangian's gradient dJ/dU + A' lambda at the solution: lambda by least
+  // squares over the equality rows and the inequality rows within the tolerance of active
+  // (the others' multipliers are 0 by complementarity); records |lambda|_inf and whether an
+  // inequality multiplier came out below 0 (a point that is not a KKT point).
+  void lagrangianResidual(unsigned n, const double* u, std::vector<double>& g) {
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    std::vector<double> value[2], jac[2];
+    for (int type : {kEquality, kInequality}) {
+      value[type].resize(static_cast<std::size_t>(rows_[type]));
+      jac[type].resize(static_cast<std::size_t>(rows_[type]) * n);
+      if (rows_[type] > 0) constraintRows(type, value[type].data(), n, u, jac[type].data());
+    }
+    std::vector<int> active_ineq;
+    for (int i = 0; i < rows_[kInequality]; ++i)
+      if (value[kInequality][static_cast<std::size_t>(i)] >= -options_.constraint_tolerance)
+        active_ineq.push_back(i);
+    const int m = rows_[kEquality] + static_cast<int>(active_ineq.size());
+    multiplier_norm_ = 0.0;
+    negative_multiplier_ = false;
+    if (m == 0) return;
+    Eigen::MatrixXd At(n, m);  // columns: the active rows' gradients
+    const Eigen::Map<const RowMajor> Aeq(jac[kEquality].data(), rows_[kEquality], n);
+    const Eigen::Map<const RowMajor> Ain(jac[kInequality].data(), rows_[kInequality], n);
+    At.leftCols(rows_[kEquality]) = Aeq.transpose();
+    for (std::size_t k = 0; k < active_ineq.size(); ++k)
+      At.col(rows_[kEquality] + static_cast<int>(k)) = Ain.row(active_ineq[k]).transpose();
+    Eigen::Map<Eigen::VectorXd> grad(g.data(), n);
+    const Eigen::VectorXd lambda = At.colPivHouseholderQr().solve(-grad);
+    grad += At * lambda;
+    multiplier_norm_ = lambda.size() ? lambda.cwiseAbs().maxCoeff() : 0.0;
+    const double scale = std::max(1.0, multiplier_norm_);
+    for (std::size_t k = 0; k < active_ineq.size(); ++k)
+      negative_multiplier_ |= lambda[rows_[kEquality] + static_cast<int>(k)] < -1e-6 * scale;
+  }
+
   // |g|_inf with a component that a bound it pushes against makes optimal counted as zero.
   double projectedGradient(unsigned n, const double* u, const double* g) const {
     double largest = 0.0;
@@ -306,6 +475,12 @@ class NloptShootingSolver {
 
   Problem problem_;
   NloptOptions options_;
+  int rows_[2] = {0, 0};             // constraint rows: equality, inequality
+  std::vector<double> c_, cx_, cu_;  // one term's residual and Jacobians at one knot
+  Eigen::MatrixXd S_, S_next_;       // the sensitivities dx_t/dU (NDX x n)
+  TrajectoryType ctraj_;             // the constraints' rollout
+  double multiplier_norm_ = 0.0;
+  bool negative_multiplier_ = false;
   nlopt_algorithm algorithm_;
   TrajectoryType traj_;
   std::vector<typename Traits::MatXX> Fx_;

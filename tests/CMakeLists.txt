@@ -53,6 +53,9 @@ jetddp_add_test(test_solvers
   solvers/quadrotor_flight_test.cpp
   solvers/warm_start_test.cpp
   solvers/lambda_path_test.cpp)
+jetddp_add_test(test_constraints
+  constraints/constraint_derivatives_test.cpp
+  constraints/augmented_lagrangian_test.cpp)
 # Its own program: scripts/test_threads builds it alone under ThreadSanitizer.
 jetddp_add_test(test_threads
   solvers/thread_count_test.cpp)
