@@ -221,7 +221,7 @@ if(JETDDP_BUILD_PYTHON)
 endif()
 
 # --- install: headers, data, libraries, the program, the package files ---
-install(DIRECTORY core autodiff losses models costs solvers problems io view app
+install(DIRECTORY core autodiff losses models costs constraints solvers problems io view app
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_BINARY_DIR}/generated/core/version.hpp
   DESTINATION ${JETDDP_INSTALL_INCLUDE_DIR}/core)

@@ -36,6 +36,7 @@ void ArgParser::declare(const FlagSpec& flag) {
   if (values_.count(flag.name) || switches_.count(flag.name)) return;
   flags_.push_back(flag);
   (flag.meta.empty() ? switches_ : values_).insert(flag.name);
+  if (flag.repeatable) repeatable_.insert(flag.name);
 }
 
 std::vector<std::string> ArgParser::givenFlags() const {
@@ -49,7 +50,8 @@ std::string ArgParser::help() const {
   std::string out;
   for (const FlagSpec& f : flags_) {
     std::string head = "  " + f.name + (f.meta.empty() ? "" : " " + f.meta);
-    std::string text = f.help + (f.fallback.empty() ? "" : " (default " + f.fallback + ")");
+    std::string text = f.help + (f.fallback.empty() ? "" : " (default " + f.fallback + ")") +
+                       (f.repeatable ? " (repeatable)" : "");
     // Greedy word wrap of the text into the column right of the flag.
     std::vector<std::string> lines(1);
     std::stringstream words(text);
@@ -83,13 +85,18 @@ void ArgParser::parse(int argc, const char* const* argv, int first) {
       has_inline = true;
     }
     const bool known = switches_.count(arg) || values_.count(arg);
-    if (known && given_.count(arg)) throw UsageError("flag " + arg + " is given twice");
+    const bool again = known && given_.count(arg) > 0;
+    if (again && !repeatable_.count(arg)) throw UsageError("flag " + arg + " is given twice");
+    // A repeatable flag's values are joined with commas (FlagSpec::repeatable).
+    const auto store = [&](const std::string& value) {
+      given_[arg] = again ? given_[arg] + "," + value : value;
+    };
     if (switches_.count(arg)) {
       if (has_inline) throw UsageError("flag " + arg + " takes no value");
       given_[arg] = "";
     } else if (values_.count(arg)) {
       if (has_inline) {
-        given_[arg] = inline_value;
+        store(inline_value);
       } else {
         if (i + 1 >= argc) throw UsageError("flag " + arg + " needs a value");
         const std::string next = argv[i + 1];
@@ -97,7 +104,7 @@ void ArgParser::parse(int argc, const char* const* argv, int first) {
         // "-1" are values).
         if (next.rfind("--", 0) == 0)
           throw UsageError("flag " + arg + " needs a value, got the flag " + next);
-        given_[arg] = argv[++i];
+        store(argv[++i]);
       }
     } else {
       throw UsageError(arg.rfind("-", 0) == 0 ? "unknown flag '" + arg + "'"

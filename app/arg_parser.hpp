@@ -46,6 +46,9 @@ struct FlagSpec {
   std::string meta;      // "R" for a value; "" for a switch
   std::string help;      // what it does
   std::string fallback;  // the default, as shown in the help ("" for none)
+  // May be given more than once: the values are joined with commas, in order
+  // ("--obstacle 1,0,1,0.2 --obstacle 0,1,1,0.2" reads as "1,0,1,0.2,0,1,1,0.2").
+  bool repeatable = false;
 };
 
 class ArgParser {
@@ -71,7 +74,7 @@ class ArgParser {
 
  private:
   std::vector<FlagSpec> flags_;
-  std::set<std::string> values_, switches_;
+  std::set<std::string> values_, switches_, repeatable_;
   std::map<std::string, std::string> given_;
 };
 

@@ -54,18 +54,25 @@ std::string taskWord(const SolveSummary& s) {
 // stationarity: the same relative projected gradient for every solver), at what cost, within
 // the bounds (their largest violation), with the task reached, how sparse, how fast.
 std::string table(const std::vector<SolveSummary>& rows) {
+  // A problem with constraints gets their violation too (infinity norm of |h| and max(0, g)).
+  const bool constrained = !rows.empty() && !rows.front().constraints.empty();
   std::string out;
   char line[320];
-  std::snprintf(line, sizeof line, "%-26s %-20s %6s %7s %13s %11s %9s %9s %8s %7s %9s\n", "solver",
-                "status", "iters", "evals", "cost", "task_cost", "station.", "bound_vio", "task",
-                "zeros", "time_s");
+  std::snprintf(line, sizeof line, "%-26s %-20s %6s %7s %13s %11s %9s %9s %8s %7s %9s%s\n",
+                "solver", "status", "iters", "evals", "cost", "task_cost", "station.", "bound_vio",
+                "task", "zeros", "time_s", constrained ? " constr_vio" : "");
   out += line;
   for (const auto& s : rows) {
-    std::snprintf(
-        line, sizeof line, "%-26s %-20s %6d %7d %13.6e %11.3e %9.2e %9.2e %8s %7zu %9.4f\n",
-        s.solver.c_str(), s.status.c_str(), s.iterations, s.evaluations, s.cost, s.task_cost,
-        s.stationarity, s.bounds_violation, taskWord(s).c_str(), s.zero_controls, s.solve_time_s);
+    std::snprintf(line, sizeof line, "%-26s %-20s %6d %7d %13.6e %11.3e %9.2e %9.2e %8s %7zu %9.4f",
+                  s.solver.c_str(), s.status.c_str(), s.iterations, s.evaluations, s.cost,
+                  s.task_cost, s.stationarity, s.bounds_violation, taskWord(s).c_str(),
+                  s.zero_controls, s.solve_time_s);
     out += line;
+    if (constrained) {
+      std::snprintf(line, sizeof line, " %10.2e", s.constraint_violation);
+      out += line;
+    }
+    out += "\n";
   }
   return out;
 }
@@ -77,7 +84,7 @@ std::string compareCsv(const std::vector<SolveSummary>& rows,
   out << "solver,status,converged,iterations,evaluations,cost,task_cost,control_cost,"
          "final_state_error,zero_controls,zero_controls_tol,num_controls,max_abs_control,"
          "bounds_violation,solve_time_s,stationarity,gradient_norm,task_error,task_reached,"
-         "same_as\n";
+         "constraint_violation,same_as\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const SolveSummary& s = rows[i];
     out << s.solver << ',' << s.status << ',' << (s.converged ? 1 : 0) << ',' << s.iterations << ','
@@ -85,7 +92,8 @@ std::string compareCsv(const std::vector<SolveSummary>& rows,
         << s.final_state_error << ',' << s.zero_controls << ',' << s.zero_controls_tol << ','
         << s.num_controls << ',' << s.max_abs_control << ',' << s.bounds_violation << ','
         << s.solve_time_s << ',' << s.stationarity << ',' << s.gradient_norm << ',' << s.task_error
-        << ',' << (s.taskJudged() ? (s.taskReached() ? "1" : "0") : "") << ',' << same[i] << '\n';
+        << ',' << (s.taskJudged() ? (s.taskReached() ? "1" : "0") : "") << ','
+        << s.constraint_violation << ',' << same[i] << '\n';
   }
   return out.str();
 }

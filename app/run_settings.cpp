@@ -225,6 +225,18 @@ void declareRunFlags(ArgParser& args, const std::string& command, const ProblemE
        "the task counts as reached when its error is at most E (the final state's "
        "distance from the goal, unless the problem measures its task otherwise)",
        perProblem(entries, [](const ProblemEntry& e) { return format(e.task_tolerance); })});
+  args.declare({"--constraint-tol", "E",
+                "a problem with constraints (--track-limit, --terminal-equality, ...) converges "
+                "only with their violation (infinity norm of |h| and max(0, g)) at most E",
+                "1e-06"});
+  args.declare({"--max-outer-iter", "N",
+                "outer iterations of the augmented Lagrangian (each a warm-started inner solve) "
+                "for a problem with constraints",
+                "30"});
+  args.declare({"--penalty-init", "RHO",
+                "the augmented Lagrangian's first penalty on every constraint (raised tenfold "
+                "while a violation falls less than fourfold)",
+                "1"});
   args.declare({"--out", "DIR", "output directory", ""});
   args.declare({"--json", "", "the summary as JSON on stdout", ""});
   args.declare({"--verbose", "", "one line per iteration on stderr (DDP family)", ""});
@@ -329,6 +341,12 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
   s.integrator_label = problem.integrator_label;
   s.zero_tol = args.number("--zero-tol", 1e-2, nonNegative());
   s.task_tolerance = args.number("--task-tolerance", problem.task_tolerance, nonNegative());
+  s.constraints.constraint_tolerance =
+      args.number("--constraint-tol", s.constraints.constraint_tolerance, positive());
+  s.constraints.penalty_initial =
+      args.number("--penalty-init", s.constraints.penalty_initial, positive());
+  s.constraints.max_outer_iterations =
+      args.integer("--max-outer-iter", s.constraints.max_outer_iterations, 1, 100000);
   s.groups = args.value("--groups", "");
   if (args.has("--groups") && s.groups.empty())
     throw UsageError("--groups needs at least one group");

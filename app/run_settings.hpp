@@ -23,6 +23,7 @@
 #include "io/output_files.hpp"
 #include "models/integrators.hpp"
 #include "problems/control_loss_settings.hpp"
+#include "solvers/augmented_lagrangian_options.hpp"
 #include "solvers/nlopt_options.hpp"
 #include "solvers/solver_options.hpp"
 
@@ -37,6 +38,8 @@ struct RunSettings {
   SolverChoice solver;
   SolverOptions options;
   NloptOptions nlopt;
+  // The outer loop of a problem with constraints (--constraint-tol, --max-outer-iter).
+  AugmentedLagrangianOptions constraints;
   ControlLossSettings control;
   int knots = 0;
   double dt = 0.0;

@@ -24,6 +24,7 @@
 #include "io/summarize.hpp"
 #include "io/trajectory_csv.hpp"
 #include "models/integrators.hpp"
+#include "solvers/augmented_lagrangian.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/nlopt_shooting.hpp"
 #include "solvers/warm_start.hpp"
@@ -214,21 +215,31 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
       SolverOptions options =
           !start.empty() || use_states_from_file ? warmStartOptions(s.options) : s.options;
       options.kind = solver.kind;
-      options_json = solverOptionsJson(options);
-      DdpSolver<Model> ddp(p, options);
-      ddp.setCallback(stopOnSignal(callback));
-      run.result = ddp.solve(initial, use_states);
-      throwIfInterrupted();
-      *trajectory = ddp.solution();
-      for (int t = 0; t + 1 < p.knots; ++t) {
-        // Row-major, as numpy reads it.
-        const auto& K = ddp.feedbackGain(t);
-        for (int i = 0; i < K.rows(); ++i)
-          for (int j = 0; j < K.cols(); ++j) run.gains.push_back(K(i, j));
+      const auto take = [&](auto& ddp) {
+        ddp.setCallback(stopOnSignal(callback));
+        run.result = ddp.solve(initial, use_states);
+        throwIfInterrupted();
+        *trajectory = ddp.solution();
+        for (int t = 0; t + 1 < p.knots; ++t) {
+          // Row-major, as numpy reads it.
+          const auto& K = ddp.feedbackGain(t);
+          for (int i = 0; i < K.rows(); ++i)
+            for (int j = 0; j < K.cols(); ++j) run.gains.push_back(K(i, j));
+        }
+      };
+      if (p.hasConstraints()) {
+        options_json = solverOptionsJson(options, s.constraints);
+        AugmentedLagrangianSolver<Model> al(p, options, s.constraints);
+        take(al);
+      } else {
+        options_json = solverOptionsJson(options);
+        DdpSolver<Model> ddp(p, options);
+        take(ddp);
       }
     } else {
       NloptOptions options = s.nlopt;
       options.algorithm = solver.nlopt_algorithm;
+      options.constraint_tolerance = s.constraints.constraint_tolerance;
       options_json = solverOptionsJson(options);
       NloptShootingSolver<Model> nlopt(p, options);
       nlopt.setCallback(stopOnSignal(callback));
@@ -239,6 +250,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     RunLabels labels;
     labels.solver_options_json = std::move(options_json);
     labels.task_tolerance = s.task_tolerance;
+    if (p.hasConstraints()) labels.constraint_tolerance = s.constraints.constraint_tolerance;
     labels.problem = s.problem;
     labels.solver = solver.name;
     labels.integrator = s.integrator_label.empty() ? to_string(s.integrator) : s.integrator_label;

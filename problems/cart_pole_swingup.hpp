@@ -3,6 +3,9 @@
 //   T = 200 knots, dt = 0.01 s, explicit Euler, x0 = [0, 0, 0, 0], goal [0, pi, 0, 0],
 //   Q = 0 on running knots, Qf = 100 I, |u| <= 30 N, control cost lambda * sum l(u; beta)
 //   with R = 0 (default: Huber, beta 1e-3, lambda 25).
+// Beyond the paper: a finite track, |p| <= track_limit at the knots 0 .. N-2, and the goal as a
+// terminal equality instead of the penalty (terminal_equality), both constraints for
+// solvers/augmented_lagrangian.hpp.
 //
 //   jetddp::CartPoleSwingUpSettings s;  s.control.loss = jetddp::LossKind::L2;
 //   auto problem = jetddp::makeCartPoleSwingUp(s);
@@ -12,6 +15,8 @@
 #include <cmath>
 #include <memory>
 
+#include "constraints/state_bounds_constraint.hpp"
+#include "constraints/state_equality_constraint.hpp"
 #include "core/error.hpp"
 #include "core/shooting_problem.hpp"
 #include "costs/control_loss_cost.hpp"
@@ -29,6 +34,10 @@ struct CartPoleSwingUpSettings {
   Integrator integrator = Integrator::ExplicitEuler;
   double terminal_weight = 100.0;
   double force_limit = 30.0;
+  // Constraints (solved by the augmented Lagrangian): |p| <= track_limit at every knot
+  // (infinite: none), and the goal reached exactly instead of the terminal penalty.
+  double track_limit = INFINITY;   // m; infinite: no track constraint
+  bool terminal_equality = false;  // the goal as an equality, without the terminal penalty
   ControlLossSettings control;
   CartPole model;
 };
@@ -80,8 +89,16 @@ inline CartPoleProblem makeCartPoleSwingUp(const CartPoleSwingUpSettings& s = {}
   using Space = CartPoleModel::StateSpace;
   problem.running.push_back(std::make_shared<ControlLossCost<4, 4, 1>>(
       Eigen::Matrix<double, 1, 1>::Zero(), s.control.makeLoss<1>()));
-  problem.terminal.push_back(std::make_shared<StateTrackingCost<Space, 1>>(
-      cartPoleGoal(), Eigen::Vector4d::Constant(s.terminal_weight)));
+  if (s.terminal_equality)
+    problem.terminal_constraints.push_back(stateEquality<Space, 1>(cartPoleGoal(), "goal"));
+  else
+    problem.terminal.push_back(std::make_shared<StateTrackingCost<Space, 1>>(
+        cartPoleGoal(), Eigen::Vector4d::Constant(s.terminal_weight)));
+  require(s.track_limit > 0.0, "cart-pole: track limit must be > 0, got ", s.track_limit);
+  if (std::isfinite(s.track_limit))
+    problem.constraints.push_back(
+        stateBounds<Space, 1, 1>({0}, Eigen::Matrix<double, 1, 1>(-s.track_limit),
+                                 Eigen::Matrix<double, 1, 1>(s.track_limit), "track_limit"));
   problem.setControlBounds(Eigen::Matrix<double, 1, 1>(-s.force_limit),
                            Eigen::Matrix<double, 1, 1>(s.force_limit));
   return problem;

@@ -14,10 +14,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "constraints/state_bounds_constraint.hpp"
 #include "core/shooting_problem.hpp"
 #include "costs/control_loss_cost.hpp"
 #include "costs/frame_pose_hold_cost.hpp"
@@ -41,6 +43,9 @@ struct TreeReachSettings {
   double hold_weight = 1e3;
   double limit_weight = 1e3;
   double limit_margin = 0.01;
+  // The joint limits as constraints (lo <= q <= hi at every knot, the terminal one included;
+  // the augmented Lagrangian) instead of the soft penalty of limit_weight.
+  bool hard_joint_limits = false;
   double velocity_weight = 1e3;
   double control_limit = 50.0;
   ControlLossSettings control;
@@ -72,17 +77,30 @@ TreeReachProblem<NQ> makeTreeReach(const std::shared_ptr<const KinematicTree>& t
   model.coordinate_names = tree->coordinateNames();
   TreeReachProblem<NQ> problem(model, s.knots, s.dt, x0);
   auto limits = std::make_shared<JointLimitCost<NQ>>(*tree, s.limit_weight, s.limit_margin);
+  if (s.hard_joint_limits) {
+    std::array<int, NQ> index;
+    Eigen::Matrix<double, NQ, 1> lo, hi;
+    for (int i = 0; i < NQ; ++i) {
+      index[static_cast<std::size_t>(i)] = i;
+      lo[i] = tree->lower(i);  // +-inf for the floating base and continuous joints: no row
+      hi[i] = tree->upper(i);
+    }
+    using Space = typename TreeReachProblem<NQ>::StateSpace;
+    auto hard = stateBounds<Space, NQ, NQ>(index, lo, hi, "joint_limits");
+    problem.constraints.push_back(hard);
+    problem.terminal_constraints.push_back(hard);
+  }
   for (const std::string& link : s.hold_links) {
     auto hold = std::make_shared<FramePoseHoldCost<NQ>>(tree, link, q0, s.hold_weight);
     problem.running.push_back(hold);
     problem.terminal.push_back(hold);
   }
-  problem.running.push_back(limits);
+  if (!s.hard_joint_limits) problem.running.push_back(limits);
   problem.running.push_back(std::make_shared<ControlLossCost<2 * NQ, 2 * NQ, NQ>>(
       Eigen::Matrix<double, NQ, 1>::Zero(), s.control.makeLoss<NQ>()));
   problem.terminal.push_back(
       std::make_shared<FramePositionCost<NQ>>(tree, s.reach_link, s.target, s.reach_weight));
-  problem.terminal.push_back(limits);
+  if (!s.hard_joint_limits) problem.terminal.push_back(limits);
   problem.terminal.push_back(std::make_shared<JointVelocityCost<NQ>>(s.velocity_weight));
   problem.setControlBounds(Eigen::Matrix<double, NQ, 1>::Constant(-s.control_limit),
                            Eigen::Matrix<double, NQ, 1>::Constant(s.control_limit));

@@ -249,15 +249,26 @@ def draw_run(directory, output=None):
                     summary.get("realtime_factor", float("nan"))))
     else:
         task = summary.get("task_reached")
-        title = "%s on %s: %s after %s iterations, cost %.4g; %s of %s controls zero%s" % (
+        title = "%s on %s: %s after %s iterations, cost %.4g; %s of %s controls zero%s%s" % (
             summary.get("solver", "?"), summary.get("problem", "?"), summary.get("status", "?"),
             summary.get("iterations", "?"), summary.get("cost", float("nan")),
             summary.get("zero_controls", "?"), summary.get("num_controls", "?"),
-            "" if task is None else "; task " + ("reached" if task else "missed"))
+            "" if task is None else "; task " + ("reached" if task else "missed"),
+            "; constraint violation %.2g" % summary["constraint_violation"]
+            if summary.get("constraints") else "")
     fig.suptitle(title, fontsize=11)
 
+    # A state limit the problem names (summary.json's track_limit: the cart's |p| <= P) is
+    # drawn on the axis of its state, dashed, so an active constraint shows as a trajectory
+    # lying along it.
+    track = summary.get("track_limit")
     for ax, (group, label) in zip(axes, state_groups):
         plot_lines(ax, t, x[:, group], [state_names[k] for k in group], step=False)
+        if track is not None and any(state_names[k] == "p" for k in group):
+            for value in (-track, track):
+                ax.axhline(value, color="tab:red", linestyle="--", linewidth=0.9)
+            ax.text(t[0], track, " track limit |p| <= %g m" % track, color="tab:red",
+                    fontsize=8, va="bottom")
         ax.set_ylabel(label, fontsize=9)
         ax.set_xlabel("time (s)")
     row = len(state_groups)

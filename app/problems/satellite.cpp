@@ -4,6 +4,7 @@
 
 #include "app/closed_loop.hpp"
 #include "app/run_solver.hpp"
+#include "app/sphere_flags.hpp"
 #include "problems/satellite_tracking.hpp"
 #include "view/model_scenes.hpp"
 
@@ -61,7 +62,11 @@ ProblemEntry satelliteEntry() {
              {"--reference", "PATH",
               "per-knot tracking reference CSV (default: the generated 4 stages, "
               "as in data/satellite/com_tracking_reference.csv)",
-              ""}};
+              ""},
+             {"--keep-out", "X,Y,Z,R",
+              "a sphere (centre and radius in m) that the centre of mass may not enter, a "
+              "constraint (the augmented Lagrangian around the chosen solver)",
+              "", true}};
   e.defaults = [](LossKind loss) {
     SatelliteTrackingSettings s;
     s.control.loss = loss;
@@ -78,6 +83,9 @@ ProblemEntry satelliteEntry() {
     std::vector<RigidBodyState> references;
     SatelliteProblem problem = makeSatelliteTracking(s, &references);
     applyBounds(problem, run);
+    for (const auto& c : keepOutSpheresFrom<RigidBodyStateSpace, kSatelliteThrusters>(
+             args, "--keep-out", 0, "keep_out"))
+      problem.constraints.push_back(c);
     const Scene scene = sceneOf(problem, references);
     return withScene<SatelliteProblem>(
         preparedProblem(std::move(problem), references.back(), run, satelliteExtras), scene);
@@ -89,6 +97,10 @@ ProblemEntry satelliteEntry() {
   e.mpc_carry_regularization = true;  // its reg_init (10) would damp every cycle's 3 steps
   e.mpc_duration = SatelliteTrackingSettings{}.knots * SatelliteTrackingSettings{}.dt + 10.0;
   e.mpc = [](const ArgParser& args, const RunSettings& run, const MpcSettings& m) {
+    if (args.has("--keep-out"))
+      throw UsageError(
+          "mpc: --keep-out applies to solve, compare, grid and path (the closed "
+          "loop has no constraints yet)");
     SatelliteTrackingSettings s;
     takeRunSettings(s, run);  // knots: the window
     s.urdf = args.value("--urdf", "");

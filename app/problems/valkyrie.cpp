@@ -40,7 +40,11 @@ ProblemEntry valkyrieEntry() {
       {"--urdf", "PATH", "the robot (default: the shipped data/valkyrie/valkyrie.urdf)", ""},
       {"--srdf", "PATH", "SRDF with the joint group (default: the URDF's path with .srdf)", ""},
       {"--group", "G", "SRDF group giving floating base and joint order", "whole_body"},
-      {"--target", "X,Y,Z", "right palm target in m", "0.5,0.2,0.9"}};
+      {"--target", "X,Y,Z", "right palm target in m", "0.5,0.2,0.9"},
+      {"--hard-joint-limits", "",
+       "the URDF's joint limits as constraints (the augmented Lagrangian around the chosen "
+       "solver) instead of the soft penalty",
+       ""}};
   e.defaults = [](LossKind loss) {
     const TreeReachSettings s = valkyrieReachSettings(loss);
     return defaultsOf(s, valkyrieReachSolverOptions(), {-s.control_limit}, {s.control_limit},
@@ -49,6 +53,7 @@ ProblemEntry valkyrieEntry() {
   e.prepare = [](const ArgParser& args, const RunSettings& run) {
     TreeReachSettings s = valkyrieReachSettings(run.control.loss);
     takeRunSettings(s, run);
+    s.hard_joint_limits = args.has("--hard-joint-limits");
     const std::vector<double> target = args.numbers("--target", {});
     if (!target.empty()) {
       if (target.size() != 3)

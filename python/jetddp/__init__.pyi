@@ -65,6 +65,11 @@ class Result:
     exact_zero_controls: int
     num_controls: int
     bounds_violation: float
+    constraints: List[str]
+    constraint_violation: float
+    constraint_tolerance: Optional[float]
+    multiplier_norm: float
+    outer_iterations: int
     solver_options: Dict[str, Any]
     version: str
     def __getattr__(self, name: str) -> Any: ...

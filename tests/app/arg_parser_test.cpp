@@ -39,6 +39,19 @@ TEST(ArgParser, ReadsValuesSwitchesAndNegativeNumbers) {
   EXPECT_EQ(a.givenFlags(), (std::vector<std::string>{"--T", "--beta", "--json"}));
 }
 
+TEST(ArgParser, RepeatableFlagsJoinTheirValuesInOrder) {
+  ArgParser args;
+  args.declare({"--obstacle", "X,Y,Z,R", "a sphere", "", true});
+  args.declare({"--T", "N", "knots", "200"});
+  const std::vector<const char*> argv = {"prog", "--obstacle", "1,0,1,0.2",
+                                         "--T",  "5",          "--obstacle=0,1,1,0.3"};
+  args.parse(static_cast<int>(argv.size()), argv.data(), 1);
+  EXPECT_EQ(args.numbers("--obstacle", {}), (std::vector<double>{1, 0, 1, 0.2, 0, 1, 1, 0.3}));
+  EXPECT_NE(args.help().find("(repeatable)"), std::string::npos);
+  const std::vector<const char*> twice = {"prog", "--T", "5", "--T", "6"};
+  EXPECT_THROW(args.parse(static_cast<int>(twice.size()), twice.data(), 1), UsageError);
+}
+
 TEST(ArgParser, RefusesMalformedCommandLines) {
   EXPECT_EQ(parseError({"--gamma", "1"}), "unknown flag '--gamma'");
   EXPECT_EQ(parseError({"3"}), "unexpected argument '3'");

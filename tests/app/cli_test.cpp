@@ -94,7 +94,9 @@ TEST(Cli, ThreadsGiveTheSameSummaryBitwise) {
     return kept;
   };
   for (const std::string problem : {"--problem satellite --T 300 --max-iter 15",
-                                    "--max-iter 60 --solver-options thread_min_work_s=0"}) {
+                                    "--max-iter 60 --solver-options thread_min_work_s=0",
+                                    "--track-limit 0.8 --loss l1 --lambda 0.025 "
+                                    "--solver-options thread_min_work_s=0"}) {
     const ProgramRun one = run("solve " + problem + " --threads 1 --json");
     const ProgramRun two = run("solve " + problem + " --threads 2 --json");
     ASSERT_NE(one.out.find("\"cost\""), std::string::npos) << one.out;
@@ -260,6 +262,92 @@ TEST(Cli, CompareRunsEverySolverOnTheSameProblem) {
   EXPECT_EQ(json.out.front(), '[');
   EXPECT_NE(json.out.find("\"solver\": \"lbfgs\""), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+// The cart on a finite track (an augmented-Lagrangian solve around BoxFDDP): the limit holds
+// and is active, the goal is reached, the L1 loss keeps exact zeros, and the files say so.
+TEST(Cli, CartPoleOnAFiniteTrack) {
+  const std::string dir = "cli_track_limit";
+  std::filesystem::remove_all(dir);
+  const ProgramRun r = run("solve --track-limit 0.8 --loss l1 --lambda 0.025 --json --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"converged\""), std::string::npos) << r.out;
+  EXPECT_LE(jsonNumber(r.out, "constraint_violation"), 1e-6);
+  EXPECT_EQ(jsonNumber(r.out, "constraint_tolerance"), 1e-6);
+  EXPECT_GE(jsonNumber(r.out, "outer_iterations"), 2);
+  EXPECT_GT(jsonNumber(r.out, "multiplier_norm"), 0.0);
+  EXPECT_GE(jsonNumber(r.out, "exact_zero_controls"), 100);
+  EXPECT_EQ(jsonNumber(r.out, "track_limit"), 0.8);
+  EXPECT_NE(r.out.find("\"task_reached\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("track_limit (inequality, running)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"augmented_lagrangian\""), std::string::npos) << r.out;
+  // The cart reaches the end of the track and stays on it.
+  std::ifstream traj(dir + "/trajectory.csv");
+  std::string line;
+  std::getline(traj, line);
+  double widest = 0.0;
+  while (std::getline(traj, line)) {
+    std::stringstream row(line);
+    std::string t, p;
+    std::getline(row, t, ',');
+    std::getline(row, p, ',');
+    widest = std::max(widest, std::abs(std::stod(p)));
+  }
+  EXPECT_LE(widest, 0.8 + 1e-6);
+  EXPECT_GE(widest, 0.8 - 1e-3);  // active: the unconstrained swing-up goes to 0.98 m
+  std::ifstream iterations(dir + "/iterations.csv");
+  std::getline(iterations, line);
+  EXPECT_NE(line.find("constraint_violation"), std::string::npos) << line;
+  std::filesystem::remove_all(dir);
+
+  // Without constraints the fields are there and say so.
+  const ProgramRun plain = run("solve --json");
+  EXPECT_EQ(jsonNumber(plain.out, "constraint_violation"), 0.0);
+  EXPECT_EQ(jsonNumber(plain.out, "outer_iterations"), 0.0);
+  EXPECT_EQ(plain.out.find("constraints    "), std::string::npos);
+}
+
+TEST(Cli, ConstraintsThatCannotHoldOrDoNotApply) {
+  // 0.4 m of track does not leave room to swing up in 2 s: the goal as an equality is reported
+  // infeasible with what is left of it.
+  const ProgramRun r = run("solve --track-limit 0.4 --terminal-equality --loss l1 --lambda 0.025");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("infeasible: the constraints stay violated by"), std::string::npos) << r.out;
+  const ProgramRun lbfgs = run("solve --track-limit 0.8 --solver lbfgs");
+  EXPECT_EQ(lbfgs.code, 2);
+  EXPECT_NE(lbfgs.out.find("use LD_SLSQP"), std::string::npos) << lbfgs.out;
+  EXPECT_EQ(run("solve --track-limit -1").code, 2);
+  EXPECT_EQ(run("solve --track-limit 0.5 --problem pendulum").code, 2);
+  EXPECT_EQ(run("mpc --track-limit 0.5").code, 2);
+  EXPECT_EQ(run("solve --track-limit 0.8 --constraint-tol 0").code, 2);
+}
+
+// The other problems' constraints: a quadrotor around two spheres on its straight path and
+// above the ground, the satellite around a sphere on its path, Valkyrie within its hard limits.
+TEST(Cli, ObstaclesKeepOutZonesAndHardJointLimits) {
+  const ProgramRun quad =
+      run("solve --problem quadrotor --obstacle 0.5,0.25,0.15,0.1 --obstacle 0.8,0.4,0.25,0.08 "
+          "--min-altitude 0 --json");
+  ASSERT_EQ(quad.code, 0) << quad.out;
+  EXPECT_LE(jsonNumber(quad.out, "constraint_violation"), 1e-6);
+  EXPECT_GT(jsonNumber(quad.out, "multiplier_norm"), 0.0);  // an obstacle is in the way
+  EXPECT_NE(quad.out.find("obstacle_2 (inequality, running)"), std::string::npos) << quad.out;
+  EXPECT_EQ(run("solve --problem quadrotor --obstacle 0.5,0.25,0.15").code, 2);
+  EXPECT_EQ(run("solve --problem quadrotor --obstacle 0.5,0.25,0.15,0").code, 2);
+  EXPECT_EQ(run("solve --problem quadrotor --min-altitude 0.5").code, 2);  // start is at 0
+
+  const ProgramRun sat = run("solve --problem satellite --keep-out 2.5,0,5,0.3 --json");
+  ASSERT_EQ(sat.code, 0) << sat.out;
+  EXPECT_LE(jsonNumber(sat.out, "constraint_violation"), 1e-6);
+  EXPECT_GT(jsonNumber(sat.out, "multiplier_norm"), 0.0);
+  EXPECT_GE(jsonNumber(sat.out, "zero_controls") / jsonNumber(sat.out, "num_controls"), 0.95);
+  EXPECT_NE(sat.out.find("\"task_reached\": true"), std::string::npos) << sat.out;
+
+  const ProgramRun valkyrie = run("solve --problem valkyrie --hard-joint-limits --json");
+  ASSERT_EQ(valkyrie.code, 0) << valkyrie.out;
+  EXPECT_LE(jsonNumber(valkyrie.out, "constraint_violation"), 1e-6);
+  EXPECT_EQ(jsonNumber(valkyrie.out, "joint_limit_violation"), 0.0);
+  EXPECT_NE(valkyrie.out.find("joint_limits (inequality, terminal)"), std::string::npos);
 }
 
 TEST(Cli, SolveWithNloptAndBadAlgorithms) {

@@ -14,7 +14,7 @@ import jetddp
 
 HISTORY_COLUMNS = ("iteration,cost,gap,regularization,step_length,expected_improvement,"
                    "stop_measure,time_s,stationarity,zeros_within_beta,zeros_exact,at_bound,"
-                   "support_changes,smoothing_stage").split(",")
+                   "support_changes,smoothing_stage,constraint_violation,outer_iteration").split(",")
 
 
 @pytest.mark.parametrize("kwargs,flags", [
@@ -250,3 +250,19 @@ def test_a_loss_added_in_one_file_is_a_setting_too(program_json):
     assert (r.cost, r.zero_controls, r.status) == (ref["cost"], ref["zero_controls"],
                                                    ref["status"])
     assert r.loss == "logcosh"
+
+
+def test_constraints_from_python_equal_the_program(program_json):
+    # The cart on a finite track and a quadrotor around two spheres (a flat list: 4 numbers
+    # each), as the program solves them; the history carries the violation per iteration.
+    r = jetddp.solve(jetddp.cartpole(loss="l1", lam=0.025, track_limit=0.8))
+    ref = program_json("--loss", "l1", "--lambda", "0.025", "--track-limit", "0.8")
+    assert (r.status, r.cost, r.outer_iterations, r.constraint_violation) == (
+        ref["status"], ref["cost"], ref["outer_iterations"], ref["constraint_violation"])
+    assert r.converged and r.constraint_violation <= 1e-6 and np.abs(r.X[:, 0]).max() <= 0.8 + 1e-6
+    assert r.history["constraint_violation"][-1] == pytest.approx(r.constraint_violation)
+    assert r.history["constraint_violation"].max() > 1e-6  # inner iterates left the track
+    quad = jetddp.solve(jetddp.quadrotor(obstacle=[0.5, 0.25, 0.15, 0.1, 0.8, 0.4, 0.25, 0.08]))
+    assert quad.converged and len(quad.constraints) == 2 and quad.multiplier_norm > 0
+    with pytest.raises(ValueError, match="4 numbers per sphere"):
+        jetddp.solve(jetddp.quadrotor(obstacle=[0.5, 0.25, 0.15]))
