@@ -81,24 +81,26 @@ struct KinkedLoss {
   }
   // The interval [lower, upper] of u_i that the pieces touching u_i span: the closure of the
   // piece that contains u_i, or of the two that meet where u_i sits on a breakpoint (the kink,
-  // or -b and b). No loss on the control: the whole line.
+  // or z - b and z + b). No loss on the control: the whole line.
+  // Why in u, not in y = u - z: a control held on a breakpoint is set to exactly z + b (these
+  // bounds), and (z + b) - z need not be b in floating point when z != 0 (a quadrotor's hover
+  // thrust): compared in y, a control on the outer breakpoint could read as inside the well,
+  // get the well alone as its box, and be held on the breakpoint for ever.
   void touchingPieces(int i, double u, double& lower, double& upper) const {
     lower = -INFINITY;
     upper = INFINITY;
     if (slope[i] == 0.0) return;
-    const double y = u - center[i], b = width[i];
-    // The breakpoints in y: 0 (b == 0), or -b and b.
-    const double left = b > 0.0 ? -b : 0.0, right = b > 0.0 ? b : 0.0;
-    if (y > right)
+    const double z = center[i], b = width[i];
+    // The breakpoints in u: z (b == 0), or z - b and z + b.
+    const double left = b > 0.0 ? z - b : z, right = b > 0.0 ? z + b : z;
+    if (u > right)
       lower = right;
-    else if (y > left)
+    else if (u > left)
       lower = left;
-    if (y < left)
+    if (u < left)
       upper = left;
-    else if (y < right)
+    else if (u < right)
       upper = right;
-    lower += center[i];
-    upper += center[i];
   }
   bool any() const { return (slope.array() > 0.0).any(); }
 };
