@@ -115,6 +115,7 @@ GridConfiguration gridConfiguration(const ArgParser& args, const ProblemEntry& e
   c.add("smoothing_ratio", shortest(s.options.smoothing_ratio));
   c.add("smoothing_tol", shortest(s.options.smoothing_tolerance));
   c.add("smoothing_iter", std::to_string(s.options.smoothing_stage_iterations));
+  c.add("smoothing_always", s.options.smoothing_always ? "1" : "0");
   c.add("init", s.init.name());
   c.add("clamp", s.options.clamp_controls ? "1" : "0");
   c.add("zero_tol", shortest(s.zero_tol));

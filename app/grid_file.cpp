@@ -17,12 +17,13 @@ namespace jetddp {
 
 const char* const kGridHeader =
     "loss,beta,lambda,status,iterations,cost,task_cost,control_cost,zero_controls,"
-    "zero_controls_tol,final_state_error,solve_time_s,converged,max_abs_control";
+    "zero_controls_tol,final_state_error,solve_time_s,converged,max_abs_control,bounds_violation,"
+    "task_reached";
 
 namespace {
 
 constexpr const char* kPrefix = "# jetddp grid configuration: ";
-constexpr std::size_t kFields = 14;
+constexpr std::size_t kFields = 16;
 
 std::string escaped(const std::string& text) {
   std::string out;
@@ -92,12 +93,14 @@ std::string rowProblem(const std::string& line) {
   } catch (const InvalidInput&) {
     return concat("'", f[0], "' is not a loss");
   }
-  for (std::size_t i : {1u, 2u, 5u, 6u, 7u, 10u, 11u, 13u})
+  for (std::size_t i : {1u, 2u, 5u, 6u, 7u, 10u, 11u, 13u, 14u})
     if (!isNumber(f[i])) return concat("field ", i + 1, " '", f[i], "' is not a number");
   if (!isSolverStatusName(f[3])) return concat("'", f[3], "' is not a solver status");
   for (std::size_t i : {4u, 8u, 9u})
     if (!isCount(f[i])) return concat("field ", i + 1, " '", f[i], "' is not a count");
   if (f[12] != "0" && f[12] != "1") return concat("converged must be 0 or 1, got '", f[12], "'");
+  if (f[15] != "0" && f[15] != "1" && !f[15].empty())
+    return concat("task_reached must be 0, 1 or empty, got '", f[15], "'");
   return "";
 }
 
@@ -170,7 +173,8 @@ std::string gridRow(LossKind loss, double beta, double lambda, const SolveSummar
       << number(s.cost) << ',' << number(s.task_cost) << ',' << number(s.control_cost) << ','
       << s.zero_controls << ',' << s.zero_controls_tol << ',' << number(s.final_state_error) << ','
       << number(s.solve_time_s) << ',' << (s.converged ? 1 : 0) << ',' << number(s.max_abs_control)
-      << '\n';
+      << ',' << number(s.bounds_violation) << ','
+      << (s.taskJudged() ? (s.taskReached() ? "1" : "0") : "") << '\n';
   return out.str();
 }
 

@@ -1,8 +1,11 @@
 // The file `jetddp grid` writes and `--resume` reads back:
 //
 //   # jetddp grid configuration: version=0.2.0; problem=cartpole; solver=boxfddp; T=200; ...
-//   loss,beta,lambda,status,iterations,cost,...,converged,max_abs_control      (kGridHeader)
-//   huber,0.001,25,converged,412,0.3281,...,1,30
+//   loss,beta,lambda,status,iterations,cost,...,converged,max_abs_control,bounds_violation,task_reached
+//   huber,0.001,25,converged,412,0.3281,...,1,30,0,1                           (kGridHeader)
+//
+// bounds_violation: the largest amount by which a control leaves its box (0 within it);
+// task_reached: 1 or 0 by the problem's own task check, empty where the problem judges none.
 //
 // The configuration line records every setting that changes a cell's result (problem and
 // its flags, solver, horizon, bounds, tolerances, curvature, initial guess, warm start, the

@@ -197,6 +197,10 @@ void declareRunFlags(ArgParser& args, const std::string& command, const ProblemE
                 defaultOf(entries, [](const ProblemDefaults& d) {
                   return format(d.options.smoothing_tolerance);
                 })});
+  args.declare({"--smoothing-always", "",
+                "the smoothing continuation also where a running task cost curves the state at "
+                "the start (a tracking cost; skipped there by default)",
+                ""});
   args.declare({"--smoothing-iter", "N", "iterations per smoothing stage at most",
                 defaultOf(entries, [](const ProblemDefaults& d) {
                   return std::to_string(d.options.smoothing_stage_iterations);
@@ -311,6 +315,7 @@ RunSettings readRunSettings(const ArgParser& args, const ProblemEntry& problem,
       args.number("--smoothing-tol", d.options.smoothing_tolerance, {0.0, 1.0});
   s.options.smoothing_stage_iterations =
       args.integer("--smoothing-iter", d.options.smoothing_stage_iterations, 1, kMaxIterations);
+  s.options.smoothing_always = d.options.smoothing_always || args.has("--smoothing-always");
   if (args.has("--verbose")) s.options.log = &std::cerr;
   // NLopt counts objective evaluations, several per quasi-Newton iteration (64-bit: no
   // overflow for large limits).

@@ -71,6 +71,8 @@ int runSolveCommand(int argc, const char* const* argv, int first) {
           if (args.has(flag))
             throw UsageError(std::string(flag) +
                              " applies to --target-zeros or --max-task-cost only");
+        if (args.has("--ignore-task"))
+          throw UsageError("--ignore-task applies to --target-zeros only");
         const PreparedProblem problem = entry.prepare(args, settings);
         const ProblemRun run = problem.solve(settings.solver, {}, nullptr);
         if (!settings.out.empty()) {

@@ -1,5 +1,6 @@
 #include "app/target_search.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "app/lambda_cells.hpp"
@@ -16,7 +17,12 @@ void declareTargetFlags(ArgParser& args) {
   args.declare({"--exact", "", "--target-zeros counts exact zeros (u - u_ref == 0.0)", ""});
   args.declare({"--max-task-cost", "C",
                 "find the largest lambda whose converged solution has task cost <= C (within "
-                "1%)",
+                "1%); with --target-zeros: the bound on the task cost of the solution found",
+                ""});
+  args.declare({"--ignore-task", "",
+                "--target-zeros accepts solutions that miss the problem's task (by default a "
+                "solution must reach it: e.g. the cart-pole's final state within 0.05 of the "
+                "goal)",
                 ""});
   args.declare({"--max-solves", "N", "solve budget of --target-zeros / --max-task-cost", "40"});
 }
@@ -26,18 +32,21 @@ bool asksForTarget(const ArgParser& args) {
 }
 
 LambdaTarget targetOf(const ArgParser& args) {
-  if (args.has("--target-zeros") && args.has("--max-task-cost"))
-    throw UsageError("--target-zeros and --max-task-cost exclude each other");
   LambdaTarget t;
   if (args.has("--target-zeros")) {
     t.kind = LambdaTarget::ZeroFraction;
     t.value = args.number("--target-zeros", 0.6, {0.0, 1.0});
+    if (args.has("--max-task-cost"))
+      t.task_cost_bound = args.number("--max-task-cost", 0.0, nonNegative());
+    t.require_task_reached = !args.has("--ignore-task");
   } else {
     t.kind = LambdaTarget::MaxTaskCost;
     t.value = args.number("--max-task-cost", 0.0, nonNegative());
   }
   if (args.has("--exact") && t.kind != LambdaTarget::ZeroFraction)
     throw UsageError("--exact applies to --target-zeros only");
+  if (args.has("--ignore-task") && t.kind != LambdaTarget::ZeroFraction)
+    throw UsageError("--ignore-task applies to --target-zeros only");
   t.exact = args.has("--exact");
   t.max_solves = args.integer("--max-solves", 40, 1, 1000);
   return t;
@@ -46,10 +55,15 @@ LambdaTarget targetOf(const ArgParser& args) {
 std::string TargetSearch::text() const {
   std::ostringstream out;
   out << summaryText(shown().summary) << "  target         ";
-  if (target.kind == LambdaTarget::ZeroFraction)
+  if (target.kind == LambdaTarget::ZeroFraction) {
     out << "zero fraction >= " << target.value
         << (target.exact ? " (exact zeros)" : " (|u - u_ref| <= beta)");
-  else
+    if (std::isfinite(target.task_cost_bound)) out << ", task cost <= " << target.task_cost_bound;
+    const bool judged = shown().summary.taskJudged();
+    out << (!target.require_task_reached ? ", the task not required"
+            : judged                     ? ", the task reached"
+                                         : ", the task not judged by this problem");
+  } else
     out << "task cost <= " << target.value;
   out << "\n  search         "
       << (search.met ? (search.close ? "met" : "met (nearest achievable)") : "not met") << ": "

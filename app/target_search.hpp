@@ -1,6 +1,8 @@
-// `jetddp solve --target-zeros F | --max-task-cost C`: the lambda that meets a sparsity or a
-// task-cost target (solvers/lambda_search.hpp), by warm-started solves of the program's
-// problem; for the command and Python's jetddp.solve(p, target_zeros=F) alike, any entry.
+// `jetddp solve --target-zeros F [--max-task-cost C] [--ignore-task] | --max-task-cost C`: the
+// lambda that meets a sparsity target (a solution that does its task: reached where the problem
+// judges it, task cost <= C when given) or a task-cost target (solvers/lambda_search.hpp), by
+// warm-started solves of the program's problem; for the command and Python's
+// jetddp.solve(p, target_zeros=F) alike, any entry.
 //
 //   ArgParser args;  declareTargetFlags(args);  declareRunFlags(args, "solve");
 //   args.parse(argc, argv, 2);
@@ -19,7 +21,7 @@
 
 namespace jetddp {
 
-// --target-zeros, --exact, --max-task-cost, --max-solves.
+// --target-zeros, --exact, --max-task-cost, --ignore-task, --max-solves.
 void declareTargetFlags(ArgParser& args);
 // Whether `args` asks for a lambda search.
 bool asksForTarget(const ArgParser& args);

@@ -5,7 +5,15 @@
 //   ZeroFraction   the smallest lambda whose solution has at least F * N controls zero
 //                  (|u - u_ref| <= beta, or exactly 0.0 with exact), N = knots-1 times nu
 //   MaxTaskCost    the largest lambda whose task cost stays at most C
-// A cell meets the target only when its solve converged. Search:
+// A cell meets the target only when its solve converged. A ZeroFraction cell must also do its
+// task: its task cost at most task_cost_bound (`--max-task-cost C` beside `--target-zeros`;
+// infinite by default), and, by default (require_task_reached), the task reached where the
+// problem judges it (summary task_reached: e.g. the cart-pole's final state within 0.05 of
+// the goal). Why: a large enough lambda makes any share of the controls zero by giving the
+// task up (a planar arm at lambda 2600: 80% zeros, 0.84 rad from its goal), and that is no
+// answer. The search itself follows the zeros (more with lambda), the task check picks among
+// the cells; the smallest lambda with the zeros missing its task ends the search "not met",
+// saying so (a larger lambda only makes the task worse). Search:
 //  1. bracket: from lambda_0 (brought into [lambda_min, lambda_max] first, stated), multiply
 //     (or divide) by `expansion`, the last step landing on the bound itself, until one side
 //     meets the target and the other does not, each solve warm-started from the last converged
@@ -44,6 +52,10 @@ struct LambdaTarget {
   double expansion = 10.0;          // bracketing factor
   double lambda_min = 1e-8, lambda_max = 1e8;
   int max_solves = 40;
+  // ZeroFraction: the largest task cost a cell may have (infinite: none) ...
+  double task_cost_bound = HUGE_VAL;
+  // ... and whether a cell whose task the problem judges must have reached it.
+  bool require_task_reached = true;
 
   void validate() const {
     if (kind == ZeroFraction)
@@ -60,6 +72,8 @@ struct LambdaTarget {
     require(lambda_min > 0.0 && lambda_min < lambda_max,
             "LambdaTarget: need 0 < lambda_min < lambda_max, got ", lambda_min, ", ", lambda_max);
     require(max_solves >= 1, "LambdaTarget: max_solves must be >= 1, got ", max_solves);
+    require(task_cost_bound >= 0.0,
+            "LambdaTarget: task_cost_bound must be >= 0 (infinite: none), got ", task_cost_bound);
   }
 
   // The measured quantity of a cell: its zero fraction or its task cost.
@@ -68,16 +82,30 @@ struct LambdaTarget {
     const double n = static_cast<double>(std::max<std::size_t>(c.summary.num_controls, 1));
     return static_cast<double>(exact ? c.summary.exact_zero_controls : c.summary.zero_controls) / n;
   }
-  bool meets(const PathCell& c) const {
+  // Converged with the measure on the target's side (the side the search follows).
+  bool reachesMeasure(const PathCell& c) const {
     if (!c.summary.converged) return false;
     return kind == MaxTaskCost ? measure(c) <= value : measure(c) >= value;
   }
-  // Met, and close enough to the target to stop.
-  bool close(const PathCell& c) const {
-    if (!meets(c)) return false;
+  // "" when `c` does its task (always for MaxTaskCost), else why not.
+  std::string taskMissed(const PathCell& c) const {
+    if (kind == MaxTaskCost) return "";
+    if (c.summary.task_cost > task_cost_bound)
+      return concat("task cost ", c.summary.task_cost, " > ", task_cost_bound);
+    if (require_task_reached && c.summary.taskJudged() && !c.summary.taskReached())
+      return concat("task not reached: ", c.summary.task_measure, " ", c.summary.task_error, " > ",
+                    c.summary.task_tolerance);
+    return "";
+  }
+  bool meets(const PathCell& c) const { return reachesMeasure(c) && taskMissed(c).empty(); }
+  // The measure within the tolerance of the target (the search may stop there).
+  bool closeMeasure(const PathCell& c) const {
+    if (!reachesMeasure(c)) return false;
     return kind == MaxTaskCost ? measure(c) >= value * (1.0 - tolerance)
                                : measure(c) <= value + tolerance;
   }
+  // Met, and close enough to the target to stop.
+  bool close(const PathCell& c) const { return meets(c) && closeMeasure(c); }
   // Larger lambda moves towards meeting a zero-fraction target, away from a task-cost one.
   bool metAboveLambda() const { return kind == ZeroFraction; }
 };
@@ -132,11 +160,12 @@ inline LambdaSearch searchLambda(const PathCellSolver& solve, const LambdaTarget
       out.close = target.close(out.best);
     }
     double lowest = HUGE_VAL, highest = 0.0;
-    int unconverged = 0;
+    int unconverged = 0, task_missed = 0;
     for (const PathCell& c : out.cells) {
       lowest = std::min(lowest, c.lambda);
       highest = std::max(highest, c.lambda);
       unconverged += c.summary.converged ? 0 : 1;
+      task_missed += target.reachesMeasure(c) && !target.meets(c) ? 1 : 0;
     }
     // What was tried, so that "not met" is never a bare verdict.
     out.message =
@@ -144,15 +173,27 @@ inline LambdaSearch searchLambda(const PathCellSolver& solve, const LambdaTarget
                out.solves == 1 ? concat(" at lambda ", lowest)
                                : concat(" from lambda ", lowest, " to ", highest),
                unconverged == 0 ? std::string() : concat(", ", unconverged, " not converged"),
+               task_missed == 0 ? std::string()
+                                : concat(", ", task_missed, " with the zeros but not the task"),
                started, ")");
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return out;
   };
 
-  // 1. Bracket [lo, hi]: the side towards meeting and the side away from it.
+  // The end of a search whose answer has the zeros but not the task (a larger lambda would
+  // only give more of the task up).
+  auto taskEnd = [&](const PathCell& c) {
+    return concat("the smallest lambda with the zeros, ", c.lambda, ", misses its task (",
+                  target.taskMissed(c), ")");
+  };
+
+  // 1. Bracket [lo, hi]: the side towards meeting and the side away from it (by the measure
+  // alone: the task check picks among the cells).
   PathCell first = solveAt(lambda0, {});
-  if (target.close(first)) return finish("the starting lambda meets the target within tolerance");
-  const bool met0 = target.meets(first);
+  if (target.closeMeasure(first))
+    return finish(target.meets(first) ? "the starting lambda meets the target within tolerance"
+                                      : taskEnd(first));
+  const bool met0 = target.reachesMeasure(first);
   // Up in lambda when the start is not met and meeting lies above, or the start is met and
   // meeting lies below (the answer is then a larger lambda).
   const bool up = met0 != target.metAboveLambda();
@@ -174,7 +215,7 @@ inline LambdaSearch searchLambda(const PathCellSolver& solve, const LambdaTarget
     const PathCell& c = solveAt(probe, warm);
     if (!c.summary.converged) continue;  // neither side: step on from the last converged one
     warm = c.controls;
-    if (target.meets(c) != met0) {
+    if (target.reachesMeasure(c) != met0) {
       far = probe;
       break;
     }
@@ -192,18 +233,22 @@ inline LambdaSearch searchLambda(const PathCellSolver& solve, const LambdaTarget
   // 2. Bisection in log lambda.
   while (out.solves < target.max_solves) {
     const double met_end = target.metAboveLambda() ? hi : lo;
-    if (target.close(cellAt(met_end))) return finish("met within tolerance");
+    if (target.closeMeasure(cellAt(met_end)))
+      return finish(target.meets(cellAt(met_end)) ? "met within tolerance"
+                                                  : taskEnd(cellAt(met_end)));
     if (hi / lo < 1.0 + target.bracket_tolerance)
       return finish("the bracket closed: the nearest achievable count");
     const double mid = std::sqrt(lo * hi);
     const std::vector<double> start = cellAt(met_end).controls;
     const PathCell& c = solveAt(mid, start);
-    if (target.meets(c) == target.metAboveLambda())
+    if (target.reachesMeasure(c) == target.metAboveLambda())
       hi = mid;
     else
       lo = mid;
   }
   const double met_end = target.metAboveLambda() ? hi : lo;
+  if (target.closeMeasure(cellAt(met_end)) && !target.meets(cellAt(met_end)))
+    return finish(taskEnd(cellAt(met_end)));
   return finish(target.close(cellAt(met_end)) ? "met within tolerance"
                                               : "the solve budget ran out while bisecting");
 }

@@ -10,6 +10,19 @@
 //   stage S:              the problem itself
 // A stage that smooths nothing is left out, and so are the narrower ones after it.
 //
+// When it runs (SolverOptions{}: 5 stages for every model): unless smoothing_always, not on a
+// problem whose running task costs curve at least half of the state's directions at the start
+// (Lxx_ii > 0 for half the i at x0, at the first, middle or last running knot: a tracking
+// cost). Why: the basins that the continuation chooses
+// between come from controls coupled through the terminal cost alone (a swing-up, a reach, a
+// point-to-point flight: the Hessian on the controls off the well is the terminal cost's
+// Gauss-Newton term, of rank NX for N NU controls, so many firing patterns reach the goal at
+// nearly the same cost). A running state cost pins every knot's controls to the path it
+// tracks; there the continuation found the same optimum in 2-3x the iterations (the satellite:
+// 39 -> 121 at lambda 1e-3, docs/sparse_convergence.md). A penalty active on a few coordinates
+// (Valkyrie's joint limits on the joints that start beyond their 1% margin) or none (an
+// inactive constraint) does not make a tracking problem.
+//
 // buildCostStages() makes the stages with the step subproblem each one uses (cost_stage.hpp);
 // runStages() is the driver: it runs the solver's inner iteration loop once per stage, each
 // stage starting at the iteration after the one that ended the last (iterations count
@@ -19,6 +32,7 @@
 //   jetddp::runStages(stages.size(), [&](std::size_t k, int first) { return iterate(k, first); });
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "core/shooting_problem.hpp"
@@ -42,6 +56,24 @@ StageOutcome runStages(std::size_t count, RunStage&& run_stage) {
   for (std::size_t k = 0; k < count && outcome.end == StageOutcome::NextStage; ++k)
     outcome = run_stage(k, outcome.next_iteration);
   return outcome;
+}
+
+// Whether the running task costs curve at least half of the state's directions at x0 (zero
+// controls) at the first, middle or last running knot: the problem tracks a path and the
+// continuation is not needed.
+template <class Model>
+bool runningTaskCostsTrackTheState(const ShootingProblem<Model>& problem) {
+  using Problem = ShootingProblem<Model>;
+  CostDerivatives<Problem::NX, Problem::NDX, Problem::NU> d;
+  const typename Problem::Control u = Problem::Control::Zero();
+  const int last = std::max(problem.knots - 2, 0);
+  for (int knot : {0, last / 2, last}) {
+    d.setZero();
+    for (const auto& term : problem.running)
+      if (term->kind() == CostKind::Task) term->addDerivatives(knot, problem.x0, u, 1.0, d);
+    if (2 * (d.Lxx.diagonal().array() > 0.0).count() >= d.Lxx.rows()) return true;
+  }
+  return false;
 }
 
 namespace detail {
@@ -95,7 +127,10 @@ buildCostStages(const ShootingProblem<Model>& problem, const SolverOptions& opti
   const bool bounded = problem.has_bounds && problem.lower.allFinite() && problem.upper.allFinite();
   if (options.smoothing_width == 0.0 && bounded)
     width = (problem.upper - problem.lower) / 6.0;  // a sixth of each control's range
-  const bool smoothing = options.smoothing_stages > 0 && (width.array() > 0.0).all();
+  // Asked for, and (unless always) the problem does not track a path (see above).
+  const bool requested = options.smoothing_stages > 0 &&
+                         (options.smoothing_always || !runningTaskCostsTrackTheState(problem));
+  const bool smoothing = requested && (width.array() > 0.0).all();
   for (int k = 0; smoothing && k < options.smoothing_stages; ++k) {
     Stage stage;
     bool changed = false;
@@ -114,8 +149,7 @@ buildCostStages(const ShootingProblem<Model>& problem, const SolverOptions& opti
   stages.push_back(std::move(problem_stage));
   for (std::size_t k = 0; k < stages.size(); ++k)
     detail::chooseSubproblem(problem, options.loss_model,
-                             k + 1 == stages.size() && options.smoothing_stages > 0, box,
-                             stages[k]);
+                             k + 1 == stages.size() && stages.size() > 1, box, stages[k]);
   return stages;
 }
 

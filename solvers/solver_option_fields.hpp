@@ -39,6 +39,7 @@ void forEachSolverOption(F&& f) {
   f("smoothing_width", &SolverOptions::smoothing_width);
   f("smoothing_tolerance", &SolverOptions::smoothing_tolerance);
   f("smoothing_stage_iterations", &SolverOptions::smoothing_stage_iterations);
+  f("smoothing_always", &SolverOptions::smoothing_always);
   f("steps_within_pieces", &SolverOptions::steps_within_pieces);
   f("settle_support", &SolverOptions::settle_support);
   f("settle_iterations", &SolverOptions::settle_iterations);

@@ -83,11 +83,19 @@ struct SolverOptions {
   // (all controls bounded; otherwise no smoothing). Iterations count towards max_iterations.
   // Why: the swing-up's sparse optimum is a narrow valley; the smoothed losses lead into its
   // basin (docs/sparse_convergence.md). 0 stages: off.
-  int smoothing_stages = 0;
+  // On by default for every model, except where a running task cost curves the state at the
+  // start (a tracking cost: solvers/smoothing_continuation.hpp says why) unless
+  // smoothing_always. Measured: a user's acrobot and planar arm end 2-400x below L-BFGS with
+  // it and 16-20% above without (tests/solvers/user_models_vs_lbfgs_test.cpp); the satellite,
+  // a tracking problem, takes 2-3x the iterations with it for the same optimum. The stage
+  // tolerance 1e-6 and budget 200: stopped at 1e-3 or after 30 iterations a stage leaves the
+  // solve in the wrong basin (the planar arm 0.38 instead of 0.19).
+  int smoothing_stages = 5;
   double smoothing_ratio = 0.3;
   double smoothing_width = 0.0;
-  double smoothing_tolerance = 1e-3;
-  int smoothing_stage_iterations = 30;
+  double smoothing_tolerance = 1e-6;
+  int smoothing_stage_iterations = 200;
+  bool smoothing_always = false;  // also on tracking problems (see above)
   // Neither stopping rule (gradient_tolerance, cost_tolerance) stops a sparse solve before its
   // sparsity pattern (each control zero, at a bound, or free: solvers/support_tracker.hpp) has
   // held for settle_iterations consecutive iterations, each changing the state of at most

@@ -56,6 +56,9 @@ jetddp_add_test(test_solvers
 jetddp_add_test(test_constraints
   constraints/constraint_derivatives_test.cpp
   constraints/augmented_lagrangian_test.cpp)
+# A user's models with SolverOptions{} against L-BFGS (issue 24): its own program, whole solves.
+jetddp_add_test(test_user_models
+  solvers/user_models_vs_lbfgs_test.cpp)
 # Its own program: scripts/test_threads builds it alone under ThreadSanitizer.
 jetddp_add_test(test_threads
   solvers/thread_count_test.cpp)

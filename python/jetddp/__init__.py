@@ -73,8 +73,9 @@ del _handle, _name
 def solve(problem, solver=None, max_iter=None, init=None, callback=None, **options):
     """Solves `problem` (a jetddp.Problem) and returns a jetddp.Result.
 
-    With target_zeros=F (exact=True counts exact zeros) or max_task_cost=C (and max_solves=N),
-    the lambda search of `jetddp solve --target-zeros F`: the result is the solve at the lambda
+    With target_zeros=F (exact=True counts exact zeros; max_task_cost=C bounds the task cost of
+    the answer, which must also reach the problem's task unless ignore_task=True) or
+    max_task_cost=C alone (and max_solves=N), the lambda search of `jetddp solve --target-zeros F`: the result is the solve at the lambda
     found (r.target_met, r.target_lambda, r.target_measure, ...) and r.search the table of every
     solve (path.csv's columns). With select_joints=True (select_rounds=, select_groups=), the
     control selection of `jetddp solve --select-joints`: r.selected names the controls kept,
@@ -127,11 +128,11 @@ def _search(problem, settings, search, init, callback):
     if target and selection:
         raise ValueError("solve: the lambda search and the control selection exclude each other "
                          "(%s= with %s=)" % (target[0], selection[0]))
-    for name in ("exact", "max_solves"):
+    for name in ("exact", "ignore_task", "max_solves"):
         if name in target and "target_zeros" not in target and "max_task_cost" not in target:
-            raise ValueError("solve: %s= applies to target_zeros= only" % name
-                             if name == "exact" else
-                             "solve: max_solves= applies to target_zeros= or max_task_cost= only")
+            raise ValueError("solve: max_solves= applies to target_zeros= or max_task_cost= only"
+                             if name == "max_solves" else
+                             "solve: %s= applies to target_zeros= only" % name)
     for name in ("select_rounds", "select_groups"):
         if name in selection and not {"select_joints", "select_controls"} & set(selection):
             raise ValueError("solve: %s= applies to select_joints=True only" % name)

@@ -80,7 +80,8 @@ def solve(problem: Problem, solver: Optional[str] = ..., max_iter: Optional[int]
           init: Union[None, str, PathLike, np.ndarray, Result] = ...,
           callback: Optional[Callable[[Dict[str, Any]], Any]] = ...,
           *, target_zeros: Optional[float] = ..., max_task_cost: Optional[float] = ...,
-          exact: bool = ..., max_solves: Optional[int] = ..., select_joints: bool = ...,
+          exact: bool = ..., max_solves: Optional[int] = ..., ignore_task: bool = ...,
+          select_joints: bool = ...,
           select_controls: bool = ..., select_rounds: Optional[int] = ...,
           select_groups: Optional[str] = ..., **options: Setting) -> Result: ...
 

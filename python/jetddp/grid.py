@@ -28,7 +28,7 @@ from .tables import dtype_of, parse_row, table
 # kGridHeader's columns and their types.
 DTYPE = dtype_of(_jetddp.grid_header, {
     "loss": "U16", "status": "U24", "iterations": "i8", "zero_controls": "i8",
-    "zero_controls_tol": "i8", "converged": "?"})
+    "zero_controls_tol": "i8", "converged": "?", "task_reached": "U1"})
 COLUMNS = list(DTYPE.names)
 
 

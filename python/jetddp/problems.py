@@ -63,6 +63,8 @@ SEARCH_KEYWORDS = {
     "exact": "a setting of the lambda search: jetddp.solve(problem, target_zeros=F, exact=True)",
     "max_solves": "a setting of the lambda search: jetddp.solve(problem, target_zeros=F, "
                   "max_solves=N)",
+    "ignore_task": "a setting of the lambda search: jetddp.solve(problem, target_zeros=F, "
+                   "ignore_task=True)",
     "select_joints": "the control selection: jetddp.solve(problem, select_joints=True)",
     "select_controls": "the control selection: jetddp.solve(problem, select_controls=True)",
     "select_rounds": "a setting of the control selection: jetddp.solve(problem, "
@@ -70,7 +72,7 @@ SEARCH_KEYWORDS = {
     "select_groups": "a setting of the control selection: jetddp.solve(problem, "
                      "select_joints=True, select_groups=G)",
 }
-TARGET_KEYWORDS = ("target_zeros", "max_task_cost", "exact", "max_solves")
+TARGET_KEYWORDS = ("target_zeros", "max_task_cost", "exact", "max_solves", "ignore_task")
 SELECTION_KEYWORDS = ("select_joints", "select_controls", "select_rounds", "select_groups")
 
 

@@ -543,7 +543,7 @@ TEST(Cli, GridWarmStartAndBadAxes) {
     std::stringstream ws(w), cs(c);
     for (std::string f; std::getline(ws, f, ',');) wf.push_back(f);
     for (std::string f; std::getline(cs, f, ',');) cf.push_back(f);
-    ASSERT_EQ(wf.size(), 14u) << w;
+    ASSERT_EQ(wf.size(), 16u) << w;
     EXPECT_EQ(wf[0] + wf[1] + wf[2], cf[0] + cf[1] + cf[2]);
     ++rows;
     if (wf[3] != "converged") continue;
@@ -640,9 +640,23 @@ TEST(Cli, TargetZerosAndMaxTaskCostFindTheirLambda) {
   ASSERT_EQ(task.code, 0) << task.out;
   EXPECT_LE(jsonNumber(task.out, "task_cost"), 1e-3);
   EXPECT_GT(jsonNumber(task.out, "target_lambda"), 25.0);  // above the default's 3e-4
-  const ProgramRun both = run("solve --target-zeros 0.5 --max-task-cost 1");
-  EXPECT_EQ(both.code, 2);
-  EXPECT_NE(both.out.find("exclude each other"), std::string::npos) << both.out;
+  // Issue 24: 80% of the cart-pole's controls zero only by giving the swing-up up (lambda
+  // 25916: the pole 0.43 from upright). Not met, and said why; --ignore-task gives it anyway.
+  const ProgramRun missed = run("solve --target-zeros 0.8 --json");
+  EXPECT_EQ(missed.code, 3) << missed.out;
+  EXPECT_NE(missed.out.find("\"target_met\": false"), std::string::npos) << missed.out;
+  const ProgramRun missed_text = run("solve --target-zeros 0.8");
+  EXPECT_NE(missed_text.out.find("misses its task (task not reached: final state error"),
+            std::string::npos)
+      << missed_text.out;
+  const ProgramRun ignored = run("solve --target-zeros 0.8 --ignore-task --json");
+  EXPECT_EQ(ignored.code, 0) << ignored.out;
+  EXPECT_GT(jsonNumber(ignored.out, "final_state_error"), 0.05);
+  // Both bounds: 50% zeros with a task cost of at most 1e-5 (the default's is 2.7e-4).
+  const ProgramRun both = run("solve --target-zeros 0.5 --max-task-cost 1e-5 --json");
+  EXPECT_EQ(both.code, 0) << both.out;
+  EXPECT_LE(jsonNumber(both.out, "task_cost"), 1e-5);
+  EXPECT_GE(jsonNumber(both.out, "target_measure"), 0.5);
 }
 
 // --select-joints on the Valkyrie reach: fewer moving coordinates than PseudoHuber's 6, the

@@ -22,7 +22,8 @@ GridConfiguration configuration(const std::string& solver = "boxfddp") {
   return c;
 }
 
-const std::string kRow = "huber,0.001,25,converged,412,0.33,0.001,0.329,150,160,1e-05,0.02,1,30";
+const std::string kRow =
+    "huber,0.001,25,converged,412,0.33,0.001,0.329,150,160,1e-05,0.02,1,30,0,1";
 
 std::string written(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("jetddp_gridfile_" + name);
@@ -93,18 +94,25 @@ TEST(GridFile, ResumeRefusesOtherConfigurationsAndMalformedRows) {
   const struct {
     std::string row, message;
   } bad[] = {
-      {"huber,0.001,25", "line 3: expected 14 fields, got 3"},
+      {"huber,0.001,25", "line 3: expected 16 fields, got 3"},
       {"hubert" + kRow.substr(5), "line 3: 'hubert' is not a loss"},
       {"huber,x" + kRow.substr(11), "line 3: field 2 'x' is not a number"},
       {"huber,0.001,25,fine" + kRow.substr(24), "line 3: 'fine' is not a solver status"},
       {"huber,0.001,25,converged,-4" + kRow.substr(28), "line 3: field 5 '-4' is not a count"},
-      {kRow.substr(0, kRow.size() - 4) + "2,30", "line 3: converged must be 0 or 1, got '2'"},
+      {kRow.substr(0, kRow.size() - 8) + "2,30,0,1", "line 3: converged must be 0 or 1, got '2'"},
+      {kRow.substr(0, kRow.size() - 3) + "x,1", "line 3: field 15 'x' is not a number"},
+      {kRow.substr(0, kRow.size() - 1) + "yes",
+       "line 3: task_reached must be 0, 1 or empty, got 'yes'"},
       {"", "line 3: an empty line"},
   };
   for (const auto& b : bad) {
     const std::string path = written("bad.csv", file(b.row + "\n" + kRow + "\n"));
     EXPECT_EQ(errorOf(path), "--resume: " + path + " " + b.message) << b.row;
   }
+  // A problem that judges no task leaves task_reached empty: a well-formed row.
+  const std::string unjudged = kRow.substr(0, kRow.size() - 1) + "\n";
+  EXPECT_EQ(readGridForResume(written("unjudged.csv", file(unjudged)), configuration()).rows,
+            unjudged);
   const std::string twice = written("twice.csv", file(kRow + "\n" + kRow + "\n"));
   EXPECT_EQ(errorOf(twice), "--resume: " + twice + " line 4: cell huber,0.001,25 appears twice");
 }

@@ -27,8 +27,8 @@ CASES = [
      "target_zeros= is not a setting of a problem but the lambda search: "
      "jetddp.solve(problem, target_zeros=F)"),
     (lambda: jetddp.valkyrie(select_joints=True), ValueError, "the control selection"),
-    (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=0.8, max_task_cost=1.0), ValueError,
-     "--target-zeros and --max-task-cost exclude each other"),
+    (lambda: jetddp.solve(jetddp.cartpole(), ignore_task=True), ValueError,
+     "ignore_task= applies to target_zeros= only"),
     (lambda: jetddp.solve(jetddp.cartpole(), target_zeros=1.5), ValueError,
      "--target-zeros must be"),
     (lambda: jetddp.solve(jetddp.cartpole(), exact=True), ValueError,

@@ -1,6 +1,7 @@
 // The solver settings of the paper's public cart-pole configuration, shared by the solver
-// tests: initial regularisation 0.1, up to 1000 iterations, gradient tolerance 1e-5, and a
-// relative cost tolerance of 1e-6 (tighter than the configs' 1e-4, which stops early).
+// tests: initial regularisation 0.1, up to 1000 iterations, gradient tolerance 1e-5, a
+// relative cost tolerance of 1e-6 (tighter than the configs' 1e-4, which stops early) and no
+// smoothing continuation (tightOptions).
 #pragma once
 
 #include "solvers/solver_options.hpp"

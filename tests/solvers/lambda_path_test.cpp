@@ -160,6 +160,49 @@ TEST(LambdaSearch, FindsTheLargestLambdaWithinATaskCostAndSaysWhenNoneMeets) {
   EXPECT_FALSE(searchLambda(failing, t, 0.01).met);
 }
 
+// Issue 24: a zero target is met only by a solve that does its task. Zeros need lambda >=
+// 10^0.4 = 2.51 (target 0.6); the task cost lambda^2 bounded by 4 allows lambda <= 2: no lambda
+// does both, and the search says why. A bound of 9 lets 2.51 through.
+TEST(LambdaSearch, AZeroTargetIsMetOnlyBySolvesThatDoTheirTask) {
+  LambdaTarget t;
+  t.value = 0.6;
+  t.task_cost_bound = 4.0;
+  const LambdaSearch s = searchLambda(syntheticCell, t, 25.0);
+  EXPECT_FALSE(s.met) << s.message;
+  EXPECT_TRUE(std::isnan(s.lambda));
+  EXPECT_NE(s.message.find("misses its task (task cost "), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find(" > 4)"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("with the zeros but not the task"), std::string::npos) << s.message;
+  t.task_cost_bound = 9.0;
+  const LambdaSearch b = searchLambda(syntheticCell, t, 25.0);
+  ASSERT_TRUE(b.met) << b.message;
+  EXPECT_GE(b.lambda, std::pow(10.0, 0.4) * (1 - 1e-9));
+  EXPECT_LE(b.best.summary.task_cost, 9.0);
+  EXPECT_TRUE(b.close);
+
+  // The problem's own task check: the final error lambda / 10 within 1 (lambda <= 10); 80%
+  // zeros need lambda >= 10^1.2 = 15.8. Not met by default; met when the task is not required.
+  const PathCellSolver judged = [](double lambda, const std::vector<double>& start) {
+    PathCell c = syntheticCell(lambda, start);
+    c.summary.task_error = lambda / 10.0;
+    c.summary.task_tolerance = 1.0;
+    return c;
+  };
+  LambdaTarget dense;
+  dense.value = 0.8;
+  const LambdaSearch d = searchLambda(judged, dense, 1.0);
+  EXPECT_FALSE(d.met) << d.message;
+  EXPECT_NE(d.message.find("misses its task (task not reached: final state error "),
+            std::string::npos)
+      << d.message;
+  for (const PathCell& c : d.cells) EXPECT_FALSE(dense.meets(c) && !c.summary.taskReached());
+  dense.require_task_reached = false;
+  const LambdaSearch i = searchLambda(judged, dense, 1.0);
+  ASSERT_TRUE(i.met) << i.message;
+  EXPECT_GE(i.lambda, std::pow(10.0, 1.2) * (1 - 1e-9));
+  EXPECT_FALSE(i.best.summary.taskReached());
+}
+
 // Issue 27: a start far outside the bounds brackets from the nearest bound (and says so); a
 // bound every lambda meets is the answer, stated; unconverged cells tell neither side.
 TEST(LambdaSearch, BracketsFromAnyStartAndSaysWhatItTried) {

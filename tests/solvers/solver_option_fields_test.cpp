@@ -35,7 +35,7 @@ TEST(SolverOptionFields, EachNameSetsItsOwnFieldOnly) {
       }
     });
   });
-  EXPECT_EQ(fields, 27);
+  EXPECT_EQ(fields, 28);
 }
 
 // summary.json's "solver_options": every field by the name --solver-options takes, each value
@@ -51,21 +51,25 @@ TEST(SolverOptionFields, SummaryJsonRecordsEveryFieldAndTheQuotedDefaults) {
     ++fields;
     EXPECT_NE(json.find(std::string("\"") + name + "\": "), std::string::npos) << name;
   });
-  EXPECT_EQ(fields, 27);
+  EXPECT_EQ(fields, 28);
   EXPECT_NE(json.find("\"max_iterations\": 321"), std::string::npos) << json;
   EXPECT_NE(json.find("\"settle_support\": false"), std::string::npos) << json;
   EXPECT_NE(json.find("\"armijo_fraction\": 0.25"), std::string::npos) << json;
   EXPECT_NE(solverOptionsJson(NloptOptions{}).find("\"algorithm\": \"LD_LBFGS\""),
             std::string::npos);
   // docs/library.md: "BoxFDDP, 1000 iterations, gradient tolerance 1e-5, cost tolerance 1e-6,
-  // regularisation 0.1, no smoothing continuation".
+  // regularisation 0.1, the smoothing continuation of 5 stages (stage tolerance 1e-6, 200
+  // iterations each) except on tracking problems".
   const SolverOptions d;
   EXPECT_EQ(d.kind, SolverKind::BoxFddp);
   EXPECT_EQ(d.max_iterations, 1000);
   EXPECT_EQ(d.gradient_tolerance, 1e-5);
   EXPECT_EQ(d.cost_tolerance, 1e-6);
   EXPECT_EQ(d.reg_init, 0.1);
-  EXPECT_EQ(d.smoothing_stages, 0);
+  EXPECT_EQ(d.smoothing_stages, 5);
+  EXPECT_EQ(d.smoothing_tolerance, 1e-6);
+  EXPECT_EQ(d.smoothing_stage_iterations, 200);
+  EXPECT_FALSE(d.smoothing_always);
 }
 
 TEST(SolverOptionFields, ListsParseAndBadValuesAreRefused) {

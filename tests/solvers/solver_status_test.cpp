@@ -90,8 +90,14 @@ TEST(SolverStatus, HistoryRecordsEveryIteration) {
   DdpSolver<CartPoleModel> solver(makeCartPoleSwingUp());
   const SolverResult r = solver.solve();
   ASSERT_EQ(static_cast<int>(r.history.size()), r.iterations);
+  // The library's defaults smooth the loss first (stages 1..5, each a cost of its own that
+  // starts above where the wider one ended): J never rises within a stage.
+  EXPECT_EQ(r.history.front().smoothing_stage, 1);
+  EXPECT_EQ(r.history.back().smoothing_stage, 0);
   for (std::size_t i = 1; i < r.history.size(); ++i) {
-    EXPECT_LE(r.history[i].cost, r.history[i - 1].cost + 1e-12) << "feasible FDDP increased J";
+    if (r.history[i].smoothing_stage == r.history[i - 1].smoothing_stage) {
+      EXPECT_LE(r.history[i].cost, r.history[i - 1].cost + 1e-12) << "feasible FDDP increased J";
+    }
     EXPECT_GE(r.history[i].time_s, r.history[i - 1].time_s);
   }
   EXPECT_GT(r.wall_time_s, 0.0);
