@@ -15,6 +15,7 @@
 
 namespace jetddp {
 
+// How a solve ended: the truth of its last iteration (to_string gives the JSON names).
 enum class SolverStatus {
   Converged,            // a stopping rule fired with the stationarity measure below its tolerance
   MaxIterations,        // the iteration budget ran out first
@@ -37,8 +38,9 @@ std::string to_string(SolverStatus status);
 // True when `name` is to_string of some status (e.g. a status column read back from a file).
 bool isSolverStatusName(const std::string& name);
 
+// One row of iterations.csv: what one iteration did and where it left the solve.
 struct IterationRecord {
-  int iteration = 0;
+  int iteration = 0;                  // 1, 2, ... (smoothing stages included)
   double cost = 0.0;                  // J after the iteration's step
   double gap = 0.0;                   // feasibility: sum of |f(x_t, u_t) (-) x_{t+1}|_1 (+ x0 gap)
   double regularization = 0.0;        // mu used in the backward pass
@@ -54,10 +56,10 @@ struct IterationRecord {
   // The support after the iteration (solvers/support_tracker.hpp): controls exactly at the
   // sparse loss's zero, within its beta (exact zeros included), at a bound (not within beta),
   // and how many changed state during the iteration.
-  int zeros_exact = 0;
-  int zeros_within_beta = 0;
-  int at_bound = 0;
-  int support_changes = 0;
+  int zeros_exact = 0;        // u - u_ref == 0.0
+  int zeros_within_beta = 0;  // |u - u_ref| <= beta
+  int at_bound = 0;           // on a bound and not within beta
+  int support_changes = 0;    // controls whose state changed in the iteration
   // The smoothing continuation's stage the iteration belongs to, 1 .. smoothing_stages (its
   // losses smoothed); 0: the problem itself (every iteration of a solve without smoothing).
   int smoothing_stage = 0;
@@ -97,21 +99,22 @@ void forEachIterationField(F&& f) {
 // measure; the rest (support tracking, records, the log) is wall_time_s less their sum.
 // NLopt's solver leaves them 0.
 struct SolvePhaseTimes {
-  double derivatives_s = 0.0;
-  double backward_s = 0.0;
-  double line_search_s = 0.0;
-  double stationarity_s = 0.0;
-  int backward_passes = 0;  // with the regularisation's retries
-  int rollouts = 0;         // line-search trials (SolverResult::evaluations less the first)
+  double derivatives_s = 0.0;   // dynamics Jets and cost blocks at every knot
+  double backward_s = 0.0;      // the backward passes with their step subproblems
+  double line_search_s = 0.0;   // the rollouts of the line search
+  double stationarity_s = 0.0;  // the projected gradient's costate recursion
+  int backward_passes = 0;      // with the regularisation's retries
+  int rollouts = 0;             // line-search trials (SolverResult::evaluations less the first)
 };
 
+// What a solve returns: how it ended and why, its cost and measures, and its history.
 struct SolverResult {
-  SolverStatus status = SolverStatus::MaxIterations;
-  std::string message;
-  int iterations = 0;
+  SolverStatus status = SolverStatus::MaxIterations;  // how it ended
+  std::string message;  // why, with the numbers the stopping rule compared
+  int iterations = 0;   // DDP iterations (NLopt: evaluations of the objective)
   int evaluations = 0;  // cost evaluations: rollouts (DDP line search) or objective calls
-  double cost = 0.0;
-  double gap = 0.0;
+  double cost = 0.0;    // J at the returned trajectory
+  double gap = 0.0;     // its feasibility (IterationRecord::gap); 0 for single shooting
   // The first-order stationarity measure, one meaning for every solver: the projected
   // gradient of J(u) relative to its value at the initial controls (dimensionless), at the
   // final trajectory for converged and stalled stops, at the last evaluated one otherwise; NaN
@@ -122,16 +125,17 @@ struct SolverResult {
   // The infinity norm of the projected gradient of J(u) (a bound the gradient pushes against
   // counts as satisfied), in cost units per control unit.
   double gradient_norm = NAN;
-  double wall_time_s = 0.0;
+  double wall_time_s = 0.0;  // the whole solve, seconds
   // Constraints (solvers/augmented_lagrangian.hpp): the largest violation at the solution
   // (infinity norm of |h| and max(0, g)), the largest multiplier |lambda| and the outer
   // iterations; 0, 0 and 0 for a problem without constraints.
-  double constraint_violation = 0.0;  // the largest violation at the solution
-  double multiplier_norm = 0.0;       // the largest |lambda|
-  int outer_iterations = 0;           // the augmented Lagrangian's outer iterations
-  SolvePhaseTimes phases;
-  std::vector<IterationRecord> history;
+  double constraint_violation = 0.0;     // the largest violation at the solution
+  double multiplier_norm = 0.0;          // the largest |lambda|
+  int outer_iterations = 0;              // the augmented Lagrangian's outer iterations
+  SolvePhaseTimes phases;                // where the time went
+  std::vector<IterationRecord> history;  // one record per iteration
 
+  // The status is Converged (the only status that claims a solution).
   bool converged() const { return status == SolverStatus::Converged; }
 };
 

@@ -31,37 +31,41 @@
 
 namespace jetddp {
 
-// The defaults are the program's (`jetddp solve`, the cart-pole of docs/problems.md, section 4);
-// each built-in problem recommends its own (problems/*: satelliteTrackingSolverOptions(), ...).
+// The library's defaults, for a model no one tuned (docs/sparse_convergence.md, section 4);
+// each built-in problem recommends its own (problems/*: cartPoleSwingUpSolverOptions(),
+// satelliteTrackingSolverOptions(), ...), which the program uses.
 struct SolverOptions {
   // A preset of the algorithm's parts (solver_kind.hpp); `variant`, when set, combines them
   // freely instead, e.g. the box subproblem with the second-order terms:
   //   o.variant = jetddp::SolverVariant{true, true, false};
   SolverKind kind = SolverKind::BoxFddp;
-  std::optional<SolverVariant> variant;
+  std::optional<SolverVariant> variant;  // the parts combined freely (overrides kind)
+  // The parts the solve runs with: `variant` when set, else the preset of `kind`.
   SolverVariant resolvedVariant() const { return variant ? *variant : presetVariant(kind); }
-  int max_iterations = 1000;
-  double gradient_tolerance = 1e-5;
-  double cost_tolerance = 1e-6;
+  int max_iterations = 1000;         // the budget of DDP iterations (smoothing stages included)
+  double gradient_tolerance = 1e-5;  // stop when the model's decrease falls below this
+  double cost_tolerance = 1e-6;      // ... or a step changes J by less than this times max(1, |J|)
   // Either rule above is convergence only when the stationarity measure (SolverResult::
   // stationarity: the projected gradient of J(u) relative to its value at the initial controls)
   // is at most stationarity_tolerance, or the projected gradient itself at most
   // stationarity_absolute; otherwise stalled.
   double stationarity_tolerance = 5e-2;
-  double stationarity_absolute = 1e-10;
+  double stationarity_absolute = 1e-10;  // the projected gradient's own bound (inf-norm)
   // The reference of the relative measure: the gradient at the solve's initial controls, or
   // at zero controls (projected onto the bounds: the cold start) whatever the guess. Why the
   // latter for warm starts: a guess near a solution starts with a small gradient that cannot
   // fall a further 20-fold, so the relative measure would call a stationary point stalled;
   // measured against the cold start's gradient it is judged like a cold solve's result.
   bool stationarity_from_zero_controls = false;
-  double reg_init = 0.1;
-  double reg_min = 1e-9;
-  double reg_max = 1e9;
-  double reg_factor = 10.0;
-  double step_decrease_threshold = 0.5;
-  int line_search_steps = 10;
-  double armijo_fraction = 0.1;
+  double reg_init = 0.1;     // the first regularisation of Q_uu and V_xx (file header)
+  double reg_min = 1e-9;     // it never falls below this ...
+  double reg_max = 1e9;      // ... and a solve that needs more stops (regularization_limit)
+  double reg_factor = 10.0;  // the factor it grows (after a failed step) or shrinks by
+  double step_decrease_threshold = 0.5;  // a full step this good lowers the regularisation
+  int line_search_steps = 10;            // step lengths tried, halving from 1
+  double armijo_fraction = 0.1;          // a step is accepted when it gives this share of its model
+  // A step whose model predicts an increase (closing gaps) may raise J by at most this many
+  // times the prediction.
   double negative_step_factor = 2.0;
   // How a kinked control loss (L1, SmoothL1, Huber: SparseControlPart::kinkedPart) enters the
   // backward pass: kept exact in the subproblem (solvers/kinked_qp.hpp), or its Taylor model
@@ -91,11 +95,11 @@ struct SolverOptions {
   // tolerance 1e-6 and budget 200: stopped at 1e-3 or after 30 iterations a stage leaves the
   // solve in the wrong basin (the planar arm 0.38 instead of 0.19).
   int smoothing_stages = 5;
-  double smoothing_ratio = 0.3;
-  double smoothing_width = 0.0;
-  double smoothing_tolerance = 1e-6;
-  int smoothing_stage_iterations = 200;
-  bool smoothing_always = false;  // also on tracking problems (see above)
+  double smoothing_ratio = 0.3;          // rho: each stage's width is rho times the last's
+  double smoothing_width = 0.0;          // W; 0: a sixth of each control's range
+  double smoothing_tolerance = 1e-6;     // a stage ends on this relative cost change ...
+  int smoothing_stage_iterations = 200;  // ... or after this many iterations
+  bool smoothing_always = false;         // also on tracking problems (see above)
   // Neither stopping rule (gradient_tolerance, cost_tolerance) stops a sparse solve before its
   // sparsity pattern (each control zero, at a bound, or free: solvers/support_tracker.hpp) has
   // held for settle_iterations consecutive iterations, each changing the state of at most
@@ -106,8 +110,8 @@ struct SolverOptions {
   // cart-pole swing-up reported 61-92% of its optimum's zeros. The budget still applies (a
   // max_iterations stop then says the pattern was still changing).
   bool settle_support = true;
-  int settle_iterations = 7;
-  double settle_fraction = 1e-3;
+  int settle_iterations = 7;      // iterations the pattern must hold
+  double settle_fraction = 1e-3;  // share of the controls that may change state in each
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
@@ -126,6 +130,7 @@ struct SolverOptions {
   // Print one line per iteration here when set.
   std::ostream* log = nullptr;
 
+  // Throws InvalidInput naming the first field out of its range.
   void validate() const {
     const auto finiteNonNegative = [](double value, const char* name) {
       require(std::isfinite(value) && value >= 0.0, "SolverOptions: ", name,
