@@ -33,33 +33,36 @@
 
 namespace jetddp {
 
+// An optimal control problem of a model: horizon, initial state, cost terms, control bounds and
+// constraints (the file header has the maths).
 template <class Model_>
 struct ShootingProblem {
-  using Model = Model_;
-  using Traits = ModelTraits<Model>;
-  using StateSpace = typename Traits::StateSpace;
-  static constexpr int NX = Traits::NX;
-  static constexpr int NDX = Traits::NDX;
-  static constexpr int NU = Traits::NU;
-  using State = typename Traits::State;
-  using Control = typename Traits::Control;
-  using Term = CostTerm<NX, NDX, NU>;
-  using TermPtr = std::shared_ptr<const Term>;
-  using TrajectoryType = Trajectory<NX, NU>;
-  using Constraint = ConstraintTerm<NX, NDX, NU>;           // a constraint of this problem
+  using Model = Model_;                            // the dynamics (ModelTraits reads it)
+  using Traits = ModelTraits<Model>;               // its sizes, state space and derivatives
+  using StateSpace = typename Traits::StateSpace;  // vector space or manifold of x
+  static constexpr int NX = Traits::NX;            // the state's coordinates
+  static constexpr int NDX = Traits::NDX;          // its tangent dimension
+  static constexpr int NU = Traits::NU;            // the controls
+  using State = typename Traits::State;            // x (NX)
+  using Control = typename Traits::Control;        // u (NU)
+  using Term = CostTerm<NX, NDX, NU>;              // a cost term of this problem
+  using TermPtr = std::shared_ptr<const Term>;     // as the lists hold it
+  using TrajectoryType = Trajectory<NX, NU>;       // N states, N - 1 controls
+  using Constraint = ConstraintTerm<NX, NDX, NU>;  // a constraint of this problem
   using ConstraintPtr = std::shared_ptr<const Constraint>;  // as the lists hold it
 
+  // A problem of `knots` knots (N) apart by dt from x0, with no cost term yet.
   ShootingProblem(Model model_, int knots_, double dt_, const State& x0_)
       : model(std::move(model_)), knots(knots_), dt(dt_), x0(x0_) {}
 
-  Model model;
-  int knots;
-  double dt;
-  State x0;
-  std::vector<TermPtr> running;
-  std::vector<TermPtr> terminal;
-  bool has_bounds = false;
-  Control lower = Control::Constant(-INFINITY);
+  Model model;                    // the dynamics, x_{t+1} = model.step(x_t, u_t, dt)
+  int knots;                      // N: states x_0 .. x_{N-1}, controls u_0 .. u_{N-2}
+  double dt;                      // seconds between knots
+  State x0;                       // the initial state
+  std::vector<TermPtr> running;   // l_i(t, x_t, u_t), summed and weighted by dt
+  std::vector<TermPtr> terminal;  // h_j(x_{N-1})
+  bool has_bounds = false;        // lower <= u <= upper holds (setControlBounds)
+  Control lower = Control::Constant(-INFINITY);  // the control bounds
   Control upper = Control::Constant(INFINITY);
   std::vector<ConstraintPtr> constraints;           // at the knots 0 .. N-2, with u_t
   std::vector<ConstraintPtr> terminal_constraints;  // at x_{N-1}, called with u = 0
@@ -67,6 +70,7 @@ struct ShootingProblem {
   // True when either list holds a constraint (the problem is then for the augmented Lagrangian).
   bool hasConstraints() const { return !constraints.empty() || !terminal_constraints.empty(); }
 
+  // lo <= u_t <= hi at every knot (validate() checks lo <= hi).
   void setControlBounds(const Control& lo, const Control& hi) {
     lower = lo;
     upper = hi;
@@ -117,6 +121,7 @@ struct ShootingProblem {
       require(traj.U[t].allFinite(), who, ": initial control guess at knot ", t, " is not finite");
   }
 
+  // True when every term says it is never negative (the line search may then stop early).
   bool costIsNonNegative() const {
     for (const auto& term : running)
       if (!term->nonNegative()) return false;
@@ -125,16 +130,19 @@ struct ShootingProblem {
     return true;
   }
 
+  // u projected onto the bounds (u itself without bounds).
   Control clamp(const Control& u) const {
     return has_bounds ? Control(u.cwiseMax(lower).cwiseMin(upper)) : u;
   }
 
+  // dt times the running terms at knot t.
   double runningCost(int t, const State& x, const Control& u) const {
     double sum = 0.0;
     for (const auto& term : running) sum += term->value(t, x, u);
     return dt * sum;
   }
 
+  // The terminal terms at x (as x_{N-1}).
   double terminalCost(const State& x) const {
     double sum = 0.0;
     const Control zero = Control::Zero();
@@ -148,6 +156,7 @@ struct ShootingProblem {
     for (int t = 0; t + 1 < knots; ++t) traj.X[t + 1] = model.step(traj.X[t], traj.U[t], dt);
   }
 
+  // J of a trajectory (its states as they are: no rollout).
   double cost(const TrajectoryType& traj) const {
     double total = terminalCost(traj.X.back());
     for (int t = 0; t + 1 < knots; ++t) total += runningCost(t, traj.X[t], traj.U[t]);
@@ -170,9 +179,10 @@ struct ShootingProblem {
 
   // The cost split into task (state) and control parts, as the reports give them.
   struct Breakdown {
-    double task = 0.0;
-    double control = 0.0;
+    double task = 0.0;     // the terms of kind Task
+    double control = 0.0;  // the terms of kind Control
   };
+  // J of `traj` split by the terms' kinds.
   Breakdown breakdown(const TrajectoryType& traj) const {
     Breakdown b;
     for (int t = 0; t + 1 < knots; ++t)
