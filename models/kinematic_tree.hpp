@@ -30,8 +30,10 @@
 
 namespace jetddp {
 
+// The URDF joint types a tree takes (a floating base is the tree's own, not a joint type).
 enum class TreeJointType { Revolute, Continuous, Prismatic, Fixed };
 
+// "revolute", "continuous", "prismatic", "fixed" (URDF's names).
 inline std::string to_string(TreeJointType type) {
   switch (type) {
     case TreeJointType::Revolute: return "revolute";
@@ -45,22 +47,25 @@ inline std::string to_string(TreeJointType type) {
 // A rigid transform world <- frame: x_world = R x_frame + p.
 template <class T>
 struct FramePose {
-  Eigen::Matrix<T, 3, 3> R;
-  Eigen::Matrix<T, 3, 1> p;
+  Eigen::Matrix<T, 3, 3> R;  // the frame's axes in the world
+  Eigen::Matrix<T, 3, 1> p;  // its origin in the world
 };
 
 // The description of one joint, as given to addJoint.
 struct TreeJointSpec {
-  std::string name;
-  TreeJointType type = TreeJointType::Fixed;
-  std::string parent_link, child_link;
-  Eigen::Matrix3d origin_R = Eigen::Matrix3d::Identity();  // parent <- joint frame at q = 0
-  Eigen::Vector3d origin_p = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // in the joint frame; normalised on add
-  double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();
+  std::string name;                           // unique among the tree's joints
+  TreeJointType type = TreeJointType::Fixed;  // revolute, continuous, prismatic or fixed
+  std::string parent_link;                    // a link already in the tree
+  std::string child_link;                     // the new link this joint adds
+  Eigen::Matrix3d origin_R = Eigen::Matrix3d::Identity();   // parent <- joint frame at q = 0
+  Eigen::Vector3d origin_p = Eigen::Vector3d::Zero();       // ... and its position
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();          // in the joint frame; normalised on add
+  double lower = -std::numeric_limits<double>::infinity();  // the joint's limits (rad or m)
+  double upper = std::numeric_limits<double>::infinity();   // (+inf: none)
 };
 
+// A tree of links joined by revolute, continuous, prismatic and fixed joints, on a fixed or a
+// floating base (the file header has the kinematics and a usage example).
 class KinematicTree {
  public:
   // floating_base: the name of the 6-coordinate base joint, or "" for a fixed base.
@@ -76,14 +81,21 @@ class KinematicTree {
     }
   }
 
+  // Whether the tree has a 6-coordinate floating base.
   bool floating() const { return !floating_name_.empty(); }
+  // The floating base's name ("" for a fixed base).
   const std::string& floatingBaseName() const { return floating_name_; }
+  // The size of q: the base's 6 (if floating) and one per movable joint.
   int coordinates() const { return static_cast<int>(coordinate_names_.size()); }
+  // How many of q's first coordinates are the base's (6 or 0).
   int baseCoordinates() const { return floating() ? 6 : 0; }
+  // The root link's name (link 0).
   const std::string& rootLink() const { return links_.front().name; }
+  // The number of links, the root included.
   int links() const { return static_cast<int>(links_.size()); }
   // Joints in the order they were added (a parent link's joint before its children's).
   int joints() const { return static_cast<int>(joints_.size()); }
+  // The description joint `joint` was added with.
   const TreeJointSpec& jointSpec(int joint) const {
     return joints_[static_cast<std::size_t>(joint)].spec;
   }
@@ -91,22 +103,28 @@ class KinematicTree {
   int jointCoordinate(int joint) const {
     return joints_[static_cast<std::size_t>(joint)].coordinate;
   }
+  // The name of link `link` (0: the root).
   const std::string& linkName(int link) const {
     return links_[static_cast<std::size_t>(link)].name;
   }
+  // The names of q's coordinates (a joint's name; the base's as <base>_x .. <base>_yaw).
   const std::vector<std::string>& coordinateNames() const { return coordinate_names_; }
   // Joint limits per coordinate (+-inf for the floating base and continuous joints).
   double lower(int coordinate) const { return lower_[static_cast<std::size_t>(coordinate)]; }
+  // The upper limit of `coordinate` (+inf: none).
   double upper(int coordinate) const { return upper_[static_cast<std::size_t>(coordinate)]; }
+  // Both limits finite.
   bool limited(int coordinate) const {
     return std::isfinite(lower(coordinate)) && std::isfinite(upper(coordinate));
   }
+  // The type of the joint that moves `coordinate` (Fixed for the floating base's).
   TreeJointType coordinateJointType(int coordinate) const {
     for (const Joint& j : joints_)
       if (j.coordinate == coordinate) return j.spec.type;
     return TreeJointType::Fixed;  // the floating base's coordinates
   }
 
+  // The index of the link named `name`; InvalidInput naming it when the tree has none.
   int linkIndex(const std::string& name) const {
     for (std::size_t i = 0; i < links_.size(); ++i)
       if (links_[i].name == name) return static_cast<int>(i);
