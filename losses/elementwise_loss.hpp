@@ -41,25 +41,33 @@
 
 namespace jetddp {
 
+// The floor on the loss's curvature in the quadratic model (see above).
 inline constexpr double kDefaultHessianFloor = 1e-6;
 
+// The curvature of the quadratic model outside [-beta, beta]: the loss's own l'' (exact) or the
+// chord l'(u) / u (secant: a majorant of Huber and SmoothL1).
 enum class CurvatureModel { Exact, Secant };
 
+// "exact" or "secant".
 inline std::string to_string(CurvatureModel model) {
   return model == CurvatureModel::Exact ? "exact" : "secant";
 }
 
+// The model named `name`; InvalidInput naming it otherwise.
 inline CurvatureModel parseCurvatureModel(const std::string& name) {
   if (name == "exact") return CurvatureModel::Exact;
   if (name == "secant") return CurvatureModel::Secant;
   throw InvalidInput(concat("unknown curvature model '", name, "': expected exact or secant"));
 }
 
+// sum_i lambda_i l(u_i; beta_i) (+ lambda2_i u_i^2 for the elastic net) over NU controls, with
+// its gradient and floored curvature (the file header has the maths).
 template <int NU>
 class ElementwiseLoss {
  public:
-  using Control = Eigen::Matrix<double, NU, 1>;
+  using Control = Eigen::Matrix<double, NU, 1>;  // u (NU)
 
+  // beta, lambda (and lambda2): one value for every control, or NU; validated here.
   ElementwiseLoss(LossKind kind, const std::vector<double>& beta, const std::vector<double>& lambda,
                   double hessian_floor = kDefaultHessianFloor,
                   CurvatureModel curvature = CurvatureModel::Exact,
@@ -84,19 +92,27 @@ class ElementwiseLoss {
             "loss: hessian floor must be finite and >= 0, got ", floor_);
   }
 
+  // Which loss.
   LossKind kind() const { return kind_; }
+  // Its width per control.
   const Control& beta() const { return beta_; }
+  // Its weight per control.
   const Control& lambda() const { return lambda_; }
-  const Control& lambda2() const { return lambda2_; }  // the elastic net's quadratic weight
+  // The elastic net's quadratic weight.
+  const Control& lambda2() const { return lambda2_; }
+  // The curvature floor.
   double hessianFloor() const { return floor_; }
+  // The curvature model: exact or secant.
   CurvatureModel curvatureModel() const { return curvature_; }
 
+  // sum_i lambda_i l(u_i; beta_i) + lambda2_i u_i^2.
   double value(const Control& u) const {
     double sum = 0.0;
     for (int i = 0; i < NU; ++i)
       sum += lambda_[i] * scalarValue(u[i], beta_[i]) + lambda2_[i] * u[i] * u[i];
     return sum;
   }
+  // Its gradient in u.
   Control gradient(const Control& u) const {
     Control g;
     for (int i = 0; i < NU; ++i)
@@ -120,9 +136,11 @@ class ElementwiseLoss {
   double scalarValue(double x, double beta) const {
     return kind_.visit([&](auto loss) { return decltype(loss)::value(x, beta); });
   }
+  // l'(x; beta).
   double scalarGradient(double x, double beta) const {
     return kind_.visit([&](auto loss) { return decltype(loss)::gradient(x, beta); });
   }
+  // l''(x; beta) (one-sided at a kink: the loss's own convention).
   double scalarHessian(double x, double beta) const {
     return kind_.visit([&](auto loss) { return decltype(loss)::hessian(x, beta); });
   }
