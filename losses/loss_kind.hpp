@@ -17,6 +17,7 @@
 
 namespace jetddp {
 
+// Which registered control loss (a small value; the file header shows its use).
 class LossKind {
  public:
   constexpr LossKind() = default;  // the first registered loss (l2)
@@ -27,7 +28,12 @@ class LossKind {
     return LossKind(indexOf<Loss>(RegisteredLosses{}));
   }
   // The paper's losses, by their C++ names.
-  static const LossKind L2, L1, SmoothL1, Huber, PseudoHuber, L1L2;
+  static const LossKind L2;           // e^2 (no sparsity)
+  static const LossKind L1;           // |e|, kinked at 0: exact zeros
+  static const LossKind SmoothL1;     // |e| with a quadratic well of width beta
+  static const LossKind Huber;        // beta SmoothL1: the well e^2 / 2, slope beta far out
+  static const LossKind PseudoHuber;  // beta^2 (sqrt(1 + (e / beta)^2) - 1): smooth everywhere
+  static const LossKind L1L2;         // the elastic net: L1 plus lambda2 e^2
 
   // Every registered loss, in registration order.
   static std::vector<LossKind> all() {
@@ -43,22 +49,30 @@ class LossKind {
     return dispatch<0, std::invoke_result_t<F&, L2Loss>>(RegisteredLosses{}, f);
   }
 
+  // The loss's registered name ("huber").
   const char* name() const {
     return visit([](auto loss) { return decltype(loss)::kName; });
   }
+  // How lambda scales it (LossScale: unit slope or unit well).
   LossScale scale() const {
     return visit([](auto loss) { return decltype(loss)::kScale; });
   }
+  // Whether it induces sparsity (every loss but L2).
   bool sparse() const {
     return visit([](auto loss) { return decltype(loss)::kSparse; });
   }
+  // Whether it has the elastic net's second weight lambda2.
   bool takesLambda2() const {
     return visit([](auto loss) { return decltype(loss)::kTakesLambda2; });
   }
 
+  // Its position in RegisteredLosses (losses/loss_registry.hpp).
   constexpr int index() const { return index_; }
+  // The same registered loss.
   friend constexpr bool operator==(LossKind a, LossKind b) { return a.index_ == b.index_; }
+  // Another registered loss.
   friend constexpr bool operator!=(LossKind a, LossKind b) { return a.index_ != b.index_; }
+  // Registration order (for sorted containers).
   friend constexpr bool operator<(LossKind a, LossKind b) { return a.index_ < b.index_; }
 
  private:
@@ -94,6 +108,7 @@ inline constexpr LossKind LossKind::Huber = LossKind::of<HuberLoss>();
 inline constexpr LossKind LossKind::PseudoHuber = LossKind::of<PseudoHuberLoss>();
 inline constexpr LossKind LossKind::L1L2 = LossKind::of<ElasticNetLoss>();
 
+// The loss's name, as the flags and files spell it.
 inline std::string to_string(LossKind kind) { return kind.name(); }
 
 // "l2, l1, smoothl1, ...": the registered names, for help texts and messages.
@@ -103,6 +118,7 @@ inline std::string lossNames(const char* separator = ", ") {
   return out;
 }
 
+// The loss named `name`; InvalidInput listing the names otherwise.
 inline LossKind parseLossKind(const std::string& name) {
   for (LossKind k : LossKind::all())
     if (to_string(k) == name) return k;
