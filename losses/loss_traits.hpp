@@ -35,22 +35,25 @@ enum class LossScale { Quadratic, UnitWell, UnitSlope };
 
 // lambda l(u; beta) = slope * h(u; width) (losses/kinked_loss.hpp: width 0 is L1).
 struct KinkShape {
-  double slope = 0.0;
-  double width = 0.0;
+  double slope = 0.0;  // s >= 0
+  double width = 0.0;  // b >= 0 (0: the L1 kink)
 };
 
 // The loss a smoothing stage solves instead: by name, with its shape and weight.
 struct SmoothedShape {
-  const char* loss = "";
-  double beta = 0.0;
-  double lambda = 0.0;
+  const char* loss = "";  // a registered loss's name
+  double beta = 0.0;      // its shape
+  double lambda = 0.0;    // its weight
 };
 
+// The defaults of every loss (the file header lists what each says).
 struct LossTraits {
-  static constexpr LossScale kScale = LossScale::UnitSlope;
-  static constexpr bool kSparse = true;
-  static constexpr bool kTakesLambda2 = false;
+  static constexpr LossScale kScale = LossScale::UnitSlope;  // lambda is its L1 weight
+  static constexpr bool kSparse = true;                      // |u| <= beta counts as zero
+  static constexpr bool kTakesLambda2 = false;               // no elastic-net weight
+  // No exact nonsmooth part: the DDP family uses its Taylor model.
   static std::optional<KinkShape> kink(double /*lambda*/, double /*beta*/) { return std::nullopt; }
+  // No smoothed version: the continuation leaves the loss as it is.
   static std::optional<SmoothedShape> smoothed(double /*lambda*/, double /*beta*/,
                                                double /*width*/) {
     return std::nullopt;
@@ -63,7 +66,8 @@ struct LossTraits {
 // that the slope lambda beta far from 0 stays.
 template <class Loss>
 struct UnitWellLossTraits : LossTraits {
-  static constexpr LossScale kScale = LossScale::UnitWell;
+  static constexpr LossScale kScale = LossScale::UnitWell;  // lambda beta is its L1 weight
+  // beta widened to max(beta, width), lambda scaled by beta / beta' (the slope kept).
   static std::optional<SmoothedShape> smoothed(double lambda, double beta, double width) {
     const double wide = std::max(beta, width);
     return SmoothedShape{Loss::kName, wide, lambda * beta / wide};
