@@ -45,21 +45,25 @@
 
 namespace jetddp {
 
+// DDP, iLQR, FDDP, BoxDDP and BoxFDDP (SolverOptions::kind) on one problem: buffers made once
+// here, solve() as often as needed (the file header has the loop and its parts).
 template <class Model>
 class DdpSolver {
  public:
-  using Problem = ShootingProblem<Model>;
-  using Traits = ModelTraits<Model>;
-  static constexpr int NX = Traits::NX;
-  static constexpr int NDX = Traits::NDX;
-  static constexpr int NU = Traits::NU;
-  using State = typename Traits::State;
-  using Control = typename Traits::Control;
-  using MatUX = typename Traits::MatUX;
-  using TrajectoryType = Trajectory<NX, NU>;
+  using Problem = ShootingProblem<Model>;     // what it solves
+  using Traits = ModelTraits<Model>;          // the model's sizes and types
+  static constexpr int NX = Traits::NX;       // state coordinates
+  static constexpr int NDX = Traits::NDX;     // state tangent dimension
+  static constexpr int NU = Traits::NU;       // controls
+  using State = typename Traits::State;       // x (NX)
+  using Control = typename Traits::Control;   // u (NU)
+  using MatUX = typename Traits::MatUX;       // a feedback gain (NU x NDX)
+  using TrajectoryType = Trajectory<NX, NU>;  // N states, N - 1 controls
   // Called after every iteration; return false to stop (status StoppedByCallback).
   using Callback = std::function<bool(const IterationRecord&)>;
 
+  // Validates both (InvalidInput naming the culprit; a constrained problem is refused: the
+  // augmented-Lagrangian solver takes it) and allocates every buffer of the iterations.
   DdpSolver(const Problem& problem, const SolverOptions& options = SolverOptions())
       : problem_(unconstrained(validated(problem))),
         options_(validated(options)),
@@ -83,9 +87,13 @@ class DdpSolver {
       for (auto& u : zero_controls_) u = problem_.clamp(u);
   }
 
+  // The callback of every later solve (empty: none).
   void setCallback(Callback callback) { callback_ = std::move(callback); }
+  // The options it was made with (validated).
   const SolverOptions& options() const { return options_; }
+  // Its own copy of the problem (setInitialState moves its x0).
   const Problem& problem() const { return problem_; }
+  // The last solve's trajectory (the accepted iterate where it stopped).
   const TrajectoryType& solution() const { return traj_; }
   // Feedback gains of the last backward pass: u = u_t + K_t (x (-) x_t) near the solution.
   const MatUX& feedbackGain(int t) const { return backward_.step(t).K; }

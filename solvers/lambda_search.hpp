@@ -43,20 +43,25 @@
 
 namespace jetddp {
 
+// What a lambda search looks for (the file header has both kinds and the search).
 struct LambdaTarget {
-  enum Kind { ZeroFraction, MaxTaskCost } kind = ZeroFraction;
-  double value = 0.6;       // F in [0, 1], or C >= 0
-  bool exact = false;       // ZeroFraction: count exact zeros instead of |u - u_ref| <= beta
-  double tolerance = 0.01;  // fraction of the controls, or relative task cost
+  // A share of zero controls, or a bound on the task cost.
+  enum Kind { ZeroFraction, MaxTaskCost };
+  Kind kind = ZeroFraction;  // which of the two
+  double value = 0.6;        // F in [0, 1], or C >= 0
+  bool exact = false;        // ZeroFraction: count exact zeros instead of |u - u_ref| <= beta
+  double tolerance = 0.01;   // fraction of the controls, or relative task cost
   double bracket_tolerance = 1e-3;  // stop when hi / lo < 1 + this
   double expansion = 10.0;          // bracketing factor
-  double lambda_min = 1e-8, lambda_max = 1e8;
-  int max_solves = 40;
+  double lambda_min = 1e-8;         // the search's range of lambda
+  double lambda_max = 1e8;          // (lambda_min < lambda_max)
+  int max_solves = 40;              // the solve budget
   // ZeroFraction: the largest task cost a cell may have (infinite: none) ...
   double task_cost_bound = HUGE_VAL;
   // ... and whether a cell whose task the problem judges must have reached it.
   bool require_task_reached = true;
 
+  // Throws InvalidInput naming the first field out of its range.
   void validate() const {
     if (kind == ZeroFraction)
       require(value >= 0.0 && value <= 1.0,
@@ -97,6 +102,7 @@ struct LambdaTarget {
                     c.summary.task_tolerance);
     return "";
   }
+  // Converged, the measure on the target's side, and the task done.
   bool meets(const PathCell& c) const { return reachesMeasure(c) && taskMissed(c).empty(); }
   // The measure within the tolerance of the target (the search may stop there).
   bool closeMeasure(const PathCell& c) const {
@@ -110,17 +116,19 @@ struct LambdaTarget {
   bool metAboveLambda() const { return kind == ZeroFraction; }
 };
 
+// How a lambda search ended: its answer (when met) and every solve it made.
 struct LambdaSearch {
-  bool met = false;     // a converged cell meets the target
-  bool close = false;   // ... and within the tolerance (else: the nearest achievable)
-  double lambda = NAN;  // the answer's lambda (NaN when not met)
-  PathCell best;        // the answer's solve
-  int solves = 0;
-  double time_s = 0.0;
+  bool met = false;             // a converged cell meets the target
+  bool close = false;           // ... and within the tolerance (else: the nearest achievable)
+  double lambda = NAN;          // the answer's lambda (NaN when not met)
+  PathCell best;                // the answer's solve
+  int solves = 0;               // solves made
+  double time_s = 0.0;          // the search's wall time, seconds
   std::vector<PathCell> cells;  // every solve, in order
   std::string message;          // how the search ended
 };
 
+// The search of the file header: `solve` makes one cell (lambda, warm start), from lambda0.
 inline LambdaSearch searchLambda(const PathCellSolver& solve, const LambdaTarget& target,
                                  double lambda0) {
   target.validate();
