@@ -35,24 +35,30 @@ inline double subgradientResidual(double left, double right) {
   return right < 0.0 ? -right : (left > 0.0 ? left : 0.0);
 }
 
+// phi(u) = sum_i s_i h(u_i - z_i; b_i) over N controls (the file header has h and its pieces).
 template <int N>
 struct KinkedLoss {
-  using Vec = Eigen::Matrix<double, N, 1>;
-  Vec slope = Vec::Zero();
-  Vec width = Vec::Zero();
-  Vec center = Vec::Zero();
+  using Vec = Eigen::Matrix<double, N, 1>;  // one value per control
+  Vec slope = Vec::Zero();                  // s_i >= 0 (0: no loss on control i)
+  Vec width = Vec::Zero();                  // b_i >= 0 (0: the L1 kink)
+  Vec center = Vec::Zero();                 // z_i, the control that costs nothing
 
   // One piece of h around a point: phi_i' = curvature * (u - z) + offset on [lower, upper]
   // (in y = u - z coordinates).
   struct Piece {
-    double curvature, offset, lower, upper;
+    double curvature;  // a
+    double offset;     // c
+    double lower;      // where the piece starts (y)
+    double upper;      // ... and ends
   };
 
+  // phi(u).
   double value(const Vec& u) const {
     double sum = 0.0;
     for (int i = 0; i < N; ++i) sum += value(i, u[i] - center[i]);
     return sum;
   }
+  // s_i h(y; b_i), y = u_i - z_i.
   double value(int i, double y) const {
     const double s = slope[i], b = width[i], a = std::abs(y);
     if (s == 0.0) return 0.0;
@@ -64,6 +70,7 @@ struct KinkedLoss {
     if (y <= -b) return -s;
     return y > b ? s : s * y / b;  // b > 0 here
   }
+  // The right-sided slope of phi_i at y.
   double slopeRight(int i, double y) const {
     const double s = slope[i], b = width[i];
     if (y >= b) return s;
@@ -102,6 +109,7 @@ struct KinkedLoss {
     else if (u < right)
       upper = right;
   }
+  // Some control has a loss.
   bool any() const { return (slope.array() > 0.0).any(); }
 };
 
