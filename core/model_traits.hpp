@@ -39,32 +39,37 @@ struct StateSpaceOf<M, std::void_t<typename M::StateSpace>> {
 };
 }  // namespace detail
 
+// What the solvers read off a model: its sizes, state space and fixed-size types.
 template <class Model>
 struct ModelTraits {
+  // Model::StateSpace, or EuclideanSpace<NX> when the model names none.
   using StateSpace = typename detail::StateSpaceOf<Model>::type;
-  static constexpr int NX = Model::NX;
-  static constexpr int NU = Model::NU;
-  static constexpr int NDX = StateSpace::NDX;
+  static constexpr int NX = Model::NX;         // state coordinates
+  static constexpr int NU = Model::NU;         // controls (at least 1)
+  static constexpr int NDX = StateSpace::NDX;  // tangent dimension (NX on a vector space)
   static_assert(StateSpace::NX == NX, "the model's StateSpace::NX must equal Model::NX");
   static_assert(NU > 0, "a model needs at least one control");
 
-  using State = Eigen::Matrix<double, NX, 1>;
-  using Tangent = Eigen::Matrix<double, NDX, 1>;
-  using Control = Eigen::Matrix<double, NU, 1>;
-  using MatXX = Eigen::Matrix<double, NDX, NDX>;
-  using MatXU = Eigen::Matrix<double, NDX, NU>;
-  using MatUX = Eigen::Matrix<double, NU, NDX>;
-  using MatUU = Eigen::Matrix<double, NU, NU>;
+  using State = Eigen::Matrix<double, NX, 1>;     // x
+  using Tangent = Eigen::Matrix<double, NDX, 1>;  // dx, a perturbation of x
+  using Control = Eigen::Matrix<double, NU, 1>;   // u
+  using MatXX = Eigen::Matrix<double, NDX, NDX>;  // e.g. Fx, V_xx
+  using MatXU = Eigen::Matrix<double, NDX, NU>;   // e.g. Fu
+  using MatUX = Eigen::Matrix<double, NU, NDX>;   // e.g. K, Q_ux
+  using MatUU = Eigen::Matrix<double, NU, NU>;    // e.g. Q_uu
 };
 
 // A model's vectors without the traits struct, for code templated on the model:
 //   jetddp::StateOf<Model> x;  jetddp::TangentOf<Model> dx;  jetddp::ControlOf<Model> u;
 template <class Model>
 using StateOf = typename ModelTraits<Model>::State;
+// dx of the model.
 template <class Model>
 using TangentOf = typename ModelTraits<Model>::Tangent;
+// u of the model.
 template <class Model>
 using ControlOf = typename ModelTraits<Model>::Control;
+// N states and N - 1 controls of the model.
 template <class Model>
 using TrajectoryOf = Trajectory<ModelTraits<Model>::NX, ModelTraits<Model>::NU>;
 

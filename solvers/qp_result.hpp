@@ -22,6 +22,7 @@
 
 namespace jetddp {
 
+// How a step subproblem ended.
 enum class QPStatus {
   Converged,            // the optimality test held
   AllClamped,           // box QP: every variable on an active bound, x is optimal
@@ -33,6 +34,7 @@ enum class QPStatus {
   NotFinite,            // group QP: a non-finite iterate
 };
 
+// "converged", "all_clamped", ..., as the messages name them.
 inline std::string to_string(QPStatus s) {
   switch (s) {
     case QPStatus::Converged: return "converged";
@@ -50,23 +52,25 @@ inline std::string to_string(QPStatus s) {
 // The vectors and matrices of an N-variable QP.
 template <int N>
 using QPVector = Eigen::Matrix<double, N, 1>;
+// (N x N)
 template <int N>
 using QPMatrix = Eigen::Matrix<double, N, N>;
 
+// The result of an N-variable step subproblem (the file header says what each field holds).
 template <int N>
 struct QPResult {
-  using Vec = QPVector<N>;
-  QPStatus status = QPStatus::MaxIterations;
-  int iterations = 0;
-  Vec x = Vec::Zero();
-  double value = 0.0;
-  double residual = 0.0;
-  Eigen::Matrix<bool, N, 1> free;
-  int num_free = 0;
-  Eigen::Matrix<int, N, 1> free_index;
-  Vec curvature = Vec::Zero();
-  Vec slope = Vec::Zero();
-  Eigen::Matrix<double, N, N> factor;
+  using Vec = QPVector<N>;                    // N values
+  QPStatus status = QPStatus::MaxIterations;  // how it ended
+  int iterations = 0;                         // Newton steps (group QP: sweeps)
+  Vec x = Vec::Zero();                        // the step k
+  double value = 0.0;                         // the objective at x
+  double residual = 0.0;                      // the optimality residual (kinked QP)
+  Eigen::Matrix<bool, N, 1> free;             // the controls the step leaves free
+  int num_free = 0;                           // how many
+  Eigen::Matrix<int, N, 1> free_index;        // their indices, in order
+  Vec curvature = Vec::Zero();                // the loss's curvature on the free pieces
+  Vec slope = Vec::Zero();                    // the exact loss's gradient at u + k, free ones
+  Eigen::Matrix<double, N, N> factor;         // Cholesky L of the free block (leading part)
 
   // The step is usable: the optimum, or an iterate the budget or round-off stopped at.
   bool ok() const {
