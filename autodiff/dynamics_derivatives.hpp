@@ -45,20 +45,22 @@ struct HasLinearize<Model, std::void_t<decltype(std::declval<const Model&>().lin
                                std::declval<typename ModelTraits<Model>::MatXU&>()))>>
     : std::true_type {};
 
+// The model's step derivatives of the file header (static functions; no state).
 template <class Model>
 struct DynamicsDerivatives {
-  using Traits = ModelTraits<Model>;
-  using Space = typename Traits::StateSpace;
-  static constexpr int NX = Traits::NX;
-  static constexpr int NDX = Traits::NDX;
-  static constexpr int NU = Traits::NU;
-  static constexpr int NZ = NDX + NU;
-  using State = typename Traits::State;
-  using Tangent = typename Traits::Tangent;
-  using Control = typename Traits::Control;
-  using Jet = ceres::Jet<double, NZ>;
-  using Jet2 = ceres::Jet<Jet, NZ>;
+  using Traits = ModelTraits<Model>;          // the model's sizes and types
+  using Space = typename Traits::StateSpace;  // where (+) and (-) are taken
+  static constexpr int NX = Traits::NX;       // state coordinates
+  static constexpr int NDX = Traits::NDX;     // tangent dimension
+  static constexpr int NU = Traits::NU;       // controls
+  static constexpr int NZ = NDX + NU;         // z = (dx, du)
+  using State = typename Traits::State;       // x (NX)
+  using Tangent = typename Traits::Tangent;   // dx (NDX)
+  using Control = typename Traits::Control;   // u (NU)
+  using Jet = ceres::Jet<double, NZ>;         // first order in z
+  using Jet2 = ceres::Jet<Jet, NZ>;           // second order in z (nested)
 
+  // x_next, Fx and Fu at (x, u): the model's linearize() when it has one, else the Jet pass.
   JETDDP_FLATTEN static void firstOrder(const Model& model, const State& x, const Control& u,
                                         double dt, State& x_next, typename Traits::MatXX& Fx,
                                         typename Traits::MatXU& Fu) {
@@ -89,13 +91,13 @@ struct DynamicsDerivatives {
     }
   }
 
-  using MatZZ = Eigen::Matrix<double, NZ, NZ>;
-  using Tensor = std::array<MatZZ, NDX>;
+  using MatZZ = Eigen::Matrix<double, NZ, NZ>;  // d^2 g_k / dz^2
+  using Tensor = std::array<MatZZ, NDX>;        // H[k], k = 0 .. NDX - 1
 
   // Nested Jets hold (NZ + 1)^2 doubles per scalar: past ~16 variables they neither fit the
   // stack nor pay off, so a solver compiles full DDP (secondOrder) only for small models.
   static constexpr int kMaxSecondOrderVariables = 16;
-  static constexpr bool kSecondOrderAvailable = NZ <= kMaxSecondOrderVariables;
+  static constexpr bool kSecondOrderAvailable = NZ <= kMaxSecondOrderVariables;  // full DDP
 
   // Forced inlining pays for small nested Jets (cart-pole: NZ = 5) but grows the function
   // with (NZ + 1)^2 doubles per scalar operation: at NZ = 16 (the quadrotor) GCC 12 crashes
@@ -103,6 +105,7 @@ struct DynamicsDerivatives {
   // models therefore get the ordinary, compiler-chosen inlining.
   static constexpr int kMaxFlattenedSecondOrder = 8;
 
+  // The tensor H at (x, u), by nested Jets.
   static void secondOrder(const Model& model, const State& x, const Control& u, double dt,
                           Tensor& H) {
     if constexpr (NZ <= kMaxFlattenedSecondOrder) {
@@ -112,6 +115,7 @@ struct DynamicsDerivatives {
     }
   }
 
+  // Hxx, Hux, Huu += sum_k lambda_k H[k] (its blocks).
   static void contract(const Tensor& H, const Tangent& lambda, typename Traits::MatXX& Hxx,
                        typename Traits::MatUX& Hux, typename Traits::MatUU& Huu) {
     MatZZ sum = lambda[0] * H[0];
@@ -121,6 +125,7 @@ struct DynamicsDerivatives {
     Huu += sum.template bottomRightCorner<NU, NU>();
   }
 
+  // secondOrder and contract in one call.
   static void addSecondOrder(const Model& model, const State& x, const Control& u, double dt,
                              const Tangent& lambda, typename Traits::MatXX& Hxx,
                              typename Traits::MatUX& Hux, typename Traits::MatUU& Huu) {
