@@ -25,16 +25,18 @@
 
 namespace jetddp {
 
+// l = sum_i w_i r_i(t, x, u)^2 of a templated residual functor (NR rows), Gauss-Newton.
 template <class Functor, class Space, int NU, int NR>
 class AutoDiffResidualCost : public CostTerm<Space::NX, Space::NDX, NU> {
  public:
-  static constexpr int NDX = Space::NDX;
-  using Base = CostTerm<Space::NX, NDX, NU>;
+  static constexpr int NDX = Space::NDX;      // the state's tangent dimension
+  using Base = CostTerm<Space::NX, NDX, NU>;  // the term it is
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
-  using Diff = CostDifferentiator<Space, NU>;
+  using Diff = CostDifferentiator<Space, NU>;  // the Jet passes (autodiff/cost_derivatives.hpp)
 
+  // The functor, its weights w (NR, finite, >= 0: InvalidInput otherwise), the kind and name.
   AutoDiffResidualCost(Functor f, const Eigen::Matrix<double, NR, 1>& weights, CostKind kind,
                        std::string name)
       : f_(std::move(f)), w_(weights), kind_(kind), name_(std::move(name)) {
@@ -43,10 +45,13 @@ class AutoDiffResidualCost : public CostTerm<Space::NX, Space::NDX, NU> {
               i, " must be finite and >= 0, got ", w_[i]);
   }
 
+  // Task or control, as given.
   CostKind kind() const override { return kind_; }
+  // The name given (reports and messages).
   std::string name() const override { return name_; }
   bool nonNegative() const override { return true; }  // weights >= 0
 
+  // sum_i w_i r_i^2 at (knot, x, u).
   double value(int knot, const State& x, const Control& u) const override {
     const Eigen::Matrix<double, NR, 1> r = f_(knot, x, u);
     return r.dot(w_.cwiseProduct(r));
@@ -75,22 +80,27 @@ class AutoDiffResidualCost : public CostTerm<Space::NX, Space::NDX, NU> {
   std::string name_;
 };
 
+// l = c(t, x, u) of a templated scalar functor, exact Hessian by nested Jets.
 template <class Functor, class Space, int NU>
 class AutoDiffScalarCost : public CostTerm<Space::NX, Space::NDX, NU> {
  public:
-  static constexpr int NDX = Space::NDX;
-  using Base = CostTerm<Space::NX, NDX, NU>;
+  static constexpr int NDX = Space::NDX;      // the state's tangent dimension
+  using Base = CostTerm<Space::NX, NDX, NU>;  // the term it is
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
-  using Diff = CostDifferentiator<Space, NU>;
+  using Diff = CostDifferentiator<Space, NU>;  // the Jet passes (autodiff/cost_derivatives.hpp)
 
+  // The functor, the term's kind and name.
   AutoDiffScalarCost(Functor f, CostKind kind, std::string name)
       : f_(std::move(f)), kind_(kind), name_(std::move(name)) {}
 
+  // Task or control, as given.
   CostKind kind() const override { return kind_; }
+  // The name given (reports and messages).
   std::string name() const override { return name_; }
 
+  // c(knot, x, u).
   double value(int knot, const State& x, const Control& u) const override { return f_(knot, x, u); }
 
   double addDerivatives(int knot, const State& x, const Control& u, double weight,
