@@ -22,31 +22,49 @@
 
 namespace jetddp {
 
+// The deepest nesting parseJson accepts.
 inline constexpr int kMaxJsonDepth = 256;
 
+// One JSON value: null, a boolean, a number, a string, an array or an object.
 class JsonValue {
  public:
+  // Which of the six it is.
   enum class Type { Null, Bool, Number, String, Array, Object };
 
-  JsonValue() = default;
+  JsonValue() = default;  // null
+  // A boolean value.
   static JsonValue makeBool(bool b);
+  // A number.
   static JsonValue makeNumber(double v);
+  // A string (UTF-8).
   static JsonValue makeString(std::string s);
+  // An array of these items.
   static JsonValue makeArray(std::vector<JsonValue> items);
+  // An object of these members, in this order.
   static JsonValue makeObject(std::vector<std::pair<std::string, JsonValue>> members);
 
+  // Which of the six it is.
   Type type() const { return type_; }
+  // It is null.
   bool isNull() const { return type_ == Type::Null; }
+  // It is a number.
   bool isNumber() const { return type_ == Type::Number; }
+  // It is a string.
   bool isString() const { return type_ == Type::String; }
+  // It is an array.
   bool isArray() const { return type_ == Type::Array; }
+  // It is an object.
   bool isObject() const { return type_ == Type::Object; }
 
   // The value; InvalidInput naming `what` and the actual type when it is another type.
   bool boolean(const std::string& what = "value") const;
+  // The number (as boolean() for another type).
   double number(const std::string& what = "value") const;
+  // The string (as boolean() for another type).
   const std::string& string(const std::string& what = "value") const;
+  // The array's items (as boolean() for another type).
   const std::vector<JsonValue>& array(const std::string& what = "value") const;
+  // The object's members in file order (as boolean() for another type).
   const std::vector<std::pair<std::string, JsonValue>>& members(
       const std::string& what = "value") const;
 
@@ -64,8 +82,10 @@ class JsonValue {
   std::vector<std::pair<std::string, JsonValue>> members_;
 };
 
+// "null", "a boolean", "a number", "a string", "an array", "an object" (for messages).
 const char* to_string(JsonValue::Type type);
 
+// The value of JSON `text`; InvalidInput naming `source`, the line and the column otherwise.
 JsonValue parseJson(const std::string& text, const std::string& source);
 // Reads a regular file of at most `max_bytes` as a run's input (io/input_files.hpp: a device,
 // FIFO or directory is refused before it is opened) and parses it; messages name the path.
