@@ -28,23 +28,25 @@
 
 namespace jetddp {
 
+// The paper's cart-pole swing-up (docs/problems.md, section 4), its defaults.
 struct CartPoleSwingUpSettings {
-  int knots = 200;
-  double dt = 0.01;
-  Integrator integrator = Integrator::ExplicitEuler;
-  double terminal_weight = 100.0;
-  double force_limit = 30.0;
+  int knots = 200;                                    // N
+  double dt = 0.01;                                   // s
+  Integrator integrator = Integrator::ExplicitEuler;  // the paper's
+  double terminal_weight = 100.0;  // Qf = this times I on (p, theta, pdot, thetadot)
+  double force_limit = 30.0;       // N: |u| <= this
   // Constraints (solved by the augmented Lagrangian): |p| <= track_limit at every knot
   // (infinite: none), and the goal reached exactly instead of the terminal penalty.
   double track_limit = INFINITY;   // m; infinite: no track constraint
   bool terminal_equality = false;  // the goal as an equality, without the terminal penalty
-  ControlLossSettings control;
-  CartPole model;
+  ControlLossSettings control;     // the control loss (huber, beta 1e-3, lambda 25 by default)
+  CartPole model;                  // masses and lengths (models/cart_pole.hpp)
 };
 
-using CartPoleModel = Discretized<CartPole>;
-using CartPoleProblem = ShootingProblem<CartPoleModel>;
+using CartPoleModel = Discretized<CartPole>;             // the cart-pole stepped by an integrator
+using CartPoleProblem = ShootingProblem<CartPoleModel>;  // its problem
 
+// Upright and at rest at the origin: (p, theta, pdot, thetadot) = (0, pi, 0, 0).
 inline Eigen::Vector4d cartPoleGoal() { return Eigen::Vector4d(0.0, M_PI, 0.0, 0.0); }
 
 // The solver settings of the paper's public cart-pole configuration (docs/problems.md, section 4):
@@ -82,6 +84,8 @@ inline SolverOptions paperCartPoleSwingUpSolverOptions() {
   return o;
 }
 
+// The swing-up of `s` from hanging at rest: the control loss at every knot, the terminal
+// penalty (or equality) and the force bounds; InvalidInput naming a bad setting.
 inline CartPoleProblem makeCartPoleSwingUp(const CartPoleSwingUpSettings& s = {}) {
   require(s.force_limit > 0.0, "cart-pole: force limit must be > 0, got ", s.force_limit);
   CartPoleProblem problem(CartPoleModel{s.model, s.integrator}, s.knots, s.dt,

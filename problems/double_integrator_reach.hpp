@@ -19,24 +19,27 @@
 
 namespace jetddp {
 
+// A planar point mass from (1, -1) to rest at the origin, its defaults.
 struct DoubleIntegratorReachSettings {
-  int knots = 100;
-  double dt = 0.05;
-  Integrator integrator = Integrator::ExplicitEuler;
-  double terminal_weight = 100.0;
-  double acceleration_limit = 2.0;
-  ControlLossSettings control;
+  int knots = 100;                                    // N
+  double dt = 0.05;                                   // s
+  Integrator integrator = Integrator::ExplicitEuler;  // the step
+  double terminal_weight = 100.0;                     // Qf = this times I on (x, y, xdot, ydot)
+  double acceleration_limit = 2.0;                    // m/s^2: |u_i| <= this
+  ControlLossSettings control;                        // the control loss (huber 25, beta 1e-3)
 };
 
-using DoubleIntegratorModel = Discretized<DoubleIntegrator<2>>;
-using DoubleIntegratorProblem = ShootingProblem<DoubleIntegratorModel>;
+using DoubleIntegratorModel = Discretized<DoubleIntegrator<2>>;          // a 2-D point mass
+using DoubleIntegratorProblem = ShootingProblem<DoubleIntegratorModel>;  // its problem
 
+// At rest at the origin.
 inline Eigen::Vector4d doubleIntegratorGoal() { return Eigen::Vector4d::Zero(); }
 
-// Solved with the library's defaults, the cart-pole's settings (BoxFDDP, up to 1000
-// iterations, gradient tolerance 1e-5, cost tolerance 1e-6, regularisation 0.1).
+// Solved with the library's defaults (BoxFDDP, up to 1000 iterations, gradient tolerance 1e-5,
+// cost tolerance 1e-6, regularisation 0.1, the smoothing continuation of 5 stages).
 inline SolverOptions doubleIntegratorReachSolverOptions() { return SolverOptions{}; }
 
+// The reach of `s`; InvalidInput naming a bad setting.
 inline DoubleIntegratorProblem makeDoubleIntegratorReach(
     const DoubleIntegratorReachSettings& s = {}) {
   require(s.acceleration_limit > 0.0, "double integrator: acceleration limit must be > 0, got ",

@@ -20,25 +20,28 @@
 
 namespace jetddp {
 
+// A torque-limited pendulum swing-up (docs/problems.md), its defaults.
 struct PendulumSwingUpSettings {
-  int knots = 100;
-  double dt = 0.05;
-  Integrator integrator = Integrator::RK4;
-  double terminal_weight = 100.0;
-  double torque_limit = 5.0;
-  ControlLossSettings control;
-  Pendulum model;
+  int knots = 100;                          // N
+  double dt = 0.05;                         // s
+  Integrator integrator = Integrator::RK4;  // the step
+  double terminal_weight = 100.0;           // Qf = this times I on (theta, thetadot)
+  double torque_limit = 5.0;                // N m: |u| <= this
+  ControlLossSettings control;              // the control loss (huber 25, beta 1e-3)
+  Pendulum model;                           // mass, length, damping (models/pendulum.hpp)
 };
 
-using PendulumModel = Discretized<Pendulum>;
-using PendulumProblem = ShootingProblem<PendulumModel>;
+using PendulumModel = Discretized<Pendulum>;             // the pendulum stepped by RK4
+using PendulumProblem = ShootingProblem<PendulumModel>;  // its problem
 
+// Upright and at rest: (theta, thetadot) = (pi, 0).
 inline Eigen::Vector2d pendulumGoal() { return Eigen::Vector2d(M_PI, 0.0); }
 
-// Solved with the library's defaults, the cart-pole's settings (BoxFDDP, up to 1000
-// iterations, gradient tolerance 1e-5, cost tolerance 1e-6, regularisation 0.1).
+// Solved with the library's defaults (BoxFDDP, up to 1000 iterations, gradient tolerance 1e-5,
+// cost tolerance 1e-6, regularisation 0.1, the smoothing continuation of 5 stages).
 inline SolverOptions pendulumSwingUpSolverOptions() { return SolverOptions{}; }
 
+// The swing-up of `s` from hanging at rest; InvalidInput naming a bad setting.
 inline PendulumProblem makePendulumSwingUp(const PendulumSwingUpSettings& s = {}) {
   require(s.torque_limit > 0.0, "pendulum: torque limit must be > 0, got ", s.torque_limit);
   PendulumProblem problem(PendulumModel{s.model, s.integrator}, s.knots, s.dt,

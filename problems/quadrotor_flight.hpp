@@ -25,15 +25,17 @@
 
 namespace jetddp {
 
+// A quadrotor's flight from hover at the origin to hover at a target pose, its defaults.
 struct QuadrotorFlightSettings {
-  int knots = 101;
-  double dt = 0.02;
-  Eigen::Vector3d target{1.0, 0.5, 0.3};
-  double target_yaw = 0.5;
-  double pose_weight = 1e3;
-  double velocity_weight = 1e2;
-  double max_thrust_factor = 2.5;  // upper rotor bound, in units of the hover thrust
-  Quadrotor model;
+  int knots = 101;                        // N
+  double dt = 0.02;                       // s
+  Eigen::Vector3d target{1.0, 0.5, 0.3};  // m: where it ends, hovering
+  double target_yaw = 0.5;                // rad
+  double pose_weight = 1e3;               // terminal weight on position and attitude
+  double velocity_weight = 1e2;           // ... and on the velocities
+  double max_thrust_factor = 2.5;         // upper rotor bound, in units of the hover thrust
+  Quadrotor model;                        // mass, arm, inertia (models/quadrotor.hpp)
+  // Huber (beta 1e-2 N, lambda 10) on each rotor's deviation from the hover thrust.
   ControlLossSettings control = [] {
     ControlLossSettings c;
     c.loss = LossKind::Huber;
@@ -43,7 +45,7 @@ struct QuadrotorFlightSettings {
   }();
 };
 
-using QuadrotorProblem = ShootingProblem<Quadrotor>;
+using QuadrotorProblem = ShootingProblem<Quadrotor>;  // its problem (SE(3) state)
 
 // Hover at `position` with yaw `yaw`, at rest.
 inline Eigen::Matrix<double, 13, 1> quadrotorHover(const Eigen::Vector3d& position, double yaw) {
@@ -54,6 +56,7 @@ inline Eigen::Matrix<double, 13, 1> quadrotorHover(const Eigen::Vector3d& positi
   return x;
 }
 
+// Hover at the target of `s`.
 inline Eigen::Matrix<double, 13, 1> quadrotorFlightGoal(const QuadrotorFlightSettings& s = {}) {
   return quadrotorHover(s.target, s.target_yaw);
 }
@@ -69,6 +72,8 @@ inline SolverOptions quadrotorFlightSolverOptions() {
   return o;
 }
 
+// The flight of `s`: the rotor loss about hover, the terminal pose and velocity penalty, rotor
+// bounds [0, max_thrust_factor hover]; InvalidInput naming a bad setting.
 inline QuadrotorProblem makeQuadrotorFlight(const QuadrotorFlightSettings& s = {}) {
   s.model.validate();
   require(s.max_thrust_factor > 1.0, "quadrotor: max_thrust_factor must be > 1 (above hover), got ",

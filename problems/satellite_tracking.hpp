@@ -29,15 +29,17 @@
 
 namespace jetddp {
 
+// The paper's satellite tracking (docs/problems.md, section 5), its defaults.
 struct SatelliteTrackingSettings {
-  int knots = 1400;
-  double dt = 0.1;
-  double tracking_weight = 10.0;
-  double terminal_weight = 1e4;
-  double main_thrust_limit = 200.0;
-  double steering_thrust_limit = 50.0;
-  std::string urdf;           // empty: the shipped model (defaultSatellite())
-  std::string reference_csv;  // empty: the generated 4-stage reference
+  int knots = 1400;                     // N
+  double dt = 0.1;                      // s
+  double tracking_weight = 10.0;        // running weight on the pose error to the reference
+  double terminal_weight = 1e4;         // ... and at the last knot
+  double main_thrust_limit = 200.0;     // N: the two main thrusters, 0 <= u <= this
+  double steering_thrust_limit = 50.0;  // N: the sixteen steering thrusters
+  std::string urdf;                     // empty: the shipped model (defaultSatellite())
+  std::string reference_csv;            // empty: the generated 4-stage reference
+  // Huber (beta 1 N, lambda 1e-3) on every thruster.
   ControlLossSettings control = [] {
     ControlLossSettings c;
     c.loss = LossKind::Huber;
@@ -47,8 +49,10 @@ struct SatelliteTrackingSettings {
   }();
 };
 
-using SatelliteProblem = ShootingProblem<SatelliteModel>;
+using SatelliteProblem = ShootingProblem<SatelliteModel>;  // its problem (SE(3) state)
 
+// The generated reference of `knots` knots: turn 90 degrees, then 5 m up, 5 m along x and 5 m
+// down, each stage held 50 knots and ramped over 300.
 inline std::vector<RigidBodyState> defaultSatelliteReference(int knots) {
   RigidBodyState start = RigidBodyState::Zero();
   start.segment<4>(3) << 0.0, std::sqrt(0.5), 0.0, std::sqrt(0.5);  // 90 deg about y
@@ -84,7 +88,10 @@ inline std::vector<RigidBodyState> satelliteReference(const SatelliteTrackingSet
 
 // The problem's tracking terms, to move their references (a receding horizon).
 struct SatelliteTrackingTerms {
-  std::shared_ptr<StateTrackingCost<RigidBodyStateSpace, kSatelliteThrusters>> running, terminal;
+  // The running tracking term (its per-knot references).
+  std::shared_ptr<StateTrackingCost<RigidBodyStateSpace, kSatelliteThrusters>> running;
+  // The terminal one.
+  std::shared_ptr<StateTrackingCost<RigidBodyStateSpace, kSatelliteThrusters>> terminal;
 };
 
 // `references` (optional) receives the per-knot reference, `terms` the tracking terms.

@@ -25,6 +25,7 @@
 
 namespace jetddp {
 
+// (px py pz, qx qy qz qw, vx vy vz, wx wy wz): a pose, its velocity and angular velocity.
 using RigidBodyState = Eigen::Matrix<double, 13, 1>;
 
 // The reference in a table read from `path` (named in messages).
@@ -65,6 +66,7 @@ inline std::vector<RigidBodyState> rigidBodyReference(const CsvTable& table) {
   return refs;
 }
 
+// The reference CSV at `path` (the file header has its columns); InvalidInput naming the line.
 inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& path) {
   CsvTable table;
   try {
@@ -78,10 +80,11 @@ inline std::vector<RigidBodyState> loadRigidBodyReference(const std::string& pat
 // A target pose of a stage: position change and rotation (axis * angle, body frame) relative
 // to the stage's start.
 struct StageMotion {
-  Eigen::Vector3d translation;
-  Eigen::Vector3d rotation;
+  Eigen::Vector3d translation;  // m
+  Eigen::Vector3d rotation;     // axis * angle, rad
 };
 
+// `knots` knots of the staged reference of the file header (the last pose held to the end).
 inline std::vector<RigidBodyState> stagedReference(const RigidBodyState& start,
                                                    const std::vector<StageMotion>& stages, int hold,
                                                    int ramp, int knots) {
