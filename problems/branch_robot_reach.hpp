@@ -22,7 +22,8 @@
 
 namespace jetddp {
 
-constexpr int kBranchRobotCoordinates = 10;
+constexpr int kBranchRobotCoordinates =
+    10;  // the branch robot's joints (data/robots/branch_robot.urdf)
 
 // `dir` holds branch_robot.urdf and branch_robot.srdf (default: robots/ of JetDDP's data,
 // core/data_files.hpp).
@@ -33,6 +34,7 @@ inline std::shared_ptr<const KinematicTree> loadBranchRobot(const std::string& d
   return std::make_shared<const KinematicTree>(loadKinematicTree(urdf, srdf, "whole_body"));
 }
 
+// Its reach: the hand to a point beside it with the foot held, `loss` on the accelerations.
 inline TreeReachSettings branchRobotReachSettings(LossKind loss) {
   TreeReachSettings s;
   s.start = {0, 0, 0.5, 0, 0, 0, 0.3, 0, 0, 0.1};

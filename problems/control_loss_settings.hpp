@@ -31,16 +31,19 @@ inline double defaultLambda(LossKind loss) {
   return 0.0;
 }
 
+// The elastic net's default quadratic weight.
 inline constexpr double kDefaultLambda2 = 1e-3;
 
+// A problem's control loss: which, its shape and weight, its curvature model and floor.
 struct ControlLossSettings {
-  LossKind loss = LossKind::Huber;
-  std::vector<double> beta = {1e-3};
-  std::vector<double> lambda;   // empty: defaultLambda(loss)
-  std::vector<double> lambda2;  // l1l2 only; empty: kDefaultLambda2
-  double hessian_floor = kDefaultHessianFloor;
-  CurvatureModel curvature = CurvatureModel::Exact;
+  LossKind loss = LossKind::Huber;                   // which loss
+  std::vector<double> beta = {1e-3};                 // one value or one per control
+  std::vector<double> lambda;                        // empty: defaultLambda(loss)
+  std::vector<double> lambda2;                       // l1l2 only; empty: kDefaultLambda2
+  double hessian_floor = kDefaultHessianFloor;       // losses/elementwise_loss.hpp
+  CurvatureModel curvature = CurvatureModel::Exact;  // exact or secant
 
+  // lambda, or the loss's default when empty.
   std::vector<double> lambdaOrDefault() const {
     return lambda.empty() ? std::vector<double>{defaultLambda(loss)} : lambda;
   }
@@ -50,6 +53,7 @@ struct ControlLossSettings {
     return lambda2.empty() ? std::vector<double>{kDefaultLambda2} : lambda2;
   }
 
+  // The loss over NU controls (InvalidInput naming a bad value).
   template <int NU>
   ElementwiseLoss<NU> makeLoss() const {
     return ElementwiseLoss<NU>(loss, beta, lambdaOrDefault(), hessian_floor, curvature,

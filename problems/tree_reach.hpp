@@ -32,28 +32,31 @@
 
 namespace jetddp {
 
+// A kinematic tree's reach (Valkyrie's of docs/problems.md, section 6), its settings.
 struct TreeReachSettings {
-  int knots = 21;  // T = 20 intervals
-  double dt = 0.1;
-  std::vector<double> start;  // q0, one value per coordinate
-  std::string reach_link;
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  std::vector<std::string> hold_links;
-  double reach_weight = 1e3;
-  double hold_weight = 1e3;
-  double limit_weight = 1e3;
-  double limit_margin = 0.01;
+  int knots = 21;                                    // T = 20 intervals
+  double dt = 0.1;                                   // s
+  std::vector<double> start;                         // q0, one value per coordinate
+  std::string reach_link;                            // the link whose origin reaches ...
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // ... this point (m, world)
+  std::vector<std::string> hold_links;               // links held at their pose at q0
+  double reach_weight = 1e3;                         // terminal weight on the reach error
+  double hold_weight = 1e3;                          // weight on the held links' drift
+  double limit_weight = 1e3;                         // the soft joint-limit penalty's
+  double limit_margin = 0.01;                        // the limits shrunk by this of the range
   // The joint limits as constraints (lo <= q <= hi at every knot, the terminal one included;
   // the augmented Lagrangian) instead of the soft penalty of limit_weight.
   bool hard_joint_limits = false;
-  double velocity_weight = 1e3;
-  double control_limit = 50.0;
-  ControlLossSettings control;
+  double velocity_weight = 1e3;  // terminal weight on the joint velocities (at rest)
+  double control_limit = 50.0;   // |qdd_i| <= this
+  ControlLossSettings control;   // the loss on the joint accelerations
 };
 
+// A reach over NQ coordinates: state (q, qd), control qdd.
 template <int NQ>
 using TreeReachProblem = ShootingProblem<JointSpaceDoubleIntegrator<NQ>>;
 
+// x0 = (q0, 0) of `s`; InvalidInput when q0 has not NQ values.
 template <int NQ>
 Eigen::Matrix<double, 2 * NQ, 1> treeReachStart(const TreeReachSettings& s) {
   require(static_cast<int>(s.start.size()) == NQ, "tree reach: the start posture has ",
@@ -63,6 +66,7 @@ Eigen::Matrix<double, 2 * NQ, 1> treeReachStart(const TreeReachSettings& s) {
   return x0;
 }
 
+// The reach of `s` on `tree` (the file header has its terms); InvalidInput naming the culprit.
 template <int NQ>
 TreeReachProblem<NQ> makeTreeReach(const std::shared_ptr<const KinematicTree>& tree,
                                    const TreeReachSettings& s) {

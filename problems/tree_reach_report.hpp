@@ -24,16 +24,19 @@ namespace jetddp {
 // Speed above which a coordinate counts as moving (docs/problems.md, section 6).
 constexpr double kActiveJointSpeed = 1e-3;
 
+// The file header's measures of one tree-reach solution.
 struct TreeReachReport {
   std::vector<std::string> coordinate_names;  // all NQ, in state order
-  std::vector<std::string> active_joints;
-  double reach_error = NAN;
-  std::vector<std::string> hold_links;
-  std::vector<double> hold_drift, hold_rotation_drift;
-  double joint_limit_violation = 0.0;
-  double max_speed = 0.0;
+  std::vector<std::string> active_joints;     // moving faster than kActiveJointSpeed somewhere
+  double reach_error = NAN;                   // m, the palm error (NaN: no reach term)
+  std::vector<std::string> hold_links;        // the held links, in the problem's order
+  std::vector<double> hold_drift;             // m, per held link
+  std::vector<double> hold_rotation_drift;    // |sin(angle)|, per held link
+  double joint_limit_violation = 0.0;         // rad or m beyond the URDF limits, 0 inside
+  double max_speed = 0.0;                     // the largest |qd_i|
 };
 
+// The report of `traj` on `problem` (its reach, hold and limit terms read back).
 template <int NQ>
 TreeReachReport treeReachReport(const TreeReachProblem<NQ>& problem,
                                 const Trajectory<2 * NQ, NQ>& traj) {

@@ -24,9 +24,10 @@
 
 namespace jetddp {
 
-constexpr int kValkyrieCoordinates = 38;
-using ValkyrieProblem = TreeReachProblem<kValkyrieCoordinates>;
+constexpr int kValkyrieCoordinates = 38;  // the floating base's 6 and 32 joints
+using ValkyrieProblem = TreeReachProblem<kValkyrieCoordinates>;  // its reach
 
+// The paper's start posture q0 (standing, arms down), in the tree's coordinate order.
 inline std::vector<double> valkyrieStartPosture() {
   // clang-format off: one body part per line
   return {0,
@@ -77,6 +78,8 @@ inline double valkyrieDefaultLambda(LossKind loss) {
   return loss.scale() == LossScale::UnitWell ? 1000.0 : 1.0;
 }
 
+// The paper's reach: the right palm to (0.5, 0.2, 0.9) m, both feet held, `loss` on the
+// joint accelerations (beta 1e-3, its default lambda; |qdd| <= 50, 10 for the sparse losses).
 inline TreeReachSettings valkyrieReachSettings(LossKind loss = LossKind::L2) {
   TreeReachSettings s;
   s.start = valkyrieStartPosture();
