@@ -21,8 +21,10 @@
 
 namespace jetddp {
 
+// Which part of the cost a term reports to: the task (states) or the control effort.
 enum class CostKind { Task, Control };
 
+// One additive term of the cost (the file header has the contract).
 template <int NX, int NDX, int NU>
 class CostTerm {
  public:
@@ -32,7 +34,9 @@ class CostTerm {
 
   virtual ~CostTerm() = default;
 
+  // Task or control (the reports' split of J).
   virtual CostKind kind() const = 0;
+  // A short name for reports and messages ("control_loss", "tracking").
   virtual std::string name() const = 0;
 
   // True when the term can never be negative. When every term is, the line search stops
@@ -43,6 +47,7 @@ class CostTerm {
   // (e.g. too few per-knot references). Called once by ShootingProblem::validate().
   virtual void validate(int knots) const { (void)knots; }
 
+  // l(knot, x, u), unweighted (the problem multiplies running terms by dt).
   virtual double value(int knot, const State& x, const Control& u) const = 0;
 
   // Adds weight * gradient and weight * Hessian to `out`; returns the unweighted value.

@@ -21,19 +21,26 @@
 
 namespace jetddp {
 
+// The acrobot of the file header (continuous: step it with jetddp::Discretized).
 struct Acrobot {
-  static constexpr int NX = 4;
-  static constexpr int NU = 1;
+  static constexpr int NX = 4;  // (q1, q2, q1dot, q2dot)
+  static constexpr int NU = 1;  // the elbow torque
 
-  double m1 = 1.0, m2 = 1.0;    // kg
-  double l1 = 1.0;              // m, first link (the second's length enters through lc2, I2)
-  double lc1 = 0.5, lc2 = 0.5;  // m, pivot to centre of mass
-  double I1 = 1.0 / 12.0, I2 = 1.0 / 12.0;  // kg m^2, about the centres
-  double gravity = 9.81;
+  double m1 = 1.0;         // kg, the first link
+  double m2 = 1.0;         // kg, the second
+  double l1 = 1.0;         // m, first link (the second's length enters through lc2, I2)
+  double lc1 = 0.5;        // m, pivot to the first link's centre of mass
+  double lc2 = 0.5;        // m, elbow to the second's
+  double I1 = 1.0 / 12.0;  // kg m^2, the first link about its centre
+  double I2 = 1.0 / 12.0;  // kg m^2, the second
+  double gravity = 9.81;   // m/s^2
 
+  // The state's names, for files and plots.
   static std::vector<std::string> stateNames() { return {"q1", "q2", "q1dot", "q2dot"}; }
+  // The control's name.
   static std::vector<std::string> controlNames() { return {"elbow_torque"}; }
 
+  // xdot = f(x, u), written once for double and Jets.
   template <class T>
   Eigen::Matrix<T, 4, 1> xdot(const Eigen::Matrix<T, 4, 1>& x,
                               const Eigen::Matrix<T, 1, 1>& u) const {

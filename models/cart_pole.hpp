@@ -20,18 +20,22 @@
 
 namespace jetddp {
 
+// The cart-pole of the file header (continuous: step it with jetddp::Discretized).
 struct CartPole {
-  static constexpr int NX = 4;
-  static constexpr int NU = 1;
+  static constexpr int NX = 4;  // (p, theta, pdot, thetadot)
+  static constexpr int NU = 1;  // the force on the cart
 
-  double cart_mass = 1.0;
-  double pole_mass = 1.0;
-  double pole_length = 1.0;
-  double gravity = 9.81;
+  double cart_mass = 1.0;    // kg
+  double pole_mass = 1.0;    // kg, at the pole's tip
+  double pole_length = 1.0;  // m
+  double gravity = 9.81;     // m/s^2
 
+  // The state's names, for files and plots.
   static std::vector<std::string> stateNames() { return {"p", "theta", "pdot", "thetadot"}; }
+  // The control's name.
   static std::vector<std::string> controlNames() { return {"force"}; }
 
+  // xdot = f(x, u), written once for double and Jets.
   template <class T>
   Eigen::Matrix<T, 4, 1> xdot(const Eigen::Matrix<T, 4, 1>& x,
                               const Eigen::Matrix<T, 1, 1>& u) const {

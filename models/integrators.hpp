@@ -24,8 +24,10 @@
 
 namespace jetddp {
 
+// How a continuous model is stepped (the file header has each scheme).
 enum class Integrator { ExplicitEuler, SemiImplicitEuler, RK4 };
 
+// "euler", "semi-implicit-euler", "rk4" (the flags' names).
 inline std::string to_string(Integrator integrator) {
   switch (integrator) {
     case Integrator::ExplicitEuler: return "euler";
@@ -35,6 +37,7 @@ inline std::string to_string(Integrator integrator) {
   return "unknown";
 }
 
+// The integrator named `name`; InvalidInput listing the names otherwise.
 inline Integrator parseIntegrator(const std::string& name) {
   for (Integrator i : {Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::RK4})
     if (to_string(i) == name) return i;
@@ -42,19 +45,22 @@ inline Integrator parseIntegrator(const std::string& name) {
       concat("unknown integrator '", name, "': expected euler, semi-implicit-euler or rk4"));
 }
 
+// A continuous model (xdot(x, u)) as the step model the solvers take.
 template <class Continuous>
 struct Discretized {
-  static constexpr int NX = Continuous::NX;
-  static constexpr int NU = Continuous::NU;
-  using StateSpace = EuclideanSpace<NX>;
+  static constexpr int NX = Continuous::NX;  // its state
+  static constexpr int NU = Continuous::NU;  // its controls
+  using StateSpace = EuclideanSpace<NX>;     // continuous models live on R^NX
 
-  Continuous model;
-  Integrator integrator = Integrator::ExplicitEuler;
+  Continuous model;                                   // the model stepped
+  Integrator integrator = Integrator::ExplicitEuler;  // how
 
   // The continuous model's names, when it has them (core/model_names.hpp).
   std::vector<std::string> stateNames() const { return stateNamesOf(model); }
+  // The same for the controls.
   std::vector<std::string> controlNames() const { return controlNamesOf(model); }
 
+  // x_{t+1} from x_t over dt, for double and (nested) Jets.
   template <class T>
   Eigen::Matrix<T, NX, 1> step(const Eigen::Matrix<T, NX, 1>& x, const Eigen::Matrix<T, NU, 1>& u,
                                double dt) const {

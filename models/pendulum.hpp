@@ -14,18 +14,22 @@
 
 namespace jetddp {
 
+// The damped pendulum of the file header (continuous: step it with jetddp::Discretized).
 struct Pendulum {
-  static constexpr int NX = 2;
-  static constexpr int NU = 1;
+  static constexpr int NX = 2;  // (theta, thetadot)
+  static constexpr int NU = 1;  // the torque at the pivot
 
-  double mass = 1.0;
-  double length = 1.0;
-  double gravity = 9.81;
-  double damping = 0.1;
+  double mass = 1.0;      // kg, at the end of the rod
+  double length = 1.0;    // m
+  double gravity = 9.81;  // m/s^2
+  double damping = 0.1;   // N m s: viscous, at the pivot
 
+  // The state's names, for files and plots.
   static std::vector<std::string> stateNames() { return {"theta", "thetadot"}; }
+  // The control's name.
   static std::vector<std::string> controlNames() { return {"torque"}; }
 
+  // xdot = f(x, u), written once for double and Jets.
   template <class T>
   Eigen::Matrix<T, 2, 1> xdot(const Eigen::Matrix<T, 2, 1>& x,
                               const Eigen::Matrix<T, 1, 1>& u) const {
