@@ -26,14 +26,17 @@
 
 namespace jetddp {
 
+// The control cost of the file header, one term: e'Re + the loss of e = u - u_ref.
 template <int NX, int NDX, int NU>
 class ControlLossCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<NX, NDX, NU> {
  public:
+  // The term it is.
   using Base = CostTerm<NX, NDX, NU>;
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
 
+  // R's diagonal (>= 0), the loss, u_ref (the control that costs nothing).
   ControlLossCost(const Control& r_diagonal, ElementwiseLoss<NU> loss,
                   const Control& reference = Control::Zero())
       : r_(r_diagonal), loss_(std::move(loss)), reference_(reference) {
@@ -48,8 +51,11 @@ class ControlLossCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<N
   CostKind kind() const override { return CostKind::Control; }
   bool nonNegative() const override { return true; }  // R >= 0, lambda >= 0, losses >= 0
   std::string name() const override { return "control_" + to_string(loss_.kind()); }
+  // The loss part.
   const ElementwiseLoss<NU>& loss() const { return loss_; }
+  // R's diagonal.
   const Control& R() const { return r_; }
+  // u_ref.
   const Control& reference() const { return reference_; }
 
   double value(int, const State&, const Control& u) const override {
@@ -83,6 +89,7 @@ class ControlLossCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<N
       return true;
     });
   }
+  // A control counts as zero when |u - u_ref| <= beta (the loss's beta).
   bool zeroCriterion(Control& beta, Control& center) const override {
     beta = loss_.beta();
     center = reference_;

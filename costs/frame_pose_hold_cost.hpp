@@ -22,15 +22,19 @@
 
 namespace jetddp {
 
+// Holds a link at its pose at q0 (the file header has the cost).
 template <int NQ>
 class FramePoseHoldCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
  public:
+  // The term it is.
   using Base = CostTerm<2 * NQ, 2 * NQ, NQ>;
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
+  // q (NQ).
   using Coordinates = Eigen::Matrix<double, NQ, 1>;
 
+  // The tree, the held link (InvalidInput naming an unknown one), q0 and the weight w.
   FramePoseHoldCost(std::shared_ptr<const KinematicTree> tree, const std::string& link,
                     const Coordinates& q0, double weight)
       : tree_(std::move(tree)), weight_(weight) {
@@ -48,7 +52,9 @@ class FramePoseHoldCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
   CostKind kind() const override { return CostKind::Task; }
   bool nonNegative() const override { return true; }
   std::string name() const override { return "frame_pose_hold_" + tree_->linkName(link_); }
+  // The held link's index in the tree.
   int link() const { return link_; }
+  // Its pose at q0.
   const FramePose<double>& heldPose() const { return held_; }
 
   // [position drift (m), orientation drift |e| (sin of the angle)] at x.

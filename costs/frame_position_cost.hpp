@@ -25,14 +25,17 @@
 
 namespace jetddp {
 
+// A link's position at a target (the file header has the cost).
 template <int NQ>
 class FramePositionCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
  public:
+  // The term it is.
   using Base = CostTerm<2 * NQ, 2 * NQ, NQ>;
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
 
+  // The tree, the link (InvalidInput naming an unknown one), the target p* (m), w, the knots.
   FramePositionCost(std::shared_ptr<const KinematicTree> tree, const std::string& link,
                     const Eigen::Vector3d& target, double weight, std::vector<int> knots = {})
       : tree_(std::move(tree)), target_(target), weight_(weight), knots_(std::move(knots)) {
@@ -49,8 +52,11 @@ class FramePositionCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
   CostKind kind() const override { return CostKind::Task; }
   bool nonNegative() const override { return true; }
   std::string name() const override { return "frame_position_" + tree_->linkName(link_); }
+  // The tree.
   const KinematicTree& tree() const { return *tree_; }
+  // The link's index in the tree.
   int link() const { return link_; }
+  // p*.
   const Eigen::Vector3d& target() const { return target_; }
 
   void validate(int knots) const override {

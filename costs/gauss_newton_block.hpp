@@ -14,6 +14,7 @@
 
 namespace jetddp {
 
+// Adds 2 w J'r to Lx and 2 w J'J to Lxx on the active coordinates (w = weight).
 template <int M, int NQ, class Gradient, class Hessian>
 void addGaussNewton(const Eigen::Matrix<double, M, NQ>& J, const Eigen::Matrix<double, M, 1>& r,
                     const std::vector<int>& active, double weight, Gradient& Lx, Hessian& Lxx) {

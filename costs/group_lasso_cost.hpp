@@ -22,9 +22,11 @@
 
 namespace jetddp {
 
+// The group lasso of the file header, one term.
 template <int NX, int NDX, int NU>
 class GroupLassoCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<NX, NDX, NU> {
  public:
+  // The term it is.
   using Base = CostTerm<NX, NDX, NU>;
   using typename Base::Control;
   using typename Base::Derivatives;
@@ -62,6 +64,7 @@ class GroupLassoCost : public CostTerm<NX, NDX, NU>, public SparseControlPart<NX
   CostKind kind() const override { return CostKind::Control; }
   bool nonNegative() const override { return true; }
   std::string name() const override { return "control_group_lasso"; }
+  // Its groups, weights and centres.
   const GroupLoss<NU>& loss() const { return loss_; }
 
   double value(int, const State&, const Control& u) const override { return loss_.value(u); }

@@ -20,15 +20,19 @@
 
 namespace jetddp {
 
+// The soft joint limits of the file header.
 template <int NQ>
 class JointLimitCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
  public:
+  // The term it is.
   using Base = CostTerm<2 * NQ, 2 * NQ, NQ>;
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
+  // q (NQ).
   using Coordinates = Eigen::Matrix<double, NQ, 1>;
 
+  // The tree's limits shrunk by safety_fraction of each range; the weight w.
   JointLimitCost(const KinematicTree& tree, double weight, double safety_fraction = 0.01)
       : weight_(weight) {
     require(tree.coordinates() == NQ, "JointLimitCost: the tree has ", tree.coordinates(),
@@ -50,7 +54,9 @@ class JointLimitCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
   CostKind kind() const override { return CostKind::Task; }
   bool nonNegative() const override { return true; }
   std::string name() const override { return "joint_limits"; }
+  // lo' per coordinate (-inf: none).
   const Coordinates& lower() const { return lo_; }
+  // hi' per coordinate (+inf: none).
   const Coordinates& upper() const { return hi_; }
 
   double value(int, const State& x, const Control&) const override {

@@ -14,14 +14,17 @@
 
 namespace jetddp {
 
+// w |qd|^2 (the file header).
 template <int NQ>
 class JointVelocityCost : public CostTerm<2 * NQ, 2 * NQ, NQ> {
  public:
+  // The term it is.
   using Base = CostTerm<2 * NQ, 2 * NQ, NQ>;
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
 
+  // The weight w (finite, >= 0).
   explicit JointVelocityCost(double weight) : weight_(weight) {
     require(std::isfinite(weight) && weight >= 0.0,
             "JointVelocityCost: weight must be finite and >= 0, got ", weight);

@@ -22,20 +22,27 @@
 
 namespace jetddp {
 
+// Tracking of state references on the manifold (the file header has the cost).
 template <class Space, int NU>
 class StateTrackingCost : public CostTerm<Space::NX, Space::NDX, NU> {
  public:
+  // The state's coordinates.
   static constexpr int NX = Space::NX;
+  // Its tangent dimension.
   static constexpr int NDX = Space::NDX;
+  // The term it is.
   using Base = CostTerm<NX, NDX, NU>;
   using typename Base::Control;
   using typename Base::Derivatives;
   using typename Base::State;
+  // The diagonal of W (NDX).
   using Weights = Eigen::Matrix<double, NDX, 1>;
 
+  // One reference for every knot.
   StateTrackingCost(const State& reference, const Weights& weights)
       : StateTrackingCost(std::vector<State>{reference}, weights) {}
 
+  // One reference per knot.
   StateTrackingCost(std::vector<State> references, const Weights& weights)
       : references_(std::move(references)), weights_(weights) {
     require(!references_.empty(), "StateTrackingCost: needs at least one reference state");
@@ -57,6 +64,7 @@ class StateTrackingCost : public CostTerm<Space::NX, Space::NDX, NU> {
             " (one per knot)");
   }
 
+  // The reference at knot `knot` (the one reference when there is one).
   const State& reference(int knot) const {
     return references_.size() == 1 ? references_[0] : references_[static_cast<std::size_t>(knot)];
   }
