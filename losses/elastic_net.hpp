@@ -10,8 +10,11 @@
 
 namespace jetddp {
 
+// The elastic net of the file header (L1 plus lambda2 u^2).
 struct ElasticNetLoss : L1Loss {
+  // The name the flags, files and Python use.
   static constexpr const char* kName = "l1l2";
+  // It has the second weight lambda2.
   static constexpr bool kTakesLambda2 = true;
 };
 

@@ -14,14 +14,16 @@
 
 namespace jetddp {
 
+// sum_g w_g ||u_g - c_g|| over N controls in groups (the file header).
 template <int N>
 struct GroupLoss {
-  using Vec = Eigen::Matrix<double, N, 1>;
-  Eigen::Matrix<int, N, 1> group = Eigen::Matrix<int, N, 1>::Constant(-1);
+  using Vec = Eigen::Matrix<double, N, 1>;                                  // one value per control
+  Eigen::Matrix<int, N, 1> group = Eigen::Matrix<int, N, 1>::Constant(-1);  // -1: in none
   Vec weight = Vec::Zero();  // per group, the first num_groups entries
-  Vec center = Vec::Zero();
-  int num_groups = 0;
+  Vec center = Vec::Zero();  // c, per control
+  int num_groups = 0;        // groups 0 .. num_groups - 1
 
+  // Some group has a positive weight.
   bool any() const { return num_groups > 0 && (weight.head(num_groups).array() > 0.0).any(); }
 
   // ||u_g - c_g|| of every group (first num_groups entries).
@@ -32,6 +34,7 @@ struct GroupLoss {
     return squares.cwiseSqrt();
   }
 
+  // The loss at u.
   double value(const Vec& u) const {
     const Vec norms = groupNorms(u);
     double sum = 0.0;

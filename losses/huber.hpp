@@ -13,18 +13,24 @@
 
 namespace jetddp {
 
+// The Huber loss of the file header.
 struct HuberLoss : UnitWellLossTraits<HuberLoss> {
+  // The name the flags, files and Python use.
   static constexpr const char* kName = "huber";
+  // l(x; beta).
   static double value(double x, double beta) {
     const double a = x < 0.0 ? -x : x;
     return a <= beta ? 0.5 * x * x : beta * (a - 0.5 * beta);
   }
+  // l'(x; beta).
   static double gradient(double x, double beta) {
     if (x > beta) return beta;
     if (x < -beta) return -beta;
     return x;
   }
+  // l''(x; beta).
   static double hessian(double x, double beta) { return (x <= beta && x >= -beta) ? 1.0 : 0.0; }
+  // Its exact nonsmooth part (LossTraits::kink).
   static std::optional<KinkShape> kink(double lambda, double beta) {
     return KinkShape{lambda * beta, beta};
   }

@@ -9,12 +9,19 @@
 
 namespace jetddp {
 
+// The L2 loss of the file header (no sparsity).
 struct L2Loss : LossTraits {
+  // The name the flags, files and Python use.
   static constexpr const char* kName = "l2";
+  // lambda x^2: the quadratic scale.
   static constexpr LossScale kScale = LossScale::Quadratic;
+  // No zeros of its own.
   static constexpr bool kSparse = false;
+  // l(x; beta).
   static double value(double x, double /*beta*/) { return x * x; }
+  // l'(x; beta).
   static double gradient(double x, double /*beta*/) { return 2.0 * x; }
+  // l''(x; beta).
   static double hessian(double /*x*/, double /*beta*/) { return 2.0; }
 };
 

@@ -17,8 +17,11 @@
 
 namespace jetddp {
 
+// The log-cosh loss of the file header.
 struct LogCoshLoss : UnitWellLossTraits<LogCoshLoss> {
+  // The name the flags, files and Python use.
   static constexpr const char* kName = "logcosh";
+  // l(x; beta).
   static double value(double x, double beta) {
     const double a = std::abs(x / beta);
     // cosh(a) - 1 = 2 sinh(a / 2)^2 keeps the x^2 / 2 of small a exact; for large a cosh would
@@ -29,7 +32,9 @@ struct LogCoshLoss : UnitWellLossTraits<LogCoshLoss> {
     }
     return beta * beta * (a - kLog2 + std::log1p(std::exp(-2.0 * a)));
   }
+  // l'(x; beta).
   static double gradient(double x, double beta) { return beta * std::tanh(x / beta); }
+  // l''(x; beta).
   static double hessian(double x, double beta) {
     const double t = std::tanh(x / beta);
     return 1.0 - t * t;

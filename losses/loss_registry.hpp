@@ -16,9 +16,10 @@
 
 namespace jetddp {
 
+// A list of loss types (RegisteredLosses below is the one that counts).
 template <class... Losses>
 struct LossList {
-  static constexpr int size = sizeof...(Losses);
+  static constexpr int size = sizeof...(Losses);  // how many
 };
 
 // The registration line of every loss, in the order help texts list them.

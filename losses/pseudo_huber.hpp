@@ -14,18 +14,23 @@
 
 namespace jetddp {
 
+// The pseudo-Huber loss of the file header.
 struct PseudoHuberLoss : UnitWellLossTraits<PseudoHuberLoss> {
+  // The name the flags, files and Python use.
   static constexpr const char* kName = "pseudohuber";
+  // l(x; beta).
   static double value(double x, double beta) {
     const double r = x / beta;
     // beta^2 (sqrt(1 + r^2) - 1) written as beta^2 r^2 / (sqrt(1 + r^2) + 1): no cancellation
     // for |x| << beta.
     return beta * beta * r * r / (std::sqrt(1.0 + r * r) + 1.0);
   }
+  // l'(x; beta).
   static double gradient(double x, double beta) {
     const double r = x / beta;
     return x / std::sqrt(1.0 + r * r);
   }
+  // l''(x; beta).
   static double hessian(double x, double beta) {
     const double r = x / beta;
     const double s = std::sqrt(1.0 + r * r);

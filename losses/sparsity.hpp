@@ -14,6 +14,7 @@
 
 namespace jetddp {
 
+// The (t, i) with |u_t,i| <= beta_i.
 template <int NU>
 std::size_t countZeroControls(const std::vector<Eigen::Matrix<double, NU, 1>>& U,
                               const Eigen::Matrix<double, NU, 1>& beta) {
@@ -23,6 +24,7 @@ std::size_t countZeroControls(const std::vector<Eigen::Matrix<double, NU, 1>>& U
   return count;
 }
 
+// The (t, i) with |u_t,i| <= tolerance.
 template <int NU>
 std::size_t countSmallControls(const std::vector<Eigen::Matrix<double, NU, 1>>& U,
                                double tolerance) {
