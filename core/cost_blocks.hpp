@@ -8,14 +8,16 @@
 
 namespace jetddp {
 
+// The derivative blocks a cost term adds to (the file header).
 template <int NX, int NDX, int NU>
 struct CostDerivatives {
-  Eigen::Matrix<double, NDX, 1> Lx;
-  Eigen::Matrix<double, NU, 1> Lu;
-  Eigen::Matrix<double, NDX, NDX> Lxx;
-  Eigen::Matrix<double, NU, NDX> Lux;
-  Eigen::Matrix<double, NU, NU> Luu;
+  Eigen::Matrix<double, NDX, 1> Lx;     // dl/ddx
+  Eigen::Matrix<double, NU, 1> Lu;      // dl/du
+  Eigen::Matrix<double, NDX, NDX> Lxx;  // d2l/ddx2
+  Eigen::Matrix<double, NU, NDX> Lux;   // d2l/du ddx
+  Eigen::Matrix<double, NU, NU> Luu;    // d2l/du2
 
+  // All blocks zero.
   void setZero() {
     Lx.setZero();
     Lu.setZero();

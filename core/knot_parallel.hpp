@@ -87,11 +87,14 @@ void forEachKnotBlock(int n, int blocks, const Body& body) {
 // which thread computes a knot, never what is computed.
 class KnotLoop {
  public:
+  // s: the default of SolverOptions::thread_min_work_s.
   static constexpr double kDefaultMinWork = 20e-6;
 
+  // threads as SolverOptions::threads (0: the cores available).
   explicit KnotLoop(int threads, double min_work_s = kDefaultMinWork)
       : threads_(resolvedKnotThreads(threads)), min_work_s_(min_work_s) {}
 
+  // body(i) for i = 0 .. n-1, split over the threads when the first run says it pays.
   template <class Body>
   void run(int n, const Body& body) {
     if (blocks_ > 0) return forEachKnotBlock(n, blocks_, body);

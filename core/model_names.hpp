@@ -37,6 +37,7 @@ inline std::vector<std::string> numberedNames(const char* prefix, int count) {
 }
 }  // namespace detail
 
+// The model's stateNames() when it has NX of them, else x0, x1, ...
 template <class Model>
 std::vector<std::string> stateNamesOf(const Model& model) {
   constexpr int NX = ModelTraits<Model>::NX;
@@ -47,6 +48,7 @@ std::vector<std::string> stateNamesOf(const Model& model) {
   return detail::numberedNames("x", NX);
 }
 
+// The model's controlNames() when it has NU of them, else u0, u1, ...
 template <class Model>
 std::vector<std::string> controlNamesOf(const Model& model) {
   constexpr int NU = ModelTraits<Model>::NU;

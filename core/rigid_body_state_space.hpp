@@ -24,16 +24,21 @@
 
 namespace jetddp {
 
+// The rigid body's state manifold R^3 x S^3 x R^3 x R^3 (the file header).
 struct RigidBodyStateSpace {
-  static constexpr int NX = 13;
-  static constexpr int NDX = 12;
+  static constexpr int NX = 13;   // p, q (x y z w), v, w
+  static constexpr int NDX = 12;  // dp, dtheta, dv, dw
 
   // Below this |theta|^2 the series are exact to double precision (terms of theta^6 dropped).
   static constexpr double kSeriesThreshold = 1e-10;
 
+  // A quaternion of any scalar (double or Jets), (x, y, z, w) storage.
   template <class T>
   struct Quaternion {
-    T x, y, z, w;
+    T x;  // the vector part ...
+    T y;  // (its second component)
+    T z;  // (its third)
+    T w;  // ... and the scalar part
   };
 
   // a * b, Hamilton convention, (x, y, z, w) storage.
@@ -46,6 +51,7 @@ struct RigidBodyStateSpace {
                          a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
   }
 
+  // q^-1 of a unit quaternion.
   template <class T>
   static Quaternion<T> conjugate(const Quaternion<T>& q) {
     return Quaternion<T>{-q.x, -q.y, -q.z, q.w};
@@ -90,6 +96,7 @@ struct RigidBodyStateSpace {
     return theta;
   }
 
+  // x (+) dx.
   template <class S, class T>
   static Eigen::Matrix<T, 13, 1> integrate(const Eigen::Matrix<S, 13, 1>& x,
                                            const Eigen::Matrix<T, 12, 1>& dx) {
@@ -105,6 +112,7 @@ struct RigidBodyStateSpace {
     return out;
   }
 
+  // x1 (-) x0, on the shorter arc.
   template <class S, class T>
   static Eigen::Matrix<T, 12, 1> difference(const Eigen::Matrix<S, 13, 1>& x0,
                                             const Eigen::Matrix<T, 13, 1>& x1) {

@@ -9,8 +9,10 @@
 
 namespace jetddp {
 
+// A double is its own value.
 inline double valueOf(double x) { return x; }
 
+// A Jet's value part, recursively for nested Jets.
 template <class T>
 double valueOf(const T& x) {
   return valueOf(x.a);

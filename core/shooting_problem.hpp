@@ -62,8 +62,8 @@ struct ShootingProblem {
   std::vector<TermPtr> running;   // l_i(t, x_t, u_t), summed and weighted by dt
   std::vector<TermPtr> terminal;  // h_j(x_{N-1})
   bool has_bounds = false;        // lower <= u <= upper holds (setControlBounds)
-  Control lower = Control::Constant(-INFINITY);  // the control bounds
-  Control upper = Control::Constant(INFINITY);
+  Control lower = Control::Constant(-INFINITY);     // the control bounds
+  Control upper = Control::Constant(INFINITY);      // (+inf: none)
   std::vector<ConstraintPtr> constraints;           // at the knots 0 .. N-2, with u_t
   std::vector<ConstraintPtr> terminal_constraints;  // at x_{N-1}, called with u = 0
 

@@ -31,11 +31,15 @@ namespace jetddp {
 template <int NX, int NDX, int NU>
 class CostTerm;
 
+// What a sparsity-inducing control loss tells the solvers (the file header).
 template <int NX, int NDX, int NU>
 class SparseControlPart {
  public:
+  // x (NX).
   using State = Eigen::Matrix<double, NX, 1>;
+  // u (NU).
   using Control = Eigen::Matrix<double, NU, 1>;
+  // The blocks addSmoothDerivatives adds to.
   using Derivatives = CostDerivatives<NX, NDX, NU>;
 
   virtual ~SparseControlPart() = default;
@@ -50,7 +54,9 @@ class SparseControlPart {
     (void)groups;
     return false;
   }
+  // Fills beta and center: a control counts as zero when |u_i - center_i| <= beta_i.
   virtual bool zeroCriterion(Control& beta, Control& center) const = 0;
+  // A copy with the loss widened to `width` (file header), or nullptr.
   virtual std::shared_ptr<const CostTerm<NX, NDX, NU>> smoothed(const Control& width) const {
     (void)width;
     return nullptr;

@@ -19,10 +19,13 @@
 
 namespace jetddp {
 
+// R^N: x (+) dx = x + dx, x1 (-) x0 = x1 - x0.
 template <int N>
 struct EuclideanSpace {
   static_assert(N > 0, "EuclideanSpace needs a positive dimension");
+  // Coordinates.
   static constexpr int NX = N;
+  // Tangent dimension (the same).
   static constexpr int NDX = N;
 
   // Element loops rather than Eigen expressions: nested Jets (used for DDP's second-order
@@ -36,6 +39,7 @@ struct EuclideanSpace {
   }
 
   template <class S, class T>
+  // x1 - x0.
   static Eigen::Matrix<T, N, 1> difference(const Eigen::Matrix<S, N, 1>& x0,
                                            const Eigen::Matrix<T, N, 1>& x1) {
     Eigen::Matrix<T, N, 1> out;
