@@ -14,6 +14,7 @@
 
 namespace jetddp {
 
+// Fx and Fu of one explicit-Euler step of the cart-pole at (x, u).
 inline void cartPoleEulerJacobian(const CartPole& m, const Eigen::Vector4d& x, double u, double dt,
                                   Eigen::Matrix4d& Fx, Eigen::Vector4d& Fu) {
   const double s = std::sin(x[1]), c = std::cos(x[1]), w = x[3];

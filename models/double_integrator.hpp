@@ -14,10 +14,13 @@
 
 namespace jetddp {
 
+// D point masses' axes: q'' = u per axis (continuous: step it with jetddp::Discretized).
 template <int D>
 struct DoubleIntegrator {
   static_assert(D > 0, "DoubleIntegrator needs at least one axis");
+  // (q, v) per axis.
   static constexpr int NX = 2 * D;
+  // The accelerations.
   static constexpr int NU = D;
 
   // q0.., v0.. and a0.. (acceleration per axis).
@@ -27,12 +30,14 @@ struct DoubleIntegrator {
       for (int i = 0; i < D; ++i) names.push_back(prefix + std::to_string(i));
     return names;
   }
+  // a0, a1, ...
   static std::vector<std::string> controlNames() {
     std::vector<std::string> names;
     for (int i = 0; i < D; ++i) names.push_back("a" + std::to_string(i));
     return names;
   }
 
+  // (v, u).
   template <class T>
   Eigen::Matrix<T, 2 * D, 1> xdot(const Eigen::Matrix<T, 2 * D, 1>& x,
                                   const Eigen::Matrix<T, D, 1>& u) const {

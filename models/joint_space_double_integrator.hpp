@@ -20,12 +20,17 @@
 
 namespace jetddp {
 
+// q'' = u on NQ coordinates, stepped exactly (the file header).
 template <int NQ>
 struct JointSpaceDoubleIntegrator {
   static_assert(NQ > 0, "JointSpaceDoubleIntegrator needs at least one coordinate");
+  // (q, qd).
   static constexpr int NX = 2 * NQ;
+  // qdd.
   static constexpr int NU = NQ;
+  // x.
   using State = Eigen::Matrix<double, NX, 1>;
+  // u.
   using Control = Eigen::Matrix<double, NU, 1>;
 
   // Names of the NQ coordinates (e.g. the tree's joints); empty: q0.., for output files.
@@ -38,12 +43,14 @@ struct JointSpaceDoubleIntegrator {
       for (int i = 0; i < NQ; ++i) names.push_back(prefix + coordinateName(i));
     return names;
   }
+  // qdd_<name>.. (see stateNames).
   std::vector<std::string> controlNames() const {
     std::vector<std::string> names;
     for (int i = 0; i < NQ; ++i) names.push_back("qdd_" + coordinateName(i));
     return names;
   }
 
+  // The exact step over dt.
   template <class T>
   Eigen::Matrix<T, NX, 1> step(const Eigen::Matrix<T, NX, 1>& x, const Eigen::Matrix<T, NU, 1>& u,
                                double dt) const {
@@ -55,6 +62,7 @@ struct JointSpaceDoubleIntegrator {
     return out;
   }
 
+  // x_next, Fx and Fu of the step (constants: no Jet pass needed).
   void linearize(const State& x, const Control& u, double dt, State& x_next,
                  Eigen::Matrix<double, NX, NX>& Fx, Eigen::Matrix<double, NX, NU>& Fu) const {
     x_next = step(x, u, dt);

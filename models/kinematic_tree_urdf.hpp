@@ -20,15 +20,17 @@
 
 namespace jetddp {
 
+// How a URDF becomes a tree: its floating base and coordinate order.
 struct KinematicTreeOptions {
   // "" for a fixed base; otherwise the link carried by a 6-coordinate floating base, which
   // must be the URDF's root link.
   std::string floating_base_link;
-  std::string floating_base_name = "floating_base";
+  std::string floating_base_name = "floating_base";  // its coordinates: <name>_x .. <name>_yaw
   // Movable joints in coordinate order; empty: the URDF's depth-first order.
   std::vector<std::string> joint_order;
 };
 
+// The tree of the URDF at urdf_path; InvalidInput naming the file and the joint or link at fault.
 KinematicTree loadKinematicTree(const std::string& urdf_path,
                                 const KinematicTreeOptions& options = {});
 

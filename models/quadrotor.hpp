@@ -29,9 +29,13 @@
 
 namespace jetddp {
 
+// The quadrotor of the file header: a rigid body with four rotors.
 struct Quadrotor {
+  // The rigid body's state.
   static constexpr int NX = 13;
+  // The rotor thrusts, N.
   static constexpr int NU = 4;
+  // SE(3) with velocities.
   using StateSpace = RigidBodyStateSpace;
 
   double mass = 0.5;                                // kg
@@ -55,11 +59,14 @@ struct Quadrotor {
   // The per-rotor thrust that holds the quadrotor still against gravity.
   double hoverThrust() const { return mass * gravity / NU; }
 
+  // px .. wz.
   static std::vector<std::string> stateNames() {
     return {"px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "wx", "wy", "wz"};
   }
+  // f1 .. f4.
   static std::vector<std::string> controlNames() { return {"f1", "f2", "f3", "f4"}; }
 
+  // One step of the file header's integration over dt.
   template <class T>
   Eigen::Matrix<T, 13, 1> step(const Eigen::Matrix<T, 13, 1>& x, const Eigen::Matrix<T, 4, 1>& u,
                                double dt) const {

@@ -19,7 +19,9 @@
 
 namespace jetddp {
 
+// The satellite's thrusters: 2 main, 16 steering.
 inline constexpr int kSatelliteThrusters = 18;
+// The satellite as a thruster rigid body.
 using SatelliteModel = ThrusterRigidBody<kSatelliteThrusters>;
 
 // Frame names of the thrusters in the paper's control order (URDF links "thruster_<name>").

@@ -18,6 +18,7 @@
 
 namespace jetddp {
 
+// The satellite of the URDF at `path`: mass, inertia and the named thrusters in that order.
 SatelliteModel loadSatelliteUrdf(
     const std::string& path, const std::vector<std::string>& thrusters = satelliteThrusterOrder());
 

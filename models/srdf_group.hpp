@@ -15,8 +15,9 @@
 
 namespace jetddp {
 
+// One <group> of an SRDF file: its floating virtual joint and its joints.
 struct SrdfGroup {
-  std::string name;
+  std::string name;                 // the group's name
   std::string floating_joint;       // "" when the group has no floating virtual joint
   std::string floating_link;        // the virtual joint's child_link
   std::vector<std::string> joints;  // the other members, in order

@@ -26,25 +26,32 @@
 
 namespace jetddp {
 
+// One thruster: where it sits on the body and where it pushes.
 struct Thruster {
   Eigen::Vector3d position;   // in the body frame, m
   Eigen::Vector3d direction;  // unit push direction in the body frame
   std::string name = {};      // for output files (e.g. "bot_0"); empty: "thruster<i>"
 };
 
+// A rigid body pushed by NT one-sided thrusters (the file header).
 template <int NT>
 struct ThrusterRigidBody {
+  // The rigid body's state.
   static constexpr int NX = 13;
+  // One thrust per thruster, N.
   static constexpr int NU = NT;
+  // SE(3) with velocities.
   using StateSpace = RigidBodyStateSpace;
 
-  double mass = 1.0;
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();
-  std::array<Thruster, NT> thrusters;
+  double mass = 1.0;                                      // kg
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // kg m^2, body frame, SPD
+  std::array<Thruster, NT> thrusters;                     // in control order
 
+  // px .. wz.
   static std::vector<std::string> stateNames() {
     return {"px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "wx", "wy", "wz"};
   }
+  // The thrusters' names.
   std::vector<std::string> controlNames() const {
     std::vector<std::string> names;
     for (int i = 0; i < NT; ++i)
@@ -68,6 +75,7 @@ struct ThrusterRigidBody {
           "rigid body: thruster ", i, " needs a finite position and a unit direction");
   }
 
+  // One step of the file header's integration over dt.
   template <class T>
   Eigen::Matrix<T, 13, 1> step(const Eigen::Matrix<T, 13, 1>& x, const Eigen::Matrix<T, NT, 1>& u,
                                double dt) const {
