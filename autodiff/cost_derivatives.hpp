@@ -21,14 +21,16 @@
 
 namespace jetddp {
 
+// The Jet passes of cost terms through the state space (file header).
 template <class Space, int NU>
 struct CostDifferentiator {
-  static constexpr int NX = Space::NX;
-  static constexpr int NDX = Space::NDX;
-  static constexpr int NZ = NDX + NU;
-  using Jet = ceres::Jet<double, NZ>;
-  using Jet2 = ceres::Jet<Jet, NZ>;
+  static constexpr int NX = Space::NX;    // state coordinates
+  static constexpr int NDX = Space::NDX;  // tangent dimension
+  static constexpr int NZ = NDX + NU;     // z = (dx, du)
+  using Jet = ceres::Jet<double, NZ>;     // first order in z
+  using Jet2 = ceres::Jet<Jet, NZ>;       // second order in z (nested)
 
+  // r and J = dr/dz of a residual functor at (knot, x, u).
   template <class Functor, int NR>
   static void residualJacobian(const Functor& f, int knot, const Eigen::Matrix<double, NX, 1>& x,
                                const Eigen::Matrix<double, NU, 1>& u,
@@ -44,6 +46,7 @@ struct CostDifferentiator {
     }
   }
 
+  // The value, gradient and exact Hessian in z of a scalar functor at (knot, x, u).
   template <class Functor>
   static double scalarHessian(const Functor& f, int knot, const Eigen::Matrix<double, NX, 1>& x,
                               const Eigen::Matrix<double, NU, 1>& u,

@@ -24,17 +24,21 @@
 
 namespace jetddp {
 
+// The worst disagreement between analytic and numeric derivative entries.
 struct DerivativeCheck {
-  double max_abs_error = 0.0;
-  double max_rel_error = 0.0;
-  int worst_row = -1;
-  int worst_col = -1;
+  double max_abs_error = 0.0;  // the largest |a - b|
+  double max_rel_error = 0.0;  // the largest |a - b| / max(1, |a|, |b|) (inf: a NaN)
+  int worst_row = -1;          // where the largest relative error is
+  int worst_col = -1;          // (its column)
 
+  // The largest relative error is at most tolerance (a NaN never passes).
   bool passed(double tolerance) const { return max_rel_error <= tolerance; }
+  // "max abs error .., max rel error .. at (row, col)".
   std::string report() const {
     return concat("max abs error ", max_abs_error, ", max rel error ", max_rel_error, " at (",
                   worst_row, ", ", worst_col, ")");
   }
+  // Takes one entry pair into the maxima.
   void add(int row, int col, double analytic, double numeric) {
     const double abs_error = std::abs(analytic - numeric);
     const double rel_error = abs_error / std::max({1.0, std::abs(analytic), std::abs(numeric)});
@@ -48,6 +52,7 @@ struct DerivativeCheck {
   }
 };
 
+// [Fx Fu] of the model at (x, u) against central differences of step h (file header).
 template <class Model>
 DerivativeCheck checkDynamicsDerivatives(const Model& model,
                                          const typename ModelTraits<Model>::State& x,

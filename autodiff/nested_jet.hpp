@@ -27,38 +27,47 @@
 
 namespace ceres {
 
+// A Jet of Jets: second derivatives in N variables (M = N for a Hessian).
 template <int M, int N>
 using NestedJet = Jet<Jet<double, M>, N>;
 
+// A nested Jet and a double (Ceres defines Jet-and-scalar only one level deep).
 template <int M, int N>
 inline NestedJet<M, N> operator+(const NestedJet<M, N>& f, double s) {
   return NestedJet<M, N>(f.a + s, f.v);
 }
+// A double and a nested Jet.
 template <int M, int N>
 inline NestedJet<M, N> operator+(double s, const NestedJet<M, N>& f) {
   return NestedJet<M, N>(f.a + s, f.v);
 }
+// A nested Jet and a double (Ceres defines Jet-and-scalar only one level deep).
 template <int M, int N>
 inline NestedJet<M, N> operator-(const NestedJet<M, N>& f, double s) {
   return NestedJet<M, N>(f.a - s, f.v);
 }
+// A double and a nested Jet.
 template <int M, int N>
 inline NestedJet<M, N> operator-(double s, const NestedJet<M, N>& f) {
   return NestedJet<M, N>(s - f.a, -f.v);
 }
+// A nested Jet and a double (Ceres defines Jet-and-scalar only one level deep).
 template <int M, int N>
 inline NestedJet<M, N> operator*(const NestedJet<M, N>& f, double s) {
   return NestedJet<M, N>(f.a * s, f.v * s);
 }
+// A double and a nested Jet.
 template <int M, int N>
 inline NestedJet<M, N> operator*(double s, const NestedJet<M, N>& f) {
   return NestedJet<M, N>(f.a * s, f.v * s);
 }
+// A nested Jet and a double (Ceres defines Jet-and-scalar only one level deep).
 template <int M, int N>
 inline NestedJet<M, N> operator/(const NestedJet<M, N>& f, double s) {
   const double inverse = 1.0 / s;
   return NestedJet<M, N>(f.a * inverse, f.v * inverse);
 }
+// A double and a nested Jet.
 template <int M, int N>
 inline NestedJet<M, N> operator/(double s, const NestedJet<M, N>& g) {
   // d(s/g) = -s/g^2 dg, with the inner Jet carrying its own derivative.
@@ -73,14 +82,18 @@ namespace jetddp {
 // constant<T>(v): the value v as a T with zero derivatives, for T = double, Jet, or nested Jet.
 template <class T>
 struct ConstantOf {
+  // v as a T (double).
   static T make(double v) { return T(v); }
 };
+// A Jet's constant: the inner constant, zero derivatives (recursively for nested Jets).
 template <class Inner, int N>
 struct ConstantOf<ceres::Jet<Inner, N>> {
+  // v with zero derivatives at every level.
   static ceres::Jet<Inner, N> make(double v) {
     return ceres::Jet<Inner, N>(ConstantOf<Inner>::make(v));
   }
 };
+// ConstantOf<T>::make(v).
 template <class T>
 T constant(double v) {
   return ConstantOf<T>::make(v);

@@ -20,6 +20,7 @@
 
 namespace jetddp {
 
+// r = f(q) and the active columns of J = dr/dq, W coordinates per Jet pass (file header).
 template <int M, int NQ, int W = 8, class F>
 void sparseJacobian(const F& f, const Eigen::Matrix<double, NQ, 1>& q,
                     const std::vector<int>& active, Eigen::Matrix<double, M, 1>& value,
