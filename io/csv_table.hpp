@@ -16,11 +16,12 @@
 
 namespace jetddp {
 
+// A numeric CSV table read by readCsvTable (file header).
 struct CsvTable {
-  std::string source;
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::vector<int> lines;  // file line of each row, for messages
+  std::string source;                     // the file's path, for messages
+  std::vector<std::string> header;        // the column names
+  std::vector<std::vector<double>> rows;  // one vector of numbers per row
+  std::vector<int> lines;                 // file line of each row, for messages
 
   // Index of a named column; InvalidInput naming the file when absent.
   int column(const std::string& name) const;

@@ -25,6 +25,8 @@ namespace jetddp {
 // the satellite reference 0.2 MB) and far below what would exhaust memory.
 constexpr std::size_t kMaxInputFileBytes = std::size_t(64) << 20;
 
+// The bytes of the regular file at path, recorded as a run input (file header); InvalidInput naming
+// it otherwise.
 std::string readInputFile(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 
 // The same checks and bounded read, without recording the file as an input: for a run's own

@@ -30,12 +30,15 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One file of a set that writeFilesTogether replaces at once.
 struct OutputFile {
-  std::filesystem::path path;
-  std::string text;
+  std::filesystem::path path;  // where
+  std::string text;            // what
 };
 
+// Replaces every file of the set, all or none (file header).
 void writeFilesTogether(const std::vector<OutputFile>& files);
+// Replaces one file atomically (a temporary file renamed over it).
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 // The file a result written to `path` replaces: `path` itself, or a symlink's final target.

@@ -48,7 +48,8 @@ struct SolveSummary {
   double control_cost = 0.0;     // the control terms of J
   // The stationarity measure a converged status was tested with and the projected gradient's
   // infinity norm (SolverResult; NaN: none evaluated).
-  double stationarity = 0.0, gradient_norm = 0.0;
+  double stationarity = 0.0;        // SolverResult::stationarity
+  double gradient_norm = 0.0;       // SolverResult::gradient_norm
   double final_state_error = 0.0;   // |x_N (-) goal| on the state manifold
   std::vector<double> final_state;  // x_N
   std::vector<double> goal;         // the problem's goal state (empty: none)
@@ -77,21 +78,21 @@ struct SolveSummary {
   double max_abs_control = 0.0;          // the largest |u| over every knot and control
   double bounds_violation = 0.0;         // largest amount by which a control leaves its box
   std::vector<double> umin;              // the control bounds (empty: unbounded)
-  std::vector<double> umax;
+  std::vector<double> umax;              // (one per control)
   // Constraints (core/constraint_term.hpp): their names ("track_limit (inequality, running)"),
   // the largest violation at the solution (infinity norm of |h| and max(0, g)), the tolerance
   // the solve was held to, the largest multiplier and the augmented-Lagrangian outer
   // iterations; none, 0, NaN, 0 and 0 for a problem without constraints.
-  std::vector<std::string> constraints;   // "name (type, running | terminal)"
-  double constraint_violation = 0.0;      // the largest, at the solution
-  double constraint_tolerance = NAN;      // the violation converged allows; NaN: no constraints
-  double multiplier_norm = 0.0;           // the largest |lambda|
-  int outer_iterations = 0;               // of the augmented Lagrangian
-  std::vector<double> control_reference;  // the loss's u_ref (zeros count |u - u_ref|)
-  double solve_time_s = 0.0;              // the solve's wall time, seconds
-  double time_per_iteration_s = 0.0;      // solve_time_s / iterations
-  std::vector<std::string> state_names;   // the model's names (x0, x1, ... when it has none)
-  std::vector<std::string> control_names;
+  std::vector<std::string> constraints;    // "name (type, running | terminal)"
+  double constraint_violation = 0.0;       // the largest, at the solution
+  double constraint_tolerance = NAN;       // the violation converged allows; NaN: no constraints
+  double multiplier_norm = 0.0;            // the largest |lambda|
+  int outer_iterations = 0;                // of the augmented Lagrangian
+  std::vector<double> control_reference;   // the loss's u_ref (zeros count |u - u_ref|)
+  double solve_time_s = 0.0;               // the solve's wall time, seconds
+  double time_per_iteration_s = 0.0;       // solve_time_s / iterations
+  std::vector<std::string> state_names;    // the model's names (x0, x1, ... when it has none)
+  std::vector<std::string> control_names;  // (u0, u1, ... when it has none)
   // The settings the solve ran with, a JSON object (io/solver_options_json.hpp): every
   // SolverOptions field by name (NLopt: NloptOptions'); "{}" when not known.
   std::string solver_options_json = "{}";

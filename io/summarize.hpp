@@ -34,12 +34,13 @@
 
 namespace jetddp {
 
+// What the summary says that the problem and result do not: names, tolerances, settings.
 struct RunLabels {
-  std::string problem = "custom";
-  std::string solver;      // e.g. "boxfddp", "lbfgs"
-  std::string integrator;  // e.g. "euler"; "" when the model integrates itself
-  double zero_tolerance = 1e-2;
-  bool clamp = false;  // the forward pass clamped the controls
+  std::string problem = "custom";  // the problem's name in the summary
+  std::string solver;              // e.g. "boxfddp", "lbfgs"
+  std::string integrator;          // e.g. "euler"; "" when the model integrates itself
+  double zero_tolerance = 1e-2;    // zero_controls_tol counts |u - u_ref| <= this
+  bool clamp = false;              // the forward pass clamped the controls
   // The settings the solve ran with, a JSON object (io/solver_options_json.hpp); "{}": unknown.
   std::string solver_options_json = "{}";
   // The final state error at which the task counts as reached (SolveSummary::task_tolerance);
@@ -61,6 +62,7 @@ std::vector<double> compactValues(const Vector& v) {
 }
 }  // namespace detail
 
+// The summary of one solve of problem (its trajectory traj, its goal).
 template <class Problem>
 SolveSummary summarize(const Problem& problem, const SolverResult& result,
                        const Trajectory<Problem::NX, Problem::NU>& traj,

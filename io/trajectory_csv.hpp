@@ -23,6 +23,7 @@
 
 namespace jetddp {
 
+// trajectory.csv of traj: t, the states and the controls by name, one row per knot.
 template <int NX, int NU>
 std::string trajectoryCsv(const Trajectory<NX, NU>& traj, double dt,
                           const std::vector<std::string>& state_names,
@@ -94,6 +95,7 @@ Trajectory<NX, NU> trajectoryFromCsvTable(const CsvTable& table, int knots,
   return traj;
 }
 
+// A trajectory.csv read back (file header); InvalidInput naming the file, line or column.
 template <int NX, int NU>
 Trajectory<NX, NU> readTrajectoryCsv(const std::string& path, int knots,
                                      const std::vector<std::string>& state_names,
