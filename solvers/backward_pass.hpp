@@ -28,12 +28,16 @@
 
 namespace jetddp {
 
+// The Riccati recursion of the file header, its per-knot buffers made once.
 template <class Model>
 class BackwardPass {
  public:
+  // The model's sizes and types.
   using Traits = ModelTraits<Model>;
+  // One knot's Q blocks, step and gains.
   using Knot = KnotStep<Traits::NU, Traits::NDX>;
 
+  // Buffers for a problem of this many knots.
   explicit BackwardPass(int knots)
       : steps_(static_cast<std::size_t>(knots - 1)),
         Vx_(static_cast<std::size_t>(knots)),
@@ -130,7 +134,9 @@ class BackwardPass {
     }
   }
 
+  // Knot t's step and gains (the last pass's).
   const Knot& step(int t) const { return steps_[static_cast<std::size_t>(t)]; }
+  // V_xx at knot t (the last pass's).
   const typename Traits::MatXX& Vxx(int t) const { return Vxx_[static_cast<std::size_t>(t)]; }
 
  private:

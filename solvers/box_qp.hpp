@@ -33,20 +33,24 @@ namespace jetddp {
 // NoDescent, StepTooSmall (qp_result.hpp).
 using BoxQPStatus = QPStatus;
 
+// The box QP's budget and tolerances.
 struct BoxQPOptions {
-  int max_iterations = 100;
-  double gradient_tolerance = 1e-8;
-  double improvement_tolerance = 1e-8;
-  double step_decrease = 0.6;
-  double min_step = 1e-22;
-  double armijo = 0.1;
+  int max_iterations = 100;             // Newton steps at most
+  double gradient_tolerance = 1e-8;     // the free gradient's norm that stops it
+  double improvement_tolerance = 1e-8;  // ... or this relative improvement
+  double step_decrease = 0.6;           // the line search's factor
+  double min_step = 1e-22;              // the shortest step it tries
+  double armijo = 0.1;                  // the sufficient-decrease fraction
 };
 
+// The projected-Newton box QP of the file header, N variables, buffers inside.
 template <int N>
 class BoxQP {
  public:
+  // What solve returns.
   using Result = QPResult<N>;
 
+  // With these options.
   explicit BoxQP(BoxQPOptions options = {}) : options_(options) {}
 
   // Solves from `warm_start` (projected onto the box first). The returned reference stays

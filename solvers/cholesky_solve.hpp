@@ -17,6 +17,7 @@
 
 namespace jetddp {
 
+// L of A's leading n x n block in place; false when it is not positive definite.
 template <int N>
 bool choleskyFactorInPlace(Eigen::Matrix<double, N, N>& A, int n) {
   for (int j = 0; j < n; ++j) {
@@ -34,6 +35,7 @@ bool choleskyFactorInPlace(Eigen::Matrix<double, N, N>& A, int n) {
   return true;
 }
 
+// B's first n rows <- (L L^T)^-1 B, in place.
 template <int N, int M>
 void choleskySolveInPlace(const Eigen::Matrix<double, N, N>& L, int n,
                           Eigen::Matrix<double, N, M>& B) {

@@ -37,18 +37,20 @@ namespace jetddp {
 using WeightedCellSolver = std::function<PathCell(const std::vector<double>& lambda_per_control,
                                                   const std::vector<double>& initial_controls)>;
 
+// The control selection's settings (file header).
 struct SelectionOptions {
-  double lambda = 1.0;
-  double epsilon = 0.01;    // relative to the median horizon norm
-  double cap_factor = 1e3;  // largest weight, relative to lambda
-  int max_rounds = 8;
-  bool refit = true;
+  double lambda = 1.0;        // the L1 weight the rounds start from
+  double epsilon = 0.01;      // relative to the median horizon norm
+  double cap_factor = 1e3;    // largest weight, relative to lambda
+  int max_rounds = 8;         // reweighting rounds at most
+  bool refit = true;          // solve once more on the selected controls
   double refit_factor = 0.3;  // the refit's weight on the selected controls, relative to lambda
   // Groups of controls selected as units (thrusters that fire together, the joints of a limb):
   // a group's horizon norm is that of all its controls, its members share one weight. Controls
   // in no group are their own groups; empty: every control alone.
   std::vector<std::vector<int>> groups;
 
+  // Throws InvalidInput naming the first bad field.
   void validate() const {
     require(std::isfinite(lambda) && lambda > 0.0, "SelectionOptions: lambda must be > 0, got ",
             lambda);
@@ -61,20 +63,22 @@ struct SelectionOptions {
   }
 };
 
+// One reweighting round: its weights, norms and solve.
 struct SelectionRound {
   std::vector<double> lambdas;  // the weights the round solved with
   std::vector<double> norms;    // n_j of its solution
   int selected = 0;             // controls in groups with a non-zero norm
-  PathCell cell;
+  PathCell cell;                // its solve
 };
 
+// What the selection chose and how it got there.
 struct ControlSelection {
   std::vector<bool> selected;  // per control
   std::vector<SelectionRound> rounds;
-  PathCell final;  // the refit (or the last round without refit)
-  int solves = 0;
-  double time_s = 0.0;
-  std::string message;
+  PathCell final;       // the refit (or the last round without refit)
+  int solves = 0;       // solves made
+  double time_s = 0.0;  // wall time, seconds
+  std::string message;  // how the selection ended
 };
 
 namespace detail {
@@ -113,6 +117,7 @@ inline std::vector<std::vector<int>> selectionGroups(const std::vector<std::vect
 }
 }  // namespace detail
 
+// The selection of the file header, each weighted solve made by solve.
 inline ControlSelection selectControls(const WeightedCellSolver& solve, int nu,
                                        const SelectionOptions& options) {
   options.validate();

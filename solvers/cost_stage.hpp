@@ -28,12 +28,14 @@
 
 namespace jetddp {
 
+// How a stage's feed-forward step is found: Newton, the box QP, the kinked QP or the group QP.
 enum class StepSubproblemKind { Newton, Box, Kinked, Group };
 
+// One stage of a solve: its running terms and step subproblem (file header).
 template <int NX, int NDX, int NU>
 struct CostStage {
-  std::vector<std::shared_ptr<const CostTerm<NX, NDX, NU>>> running;
-  StepSubproblemKind subproblem = StepSubproblemKind::Newton;
+  std::vector<std::shared_ptr<const CostTerm<NX, NDX, NU>>> running;  // its running terms
+  StepSubproblemKind subproblem = StepSubproblemKind::Newton;         // its step subproblem
   int exact_term = -1;   // the running term whose nonsmooth part the subproblem keeps exact
   KinkedLoss<NU> phi;    // Kinked: that part, dt-weighted
   GroupLoss<NU> groups;  // Group: that part, dt-weighted

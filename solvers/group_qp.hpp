@@ -37,14 +37,17 @@
 
 namespace jetddp {
 
+// The group QP's budget.
 struct GroupQPOptions {
-  int max_block_iterations = 50;
-  double tolerance = 1e-10;  // largest block change of a last sweep, relative to 1 + |y|_inf
+  int max_block_iterations = 50;  // block-coordinate sweeps at most
+  double tolerance = 1e-10;       // largest block change of a last sweep, relative to 1 + |y|_inf
 };
 
+// The group-lasso step subproblem of the file header, N variables, buffers inside.
 template <int N>
 class GroupQP {
  public:
+  // With these options.
   explicit GroupQP(GroupQPOptions options = {}) : options_(options) {}
 
   // x: the step k; iterations: the sweeps; slope: the loss's gradient at u + k on the free
@@ -52,6 +55,7 @@ class GroupQP {
   // NotPositiveDefinite.
   using Result = QPResult<N>;
 
+  // The step of the file header's subproblem at u (its result is kept inside).
   const Result& solve(const QPMatrix<N>& H, const QPVector<N>& g, const QPVector<N>& lo,
                       const QPVector<N>& hi, const QPVector<N>& u, const GroupLoss<N>& loss,
                       const QPVector<N>& warm_start) {

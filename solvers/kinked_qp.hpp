@@ -47,20 +47,24 @@ namespace jetddp {
 // (qp_result.hpp).
 using KinkedQPStatus = QPStatus;
 
+// The kinked QP's budget and line search.
 struct KinkedQPOptions {
-  int max_iterations = 100;
+  int max_iterations = 100;  // projected-Newton steps at most
   double tolerance = 1e-12;  // relative to 1 + |g|_inf + max slope
-  double armijo = 1e-4;
-  int max_backtracks = 40;
+  double armijo = 1e-4;      // the sufficient-decrease fraction
+  int max_backtracks = 40;   // halvings of a step at most
 };
 
+// The kinked-loss step subproblem of the file header, N variables, buffers inside.
 template <int N>
 class KinkedQP {
  public:
   using Result = QPResult<N>;  // x: the step k; value: 0.5 k^T H k + g^T k + phi(u + k)
 
+  // With these options.
   explicit KinkedQP(KinkedQPOptions options = {}) : options_(options) {}
 
+  // The step of the file header's subproblem at u (its result is kept inside).
   const Result& solve(const QPMatrix<N>& H, const QPVector<N>& g, const QPVector<N>& lo,
                       const QPVector<N>& hi, const QPVector<N>& u, const KinkedLoss<N>& phi,
                       const QPVector<N>& warm_start) {
