@@ -73,12 +73,12 @@ struct SelectionRound {
 
 // What the selection chose and how it got there.
 struct ControlSelection {
-  std::vector<bool> selected;  // per control
-  std::vector<SelectionRound> rounds;
-  PathCell final;       // the refit (or the last round without refit)
-  int solves = 0;       // solves made
-  double time_s = 0.0;  // wall time, seconds
-  std::string message;  // how the selection ended
+  std::vector<bool> selected;          // per control
+  std::vector<SelectionRound> rounds;  // every reweighting round, in order
+  PathCell final;                      // the refit (or the last round without refit)
+  int solves = 0;                      // solves made
+  double time_s = 0.0;                 // wall time, seconds
+  std::string message;                 // how the selection ended
 };
 
 namespace detail {

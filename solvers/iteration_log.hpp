@@ -13,12 +13,14 @@
 
 namespace jetddp {
 
+// The log's column header (nothing when log is null).
 inline void writeIterationLogHeader(std::ostream* log) {
   if (log == nullptr) return;
   *log << " iter  cost            gap       reg      step    dV_exp     grad       "
           "zeros  exact  bound  changed\n";
 }
 
+// One iteration's log line (nothing when log is null).
 inline void writeIterationLogRow(std::ostream* log, const IterationRecord& r) {
   if (log == nullptr) return;
   char line[192];  // formatted on the stack: logging allocates nothing

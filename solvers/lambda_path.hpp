@@ -31,15 +31,18 @@ namespace jetddp {
 
 // One solve at one lambda.
 struct PathCell {
-  double lambda = 0.0;
+  double lambda = 0.0;           // the cell's lambda
   std::string start;             // "cold", "forward" (from lambda_{k-1}), "backward" (lambda_{k+1})
   SolveSummary summary;          // status, iterations, costs, zeros, final error, time
   std::vector<double> controls;  // U, knot-major (the next cell's warm start)
   // The solution's states X, knot-major (knots x nx values), and the DDP family's feedback
   // gains K_t, knot-major, each nu x ndx row-major (empty for NLopt); nx, nu, ndx their sizes.
-  std::vector<double> states, gains;
-  int nx = 0, nu = 0, ndx = 0;
-  int solves = 1;  // solves this cell took (2 with both directions)
+  std::vector<double> states;  // X
+  std::vector<double> gains;   // K_t
+  int nx = 0;                  // the sizes of the two
+  int nu = 0;                  // (controls)
+  int ndx = 0;                 // (tangent dimension)
+  int solves = 1;              // solves this cell took (2 with both directions)
   // A warm start the solve left exactly as it was: the neighbour's solution priced at this
   // lambda (it may still be converged there), not a solution of its own.
   bool repriced = false;
@@ -48,19 +51,22 @@ struct PathCell {
   std::string scene_json;  // the model's scene.json text (view/scene.hpp); empty: none
 };
 
+// One solve at lambda from the initial controls (empty: cold).
 using PathCellSolver =
     std::function<PathCell(double lambda, const std::vector<double>& initial_controls)>;
 
+// How a path is swept.
 struct PathOptions {
-  bool both_directions = false;
+  bool both_directions = false;  // sweep back too and keep each lambda's lower-cost solve
   // Called after every solve with the cells done so far and the total to do.
   std::function<void(const PathCell&, int done, int total)> progress;
 };
 
+// A swept path.
 struct PathResult {
   std::vector<PathCell> cells;  // in the order of the lambdas given
-  int solves = 0;
-  double time_s = 0.0;  // wall time of the whole path
+  int solves = 0;               // solves made
+  double time_s = 0.0;          // wall time of the whole path
 };
 
 namespace detail {
@@ -71,6 +77,7 @@ inline bool betterCell(const PathCell& a, const PathCell& b) {
 }
 }  // namespace detail
 
+// The warm-started path over `lambdas` (file header), each cell made by solve.
 inline PathResult solveLambdaPath(const std::vector<double>& lambdas, const PathCellSolver& solve,
                                   const PathOptions& options = {}) {
   require(!lambdas.empty(), "solveLambdaPath: needs at least one lambda");

@@ -32,16 +32,19 @@ namespace jetddp {
 
 // An accepted step (alpha 0: none), its cost decrease and the model's prediction of it.
 struct LineSearchStep {
-  double alpha = 0.0;
-  double decrease = 0.0;
-  double expected = 0.0;
+  double alpha = 0.0;     // the step length
+  double decrease = 0.0;  // J before minus J after
+  double expected = 0.0;  // the model's decrease for that step
 };
 
+// The forward pass and its backtracking of the file header, trial buffers made once.
 template <class Model>
 class LineSearch {
  public:
+  // N states and N - 1 controls.
   using TrajectoryType = TrajectoryOf<Model>;
 
+  // Buffers for a problem of this many knots.
   explicit LineSearch(int knots) : trial_(knots) {}
 
   // Backtracks from alpha = 1 for line_search_steps trials. On acceptance `traj`, `cost` (and
@@ -87,6 +90,7 @@ class LineSearch {
 
   // Rollouts since resetEvaluations().
   int evaluations() const { return evaluations_; }
+  // Sets the cost-evaluation count (a new solve starts at its first rollout).
   void resetEvaluations(int count) { evaluations_ = count; }
 
  private:

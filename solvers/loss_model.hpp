@@ -22,8 +22,10 @@
 
 namespace jetddp {
 
+// How a kinked loss enters the backward pass (file header).
 enum class LossModel { Auto, Exact, Taylor };
 
+// auto, exact or taylor.
 inline std::string to_string(LossModel model) {
   switch (model) {
     case LossModel::Auto: return "auto";
@@ -33,6 +35,7 @@ inline std::string to_string(LossModel model) {
   return "unknown";
 }
 
+// The model named name; InvalidInput listing the names otherwise.
 inline LossModel parseLossModel(const std::string& name) {
   for (LossModel m : {LossModel::Auto, LossModel::Exact, LossModel::Taylor})
     if (to_string(m) == name) return m;

@@ -15,20 +15,22 @@
 
 namespace jetddp {
 
+// How the NLopt single-shooting solver runs (file header).
 struct NloptOptions {
-  std::string algorithm = "LD_LBFGS";
-  int max_evaluations = 5000;
+  std::string algorithm = "LD_LBFGS";  // NLopt's name: LD_LBFGS, LD_SLSQP, LD_MMA, ...
+  int max_evaluations = 5000;          // objective evaluations at most
   // NLopt's own stopping rule can fire on a stall; a stop is reported as converged only
   // when the projected gradient (inf-norm, per control) is also below this.
   double gradient_tolerance = 1e-5;
-  double ftol_rel = 1e-10;
-  double ftol_abs = 0.0;
-  double xtol_rel = 0.0;
-  int lbfgs_memory = 20;  // L-BFGS pairs kept; 0: NLopt's heuristic (slow for large n)
+  double ftol_rel = 1e-10;  // NLopt's relative function tolerance
+  double ftol_abs = 0.0;    // its absolute one (0: off)
+  double xtol_rel = 0.0;    // its relative step tolerance (0: off)
+  int lbfgs_memory = 20;    // L-BFGS pairs kept; 0: NLopt's heuristic (slow for large n)
   // A problem with constraints (LD_SLSQP; LD_MMA and LD_CCSAQ for inequalities only): NLopt's
   // tolerance per constraint row, and the violation a converged status allows.
   double constraint_tolerance = 1e-6;
 
+  // Throws InvalidInput naming the first bad field.
   void validate() const {
     require(max_evaluations > 0, "NloptOptions: max_evaluations must be > 0, got ",
             max_evaluations);

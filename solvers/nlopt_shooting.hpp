@@ -49,14 +49,16 @@
 
 namespace jetddp {
 
+// Single shooting with NLopt on a problem: the controls are the unknowns (file header).
 template <class Model>
 class NloptShootingSolver {
  public:
-  using Problem = ShootingProblem<Model>;
-  static constexpr int NU = ModelTraits<Model>::NU;
-  using TrajectoryType = TrajectoryOf<Model>;
-  using Traits = ModelTraits<Model>;
+  using Problem = ShootingProblem<Model>;            // what it solves
+  static constexpr int NU = ModelTraits<Model>::NU;  // controls per knot
+  using TrajectoryType = TrajectoryOf<Model>;        // N states, N - 1 controls
+  using Traits = ModelTraits<Model>;                 // the model's sizes and types
 
+  // Validates both (InvalidInput naming the culprit) and makes the buffers.
   NloptShootingSolver(const Problem& problem, const NloptOptions& options = NloptOptions())
       : problem_(problem),
         options_(options),
@@ -71,11 +73,13 @@ class NloptShootingSolver {
     Fu_.resize(n);
   }
 
+  // The last solve's trajectory (its rollout).
   const TrajectoryType& solution() const { return traj_; }
 
   // Called after every objective evaluation of solve() with its record; return false to stop
   // (status StoppedByCallback, the best point so far kept).
   using Callback = std::function<bool(const IterationRecord&)>;
+  // The callback of every later solve (empty: none).
   void setCallback(Callback callback) { callback_ = std::move(callback); }
 
   // J(U) and, when `gradient` is given, dJ/dU by the adjoint recursion; U stacked per knot
@@ -91,6 +95,7 @@ class NloptShootingSolver {
                     gradient != nullptr ? gradient->data() : nullptr);
   }
 
+  // Solves from zero controls.
   SolverResult solve() { return solve(TrajectoryType(problem_.knots)); }
 
   // Solves from the controls of `guess` (its states are ignored: single shooting).

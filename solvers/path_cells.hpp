@@ -27,6 +27,8 @@
 
 namespace jetddp {
 
+// The path cells of a user's model: factory(lambda) makes the problem, a DDP solve makes each cell
+// (file header).
 template <class Model>
 PathCellSolver ddpPathCells(std::function<ShootingProblem<Model>(double lambda)> factory,
                             const SolverOptions& options,

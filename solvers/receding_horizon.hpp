@@ -28,15 +28,19 @@
 
 namespace jetddp {
 
+// MPC over a DDP solver: each cycle shifts the last solution, moves x0 and re-solves (file
+// header).
 template <class Model>
 class RecedingHorizon {
  public:
-  using Solver = DdpSolver<Model>;
-  using Problem = typename Solver::Problem;
-  using State = typename Solver::State;
-  using Control = typename Solver::Control;
-  using TrajectoryType = typename Solver::TrajectoryType;
+  using Solver = DdpSolver<Model>;                         // the solver of every cycle
+  using Problem = typename Solver::Problem;                // the window's problem
+  using State = typename Solver::State;                    // x
+  using Control = typename Solver::Control;                // u
+  using TrajectoryType = typename Solver::TrajectoryType;  // the window's trajectory
 
+  // per_cycle: each cycle's options (its budget; warm starts skip the continuation);
+  // carry_regularization: each cycle starts at the last one's regularisation.
   RecedingHorizon(const Problem& problem, const SolverOptions& per_cycle,
                   bool carry_regularization = false)
       : solver_(problem, warmStartOptions(per_cycle)),
@@ -71,7 +75,9 @@ class RecedingHorizon {
     require(last_ != nullptr, "RecedingHorizon::lastResult: no cycle has run");
     return *last_;
   }
+  // The solver (its problem's references may be moved between cycles).
   Solver& solver() { return solver_; }
+  // The same, read-only.
   const Solver& solver() const { return solver_; }
 
  private:

@@ -17,9 +17,12 @@
 
 namespace jetddp {
 
+// The Levenberg-Marquardt regularisation of the file header.
 class RegularizationSchedule {
  public:
+  // Back to max(reg_init, reg_min).
   void reset(const SolverOptions& o) { mu_ = std::max(o.reg_init, o.reg_min); }
+  // The current mu.
   double value() const { return mu_; }
 
   // For a failed backward pass: false when mu is at reg_max already (nothing raised).

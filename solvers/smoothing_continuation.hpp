@@ -44,7 +44,9 @@ namespace jetddp {
 
 // How one stage's inner loop ended.
 struct StageOutcome {
-  enum End { NextStage, Stopped, OutOfIterations } end = Stopped;
+  // Handed over to the next stage, stopped the solve, or ran out of iterations.
+  enum End { NextStage, Stopped, OutOfIterations };
+  End end = Stopped;       // which
   int next_iteration = 0;  // NextStage: the first iteration of the next stage
 };
 

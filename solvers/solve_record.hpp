@@ -23,13 +23,14 @@ namespace jetddp {
 
 // The measures of a finished solve that its SolverResult reports.
 struct SolveOutcome {
-  int evaluations = 0;
-  double cost = 0.0;
+  int evaluations = 0;               // cost evaluations
+  double cost = 0.0;                 // J at the end
   double gap_without_history = 0.0;  // the gap when no iteration was recorded
-  double stationarity = NAN;
-  double gradient_norm = NAN;
+  double stationarity = NAN;         // SolverResult::stationarity
+  double gradient_norm = NAN;        // SolverResult::gradient_norm
 };
 
+// The history, phase times and result of one solve, buffers made once (file header).
 class SolveRecord {
  public:
   // Histories grow with the iterations done; the first few thousand need no reallocation.
@@ -40,17 +41,21 @@ class SolveRecord {
     result_.message.reserve(sizeof message_);
   }
 
+  // A new solve: the clock and counters reset, the log's header written.
   void start(std::ostream* log) {
     start_ = Clock::now();
     phases_ = SolvePhaseTimes();
     history_.clear();
     writeIterationLogHeader(log);
   }
+  // Seconds since start.
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  // One iteration: kept, and logged when log is set.
   void add(const IterationRecord& record, std::ostream* log) {
     history_.push_back(record);
     writeIterationLogRow(log, record);
   }
+  // The result as finished.
   const SolverResult& result() const { return result_; }
 
   // Runs `work` and adds its wall time to the phase `field` (two clock reads, about 40 ns).
@@ -66,7 +71,9 @@ class SolveRecord {
       return value;
     }
   }
+  // One more backward pass (the regularisation's retries included).
   void countBackwardPass() { ++phases_.backward_passes; }
+  // Adds seconds to one phase's time.
   void addPhaseTime(double SolvePhaseTimes::*field, double seconds) { phases_.*field += seconds; }
 
   // The result of the solve: its status, the message (printf-style, formatted into a fixed

@@ -18,8 +18,10 @@
 
 namespace jetddp {
 
+// The five solvers of the DDP family (presets of SolverVariant).
 enum class SolverKind { Ddp, Ilqr, Fddp, BoxDdp, BoxFddp };
 
+// ddp, ilqr, fddp, boxddp, boxfddp.
 inline std::string to_string(SolverKind kind) {
   switch (kind) {
     case SolverKind::Ddp: return "ddp";
@@ -31,11 +33,13 @@ inline std::string to_string(SolverKind kind) {
   return "unknown";
 }
 
+// Every preset, in that order.
 inline constexpr std::array<SolverKind, 5> allSolverKinds() {
   return {SolverKind::Ddp, SolverKind::Ilqr, SolverKind::Fddp, SolverKind::BoxDdp,
           SolverKind::BoxFddp};
 }
 
+// The preset named name; InvalidInput listing the names otherwise.
 inline SolverKind parseSolverKind(const std::string& name) {
   for (SolverKind k : allSolverKinds())
     if (to_string(k) == name) return k;
@@ -50,15 +54,18 @@ inline SolverKind parseSolverKind(const std::string& name) {
 // presets with equal variants are the same computation on that problem (`jetddp compare`
 // says so and solves once).
 struct SolverVariant {
-  bool second_order = false;
-  bool box_subproblem = false;
-  bool multiple_shooting = false;
+  bool second_order = false;       // the dynamics' second-order terms (full DDP)
+  bool box_subproblem = false;     // the box QP in the backward pass
+  bool multiple_shooting = false;  // states kept and gaps closed (FDDP)
+  // The same three parts.
   bool operator==(const SolverVariant& o) const {
     return second_order == o.second_order && box_subproblem == o.box_subproblem &&
            multiple_shooting == o.multiple_shooting;
   }
 };
 
+// What preset kind computes on a problem with or without finite bounds, from a guess with or
+// without gaps.
 inline SolverVariant effectiveVariant(SolverKind kind, bool finite_bounds, bool starts_with_gaps);
 
 // Multiple shooting: keeps the states of a guess and closes the gaps (FDDP, BoxFDDP).

@@ -18,6 +18,7 @@
 
 namespace jetddp {
 
+// f(name, member) for each settable field (the file header).
 template <class F>
 void forEachSolverOption(F&& f) {
   f("max_iterations", &SolverOptions::max_iterations);
@@ -58,6 +59,7 @@ inline std::string solverOptionNames() {
   return out;
 }
 
+// Sets the field named name from text; InvalidInput naming the field and value otherwise.
 inline void setSolverOption(SolverOptions& options, const std::string& name,
                             const std::string& value) {
   bool found = false;

@@ -36,12 +36,16 @@
 
 namespace jetddp {
 
+// The projected-gradient stationarity measure of the file header, buffers made once.
 template <class Model>
 class StationarityMeasure {
  public:
+  // Controls per knot.
   static constexpr int NU = ModelTraits<Model>::NU;
+  // What it reads the costate's inputs from.
   using Derivatives = TrajectoryDerivatives<Model>;
 
+  // Buffers for knots; absolute: the projected gradient's own bound (SolverOptions).
   StationarityMeasure(int knots, double absolute) : absolute_(absolute), reference_traj_(knots) {}
 
   // Forgets the reference: the next relative() takes it anew.
@@ -52,6 +56,7 @@ class StationarityMeasure {
   // The reference norm, when the caller has it already (the first iteration of a feasible
   // start: the trajectory is U_ref's rollout).
   void setReference(double norm) { reference_ = norm; }
+  // A reference norm is set.
   bool hasReference() const { return !std::isnan(reference_); }
 
   // |g(U)|_inf / |g(U_ref)|_inf at a feasible trajectory whose derivatives (for `stage`, the

@@ -37,22 +37,26 @@ namespace jetddp {
 // One knot's Q blocks (inputs) and the step the subproblem chose for them (outputs).
 template <int NU, int NDX>
 struct KnotStep {
-  Eigen::Matrix<double, NU, 1> Qu;
-  Eigen::Matrix<double, NU, NU> Quu;  // regularised, as factorised
-  Eigen::Matrix<double, NU, NDX> Qux;
-  Eigen::Matrix<double, NU, 1> k = Eigen::Matrix<double, NU, 1>::Zero();
-  Eigen::Matrix<double, NU, NDX> K;
+  Eigen::Matrix<double, NU, 1> Qu;     // dQ/du
+  Eigen::Matrix<double, NU, NU> Quu;   // regularised, as factorised
+  Eigen::Matrix<double, NU, NDX> Qux;  // d2Q/du dx
+  Eigen::Matrix<double, NU, 1> k = Eigen::Matrix<double, NU, 1>::Zero();  // the feed-forward step
+  Eigen::Matrix<double, NU, NDX> K;                                       // the feedback gain
   Eigen::Matrix<double, NU, 1> loss_slope = Eigen::Matrix<double, NU, 1>::Zero();  // exact loss
   double loss_change = 0.0;  // exact loss: phi(u) - phi(u + k)
   // Kinked within pieces: the box the forward pass keeps the control in (the bounds and the
   // pieces of phi that touch u).
-  Eigen::Matrix<double, NU, 1> step_lower, step_upper;
+  Eigen::Matrix<double, NU, 1> step_lower;
+  Eigen::Matrix<double, NU, 1> step_upper;  // (its upper side)
 };
 
+// A knot's feed-forward step and gains by the stage's subproblem (file header), buffers inside.
 template <int NU, int NDX>
 class StepSubproblem {
  public:
+  // u (NU).
   using Control = Eigen::Matrix<double, NU, 1>;
+  // One knot's inputs and outputs.
   using Knot = KnotStep<NU, NDX>;
 
   // The stage's subproblem; `bounded`: the step keeps the control bounds (box variants).

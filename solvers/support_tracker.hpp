@@ -27,6 +27,7 @@
 
 namespace jetddp {
 
+// The support's counts after an update.
 struct SupportCounts {
   int exact_zero = 0;   // e == 0.0
   int within_beta = 0;  // |e| <= beta, exact zeros included
@@ -34,9 +35,11 @@ struct SupportCounts {
   int changed = 0;      // controls whose pattern state changed since the last update
 };
 
+// Each control's state (zero, at a bound, free) and its changes (file header).
 template <int NU>
 class SupportTracker {
  public:
+  // u (NU).
   using Control = Eigen::Matrix<double, NU, 1>;
 
   SupportTracker() = default;
@@ -67,8 +70,11 @@ class SupportTracker {
     return counts_;
   }
 
+  // The last update's counts.
   const SupportCounts& counts() const { return counts_; }
+  // Zeros are exact (e == 0.0).
   bool exactZeros() const { return exact_zeros_; }
+  // The problem has a loss that makes zeros.
   bool sparse() const { return sparse_; }
 
  private:

@@ -34,17 +34,20 @@
 
 namespace jetddp {
 
+// Fx, Fu, the cost blocks and the gaps of every knot of a trajectory, buffers made once (file
+// header).
 template <class Model>
 class TrajectoryDerivatives {
  public:
   using Traits = ModelTraits<Model>;  // the model's sizes and types (core/model_traits.hpp)
-  using Dynamics = DynamicsDerivatives<Model>;
-  using Blocks = CostDerivatives<Traits::NX, Traits::NDX, Traits::NU>;
+  using Dynamics = DynamicsDerivatives<Model>;  // the Jet passes of the dynamics
+  using Blocks = CostDerivatives<Traits::NX, Traits::NDX, Traits::NU>;  // one knot's cost blocks
 
+  // One knot's derivatives.
   struct Knot {
-    typename Traits::MatXX Fx;
-    typename Traits::MatXU Fu;
-    Blocks L;
+    typename Traits::MatXX Fx;  // df/ddx
+    typename Traits::MatXU Fu;  // df/du
+    Blocks L;                   // the running costs' blocks (times dt)
   };
 
   // second_order: also the tensors f_zz of full DDP (InvalidInput for a model too large for them).
@@ -141,10 +144,15 @@ class TrajectoryDerivatives {
 #endif
   }
 
+  // Knot t's derivatives (the last computation's).
   const Knot& knot(int t) const { return knots_[static_cast<std::size_t>(t)]; }
+  // The terminal costs' blocks.
   const Blocks& terminal() const { return terminal_; }
+  // The gap fbar_t = f(x_{t-1}, u_{t-1}) (-) x_t (t >= 1; gap(0): x0's).
   const typename Traits::Tangent& gap(int t) const { return gaps_[static_cast<std::size_t>(t)]; }
+  // The tensors of full DDP are computed.
   bool secondOrder() const { return !tensors_.empty(); }
+  // Knot t's tensor f_zz.
   const typename Dynamics::Tensor& tensor(int t) const {
     return tensors_[static_cast<std::size_t>(t)];
   }

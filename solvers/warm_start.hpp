@@ -19,6 +19,8 @@
 
 namespace jetddp {
 
+// traj one knot on: each knot takes the next one's values, the last state rolled out from the last
+// control held.
 template <class Problem>
 void shiftByOneKnot(const Problem& problem, typename Problem::TrajectoryType& traj) {
   const std::size_t n = traj.X.size();
@@ -28,6 +30,7 @@ void shiftByOneKnot(const Problem& problem, typename Problem::TrajectoryType& tr
   traj.X[n - 1] = problem.model.step(traj.X[n - 2], traj.U[n - 2], problem.dt);
 }
 
+// x0 at every knot, zero controls.
 template <class Problem>
 typename Problem::TrajectoryType holdGuess(const Problem& problem) {
   typename Problem::TrajectoryType guess(problem.knots);
@@ -35,6 +38,7 @@ typename Problem::TrajectoryType holdGuess(const Problem& problem) {
   return guess;
 }
 
+// x0 to goal along the manifold, zero controls.
 template <class Problem>
 typename Problem::TrajectoryType interpolatedGuess(const Problem& problem,
                                                    const typename Problem::State& goal) {
