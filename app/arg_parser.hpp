@@ -32,15 +32,20 @@ class UsageError : public std::runtime_error {
 
 // The values a numeric flag accepts: finite, within [low, high] ((low, high] when low_open).
 struct Range {
-  double low = -HUGE_VAL, high = HUGE_VAL;
-  bool low_open = false;
+  double low = -HUGE_VAL;  // the least value ...
+  double high = HUGE_VAL;  // ... and the largest
+  bool low_open = false;   // low itself excluded
   // "finite and > 0", "in [0, 1e+09]", "finite".
   std::string describe() const;
+  // v is finite and within the range.
   bool contains(double v) const;
 };
+// Finite and > 0.
 inline Range positive() { return {0.0, HUGE_VAL, true}; }
+// Finite and >= 0.
 inline Range nonNegative() { return {0.0, HUGE_VAL, false}; }
 
+// One flag as declared: its name, its value's placeholder, its help and default.
 struct FlagSpec {
   std::string name;      // "--reg-init"
   std::string meta;      // "R" for a value; "" for a switch
@@ -51,13 +56,17 @@ struct FlagSpec {
   bool repeatable = false;
 };
 
+// The flags of a command: declared, parsed, read back with checks (file header).
 class ArgParser {
  public:
   // A flag declared twice keeps its first declaration.
   void declare(const FlagSpec& flag);
+  // argv[first ..]; UsageError naming an unknown flag, a missing value or a repeat.
   void parse(int argc, const char* const* argv, int first);
 
+  // The flag was given.
   bool has(const std::string& name) const { return given_.count(name) > 0; }
+  // Its value as given, or fallback.
   std::string value(const std::string& name, const std::string& fallback) const;
   // UsageError "--dt must be finite and > 0, got '0'" outside the range (default: finite).
   double number(const std::string& name, double fallback, const Range& range = Range()) const;

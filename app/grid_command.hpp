@@ -10,6 +10,7 @@
 
 namespace jetddp {
 
+// jetddp grid with argv[first ..]; the exit code (docs/program.md).
 int runGridCommand(int argc, const char* const* argv, int first);
 
 }  // namespace jetddp

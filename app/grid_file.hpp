@@ -31,12 +31,15 @@
 
 namespace jetddp {
 
+// The grid file's header line (the columns of the file header).
 extern const char* const kGridHeader;
 
 // Settings as ordered (name, value) pairs; values may hold any character.
 class GridConfiguration {
  public:
+  // Records one setting.
   void add(const std::string& name, const std::string& value);
+  // The settings in the order added.
   const std::vector<std::pair<std::string, std::string>>& fields() const { return fields_; }
   // "# jetddp grid configuration: name=value; ..." (';', '%' and line ends percent-escaped).
   std::string line() const;
@@ -55,6 +58,7 @@ std::string gridCellKey(LossKind loss, double beta, double lambda);
 // cell's key and its solve's summary.
 std::string gridRow(LossKind loss, double beta, double lambda, const SolveSummary& s);
 
+// What --resume keeps of an earlier grid file.
 struct ResumedGrid {
   std::string rows;            // the valid data rows, each ending in '\n'
   std::set<std::string> keys;  // their cells

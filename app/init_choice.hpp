@@ -14,11 +14,16 @@
 
 namespace jetddp {
 
+// The initial guess of --init: rollout, hold, interpolate or a trajectory.csv.
 struct InitChoice {
-  enum Kind { Rollout, Hold, Interpolate, File } kind = Rollout;
-  std::string file;  // File only
+  // Which guess.
+  enum Kind { Rollout, Hold, Interpolate, File };
+  Kind kind = Rollout;  // (rollout: the problem's controls rolled out from x0)
+  std::string file;     // File only
 
+  // The guess has states of its own (FDDP keeps them and closes the gaps).
   bool keepsStates() const { return kind != Rollout; }
+  // As --init spells it (the file's path for File).
   std::string name() const {
     switch (kind) {
       case Rollout: return "rollout";
@@ -29,6 +34,7 @@ struct InitChoice {
     return "rollout";
   }
 
+  // --init's value; UsageError naming a path that is not a regular file.
   static InitChoice parse(const std::string& text) {
     if (text == "rollout") return {Rollout, ""};
     if (text == "hold") return {Hold, ""};

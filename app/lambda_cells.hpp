@@ -18,6 +18,7 @@
 
 namespace jetddp {
 
+// The path cells of a program problem: each cell solves it at a lambda with these settings.
 PathCellSolver programPathCells(const ArgParser& args, const ProblemEntry& entry,
                                 const RunSettings& settings);
 
@@ -25,9 +26,10 @@ PathCellSolver programPathCells(const ArgParser& args, const ProblemEntry& entry
 // the loss and beta of --loss and --beta (each cell sets its lambda), and `lambdas` sorted,
 // without repeats, largest first unless `upwards`. UsageError on no lambda or a negative one.
 struct PathSweep {
-  RunSettings settings;
-  std::vector<double> lambdas;
+  RunSettings settings;         // the cells' settings
+  std::vector<double> lambdas;  // in solving order
 };
+// The sweep of the comment above.
 PathSweep pathSweep(const ArgParser& args, const ProblemEntry& entry, std::vector<double> lambdas,
                     bool upwards);
 
@@ -55,6 +57,7 @@ std::string pathProgressLine(const std::string& who, const PathCell& cell, int d
 // solve's numbers: bounds_violation, task_reached 1 / 0 / empty when not judged, and repriced 1
 // for a warm start the solve left as it was).
 extern const char* const kPathHeader;
+// One row of path.csv (kPathHeader's columns, newline-terminated).
 std::string pathCsvRow(const PathCell& cell);
 
 }  // namespace jetddp

@@ -20,19 +20,21 @@
 
 namespace jetddp {
 
+// The closed loop of jetddp mpc, from its flags.
 struct MpcSettings {
-  int horizon = 0;
-  double duration = 0.0;
-  int iterations = 3;
-  double max_time = INFINITY;
-  double mass_error = 0.0;
-  double noise = 0.0;
-  unsigned long long seed = 1;
-  std::vector<double> push;
-  double push_time = -1.0;
-  bool carry_regularization = false;
+  int horizon = 0;                    // --horizon: knots of the receding horizon
+  double duration = 0.0;              // --duration: simulated time, s
+  int iterations = 3;                 // --iterations per control cycle
+  double max_time = INFINITY;         // --max-time: wall-time budget per cycle, s
+  double mass_error = 0.0;            // --mass-error: the plant's masses are (1 + F) times
+  double noise = 0.0;                 // --noise: std. deviation on every applied input
+  unsigned long long seed = 1;        // --seed of the noise
+  std::vector<double> push;           // --push: an extra input for one cycle (empty: none)
+  double push_time = -1.0;            // --push-time, s (< 0: none)
+  bool carry_regularization = false;  // --regularization carry
 };
 
+// What a closed-loop run produced: its files' texts and its verdict.
 struct MpcRun {
   std::string summary_json;     // the fields of summary.json
   std::string summary_text;     // the readable summary

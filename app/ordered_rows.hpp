@@ -16,8 +16,10 @@
 
 namespace jetddp {
 
+// The ordered writer of the file header.
 class OrderedRows {
  public:
+  // For count rows.
   explicit OrderedRows(std::size_t count) : rows_(count), done_(count, false) {}
 
   // Row i is ready (called by a worker).
@@ -48,6 +50,7 @@ class OrderedRows {
     return writeLocked(out, counts);
   }
 
+  // Every row is written.
   bool complete() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return written_ == rows_.size();

@@ -9,6 +9,7 @@
 
 namespace jetddp {
 
+// jetddp path with argv[first ..]; the exit code.
 int runPathCommand(int argc, const char* const* argv, int first);
 
 }  // namespace jetddp

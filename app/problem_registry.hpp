@@ -36,17 +36,20 @@ struct SolverChoice;
 struct ProblemDefaults {
   SolverOptions options;        // kind, iteration limit, tolerances, regularisation
   ControlLossSettings control;  // loss, beta, lambda (for that loss)
-  int knots = 0;
-  double dt = 0.0;
-  Integrator integrator = Integrator::ExplicitEuler;
-  std::vector<double> umin, umax;
+  int knots = 0;                // --T + 1
+  double dt = 0.0;              // --dt
+  Integrator integrator = Integrator::ExplicitEuler;  // --integrator
+  std::vector<double> umin;                           // the control bounds (empty: none)
+  std::vector<double> umax;                           // (their upper side)
 };
 
 // The outcome of one solve, with the model's types erased.
 struct ProblemRun {
-  SolveSummary summary;
-  SolverResult result;
-  int nx = 0, ndx = 0, nu = 0;   // state size, its tangent size, control size
+  SolveSummary summary;          // what the program reports
+  SolverResult result;           // the solver's own result
+  int nx = 0;                    // state size
+  int ndx = 0;                   // its tangent size
+  int nu = 0;                    // control size
   std::vector<double> states;    // X, knot-major (knots x nx values)
   std::vector<double> controls;  // U, knot-major ((knots - 1) x nu values; for warm starts)
   // The DDP family's feedback gains K_t (u = u_t + K_t (x (-) x_t)), knot-major, each
@@ -60,6 +63,7 @@ struct ProblemRun {
 // its record; returning false stops the solve (status stopped_by_callback). Empty: none.
 using IterationCallback = std::function<bool(const IterationRecord&)>;
 
+// A problem made from the flags, ready to solve (its model's types inside the function).
 struct PreparedProblem {
   std::string scene_json;  // what jetddp view draws (view/scene.hpp); empty: none
   // `start`: initial controls, knot-major ((knots - 1) x nu values) or empty (the problem's
@@ -69,11 +73,12 @@ struct PreparedProblem {
       solve;
 };
 
+// A problem of the program: its name, flags, defaults and how to make and solve it.
 struct ProblemEntry {
-  std::string name;
-  std::string description;  // one line, for the help
-  LossKind default_loss = LossKind::Huber;
-  bool integrator_choice = true;  // false: --integrator does not apply (fixed scheme)
+  std::string name;                         // --problem NAME
+  std::string description;                  // one line, for the help
+  LossKind default_loss = LossKind::Huber;  // --loss when not given
+  bool integrator_choice = true;            // false: --integrator does not apply (fixed scheme)
   // What the summary names as the integrator; empty: the scheme's name (the problem's or
   // --integrator's). A model that integrates itself (app/problem_from_factory.hpp) says so.
   std::string integrator_label;
@@ -84,7 +89,8 @@ struct ProblemEntry {
   // The task counts as reached when its measure (the final state error, or the problem's own:
   // SummaryExtras::task_measure) is at most this (--task-tolerance overrides; NaN: not judged).
   double task_tolerance = NAN;
-  std::function<ProblemDefaults(LossKind)> defaults;
+  std::function<ProblemDefaults(LossKind)> defaults;  // the defaults for a loss
+  // The problem of the flags and settings (UsageError naming a bad flag).
   std::function<PreparedProblem(const ArgParser&, const RunSettings&)> prepare;
   // Closed-loop simulation (jetddp mpc) with the defaults below; empty: not offered.
   std::function<MpcRun(const ArgParser&, const RunSettings&, const MpcSettings&)> mpc;
@@ -95,10 +101,12 @@ struct ProblemEntry {
 
 // Registration at static initialisation; the entries in name order.
 void registerProblem(ProblemEntry entry);
+// Every registered problem, in name order.
 const std::vector<ProblemEntry>& problemRegistry();
 // UsageError listing the known names when `name` is not one.
 const ProblemEntry& findProblem(const std::string& name);
 
+// Registers factory() (a function returning a ProblemEntry) at static initialisation.
 #define JETDDP_REGISTER_PROBLEM(factory)                                          \
   namespace {                                                                     \
   const bool registered_##factory = (::jetddp::registerProblem(factory()), true); \

@@ -33,30 +33,32 @@ namespace jetddp {
 // per-iteration history, that a typo cannot exceed.
 constexpr int kMaxIterations = 10000000;
 
+// Every setting of a run, read from the flags over the problem's defaults.
 struct RunSettings {
-  std::string problem = "cartpole";
-  SolverChoice solver;
-  SolverOptions options;
-  NloptOptions nlopt;
+  std::string problem = "cartpole";  // --problem
+  SolverChoice solver;               // --solver
+  SolverOptions options;             // the DDP family's options
+  NloptOptions nlopt;                // NLopt's
   // The outer loop of a problem with constraints (--constraint-tol, --max-outer-iter).
   AugmentedLagrangianOptions constraints;
-  ControlLossSettings control;
-  int knots = 0;
-  double dt = 0.0;
-  Integrator integrator = Integrator::ExplicitEuler;
-  std::string integrator_label;    // ProblemEntry::integrator_label
-  std::vector<double> umin, umax;  // the problem's bounds unless given
-  InitChoice init;
-  double zero_tol = 1e-2;
+  ControlLossSettings control;                        // --loss, --beta, --lambda, ...
+  int knots = 0;                                      // --T + 1
+  double dt = 0.0;                                    // --dt
+  Integrator integrator = Integrator::ExplicitEuler;  // --integrator
+  std::string integrator_label;                       // ProblemEntry::integrator_label
+  std::vector<double> umin;     // the problem's bounds unless given (--umin, --umax)
+  std::vector<double> umax;     // (their upper side)
+  InitChoice init;              // --init
+  double zero_tol = 1e-2;       // --zero-tol
   double task_tolerance = NAN;  // --task-tolerance or the problem's (ProblemEntry)
   // --groups / --group-lambda: a group lasso over named controls added to the running costs
   // ("a+b,c+d"; empty: none), one weight per group or one for all.
   std::string groups;
-  std::vector<double> group_lambda;
+  std::vector<double> group_lambda;  // (the weights)
   bool threads_given = false;  // --threads was on the command line (else options.threads is 0)
   std::string solver_options;  // --solver-options NAME=VALUE,.. (solvers/solver_option_fields.hpp)
-  bool json = false;
-  std::string out;
+  bool json = false;           // --json: print summary.json instead of the text
+  std::string out;             // --out DIR ("" : no run folder)
 };
 
 // `command` is "solve", "compare" or "grid": compare takes --solvers instead of --solver,

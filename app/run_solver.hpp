@@ -42,12 +42,12 @@ inline IterationCallback stopOnSignal(const IterationCallback& callback) {
 
 // Problem-specific summary fields (the satellite's impulses, Valkyrie's moving joints).
 struct SummaryExtras {
-  std::vector<std::pair<std::string, std::vector<double>>> numbers;
-  std::vector<std::pair<std::string, std::vector<std::string>>> names;
+  std::vector<std::pair<std::string, std::vector<double>>> numbers;     // name, values
+  std::vector<std::pair<std::string, std::vector<std::string>>> names;  // name, strings
   // The task's own measure when it is not the final state error (Valkyrie: the palm's
   // distance from its target), judged against RunSettings::task_tolerance; empty: none.
   std::string task_measure;
-  double task_error = 0.0;
+  double task_error = 0.0;  // its value at the solution
 };
 
 // The problem's scene (view/scene.hpp), checked against its sizes, on every run it solves:
@@ -283,6 +283,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
 
 // No problem-specific fields.
 struct NoExtras {
+  // None.
   template <class Problem, class Traj>
   SummaryExtras operator()(const Problem&, const Traj&) const {
     return {};

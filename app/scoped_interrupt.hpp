@@ -19,9 +19,12 @@ namespace jetddp {
 // A run stopped by a signal; the program's exit code is 128 + signal().
 class Interrupted : public std::runtime_error {
  public:
+  // "interrupted by SIGTERM".
   explicit Interrupted(int signal)
       : std::runtime_error(std::string("interrupted by ") + name(signal)), signal_(signal) {}
+  // The signal that stopped the run.
   int signal() const { return signal_; }
+  // "SIGTERM", "SIGHUP" or "SIGINT (Ctrl-C)".
   static const char* name(int signal) {
     return signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "SIGINT (Ctrl-C)";
   }
@@ -30,6 +33,8 @@ class Interrupted : public std::runtime_error {
   int signal_;
 };
 
+// While alive, SIGINT, SIGTERM and SIGHUP set a flag instead of ending the process (the long
+// commands check it between solves); the earlier handlers come back at its end.
 class ScopedInterrupt {
  public:
   ScopedInterrupt()
@@ -46,6 +51,7 @@ class ScopedInterrupt {
   ScopedInterrupt(const ScopedInterrupt&) = delete;
   ScopedInterrupt& operator=(const ScopedInterrupt&) = delete;
 
+  // A signal came.
   bool requested() const { return flag().load() != 0; }
 
   // The signal that came (0: none) while any ScopedInterrupt was alive.
@@ -63,6 +69,7 @@ class ScopedInterrupt {
   Handler previous_int_, previous_term_, previous_hup_;
 };
 
+// Throws Interrupted when a signal came (ScopedInterrupt::pending).
 inline void throwIfInterrupted() {
   if (const int signal = ScopedInterrupt::pending()) throw Interrupted(signal);
 }

@@ -10,7 +10,9 @@
 
 namespace jetddp {
 
+// jetddp solve with argv[first ..]; the exit code.
 int runSolveCommand(int argc, const char* const* argv, int first);
+// Its help text.
 std::string solveUsage();
 
 }  // namespace jetddp

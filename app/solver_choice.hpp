@@ -15,15 +15,19 @@
 
 namespace jetddp {
 
+// The solver of --solver: a DDP-family kind, or NLopt with an algorithm.
 struct SolverChoice {
   std::string name = "boxfddp";  // as given: a SolverKind name, "lbfgs" or "nlopt:<ALGORITHM>"
   SolverKind kind = SolverKind::BoxFddp;  // the DDP family's (unless NLopt)
   std::string nlopt_algorithm;            // NLopt's algorithm; empty for the DDP family
 
+  // NLopt, not the DDP family.
   bool isNlopt() const { return !nlopt_algorithm.empty(); }
 
+  // The choice of a DDP-family kind.
   static SolverChoice of(SolverKind kind) { return {to_string(kind), kind, ""}; }
 
+  // --solver's value; UsageError listing the solvers for an unknown one.
   static SolverChoice parse(const std::string& name) {
     SolverChoice c;
     c.name = name;

@@ -12,7 +12,9 @@
 
 namespace jetddp {
 
+// jetddp view with argv[first ..]; the exit code.
 int runViewCommand(int argc, const char* const* argv, int first);
+// Its help text.
 std::string viewUsage();
 
 }  // namespace jetddp

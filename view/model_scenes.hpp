@@ -37,13 +37,17 @@ inline double sceneScale(double bound) {
   return std::isfinite(bound) && bound != 0.0 ? std::abs(bound) : 0.0;
 }
 
+// The cart-pole's scene (file header); force_limit scales its arrow.
 Scene cartPoleScene(const CartPole& model, double force_limit);
+// The pendulum's; torque_limit scales its light.
 Scene pendulumScene(const Pendulum& model, double torque_limit);
+// The quadrotor's; thrust_limit scales its discs; target marked when finite.
 Scene quadrotorScene(const Quadrotor& model, double thrust_limit,
                      const Eigen::Vector3d& target = Eigen::Vector3d::Constant(NAN));
 // q = x[first_state ..], control c moves coordinate c (a joint-space double integrator).
 Scene kinematicTreeScene(const KinematicTree& tree, int first_state = 0);
 
+// The D-axis point mass's; force_limit scales each axis's arrow.
 template <int D>
 Scene doubleIntegratorScene(const std::array<double, static_cast<std::size_t>(D)>& force_limit) {
   static_assert(D >= 1 && D <= 3, "doubleIntegratorScene draws 1 to 3 axes");

@@ -17,6 +17,7 @@
 
 namespace jetddp {
 
+// The scene of a scene.json value; InvalidInput naming source and the field at fault.
 Scene sceneFromJson(const JsonValue& json, const std::string& source);
 
 }  // namespace jetddp

@@ -9,8 +9,11 @@
 
 namespace jetddp {
 
+// view/assets/viewer.html (file header).
 const char* viewerTemplate();
+// view/assets/viewer.js.
 const char* viewerScript();
+// three.js's module (file header).
 const char* threeScript();
 
 }  // namespace jetddp

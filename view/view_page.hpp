@@ -37,17 +37,20 @@
 
 namespace jetddp {
 
+// One run as jetddp view plays it: its summary, scene and trajectory.
 struct ViewRun {
   std::string kind = "solve";  // solve, mpc or path-cell
   std::string label;           // what the run is (the folder), for the page's title
   std::string folder;          // the folder read (a path cell's own folder); empty: in memory
   std::string summary_json;    // the summary, JSON text
   std::string scene_json;      // the scene, JSON text, or empty: no 3-D view
-  int nx = 0, nu = 0;
-  std::vector<double> t;  // knots
-  std::vector<double> X;  // knots x nx, knot-major
-  std::vector<double> U;  // knots x nu, knot-major; NaN where a knot has no control
+  int nx = 0;                  // states per knot
+  int nu = 0;                  // controls per knot
+  std::vector<double> t;       // knots
+  std::vector<double> X;       // knots x nx, knot-major
+  std::vector<double> U;       // knots x nu, knot-major; NaN where a knot has no control
 
+  // The knots played.
   int knots() const { return static_cast<int>(t.size()); }
   // InvalidInput when the sizes disagree or the scene reads states or controls that are not
   // there.
