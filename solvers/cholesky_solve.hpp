@@ -8,7 +8,20 @@
 // side takes the blocked level-3 path, several times the arithmetic for 1-38 controls.
 // Plain loops over fixed-size storage allocate nothing and let the compiler unroll.
 //
-//   Eigen::Matrix3d A = ...;  Eigen::Matrix<double, 3, 4> B = ...;
+// Each entry is computed by the textbook recurrence, its terms subtracted in ascending k:
+//   L_ij = (A_ij - sum_k<j L_ik L_jk) / L_jj,   y_i = (b_i - sum_k<i L_ik y_k) / L_ii,
+//   x_i = (y_i - sum_k>i L_ki x_k) / L_ii.
+// The loops run that recurrence for many entries at once (the rows below j of a column; the
+// columns of B, a row at a time), so the inner loop is an axpy over contiguous memory that
+// the compiler vectorises, not a dot product whose running sum chains every step on the one
+// before. Why it matters: a dot product of 38 terms waits on 38 dependent multiply-adds; the
+// Valkyrie's K (38 controls, 76 right-hand sides) spent half its backward pass so. Every entry
+// sees the same operations in the same order as the dot-product form (minusProduct: each
+// term subtracted with one rounding), whatever the vector width: the same bits on any CPU
+// with FMA.
+// Pass B row-major (Eigen::RowMajor) for contiguous rows; column-major works, strided.
+//
+//   Eigen::Matrix3d A = ...;  Eigen::Matrix<double, 3, 4, Eigen::RowMajor> B = ...;
 //   if (jetddp::choleskyFactorInPlace(A, 3)) jetddp::choleskySolveInPlace(A, 3, B);
 #pragma once
 
@@ -16,6 +29,17 @@
 #include <cmath>
 
 namespace jetddp {
+
+// s - a b, rounded once where the CPU has a fused multiply-add (the form the compiler gave the
+// dot-product loops before, whose bits the solvers keep), twice without one. Spelled out
+// because the compiler does not contract an axpy loop the way it did the running sum.
+inline double minusProduct(double s, double a, double b) {
+#ifdef __FMA__
+  return std::fma(-a, b, s);
+#else
+  return s - a * b;
+#endif
+}
 
 // L of A's leading n x n block in place; false when it is not positive definite.
 template <int N>
@@ -26,30 +50,51 @@ bool choleskyFactorInPlace(Eigen::Matrix<double, N, N>& A, int n) {
     if (!(d > 0.0)) return false;  // also catches NaN
     const double l = std::sqrt(d);
     A(j, j) = l;
-    for (int i = j + 1; i < n; ++i) {
-      double s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
-      A(i, j) = s / l;
+    // Column j below the diagonal, one k at a time: A(i, j) -= A(i, k) A(j, k) for all i > j.
+    double* column = &A(0, j);
+    for (int k = 0; k < j; ++k) {
+      const double a = A(j, k);
+      const double* left = &A(0, k);
+      for (int i = j + 1; i < n; ++i) column[i] = minusProduct(column[i], left[i], a);
     }
+    for (int i = j + 1; i < n; ++i) column[i] /= l;
   }
   return true;
 }
 
-// B's first n rows <- (L L^T)^-1 B, in place.
-template <int N, int M>
+// The `count` entries at `row` (stride `step`) -= l times those at `source`.
+inline void subtractScaledRow(double* row, const double* source, double l, int count, int step) {
+  if (step == 1) {
+    for (int c = 0; c < count; ++c) row[c] = minusProduct(row[c], l, source[c]);
+  } else {
+    for (int c = 0; c < count; ++c)
+      row[c * step] = minusProduct(row[c * step], l, source[c * step]);
+  }
+}
+
+// The `count` entries at `row` (stride `step`) /= d.
+inline void divideRow(double* row, double d, int count, int step) {
+  for (int c = 0; c < count; ++c) row[c * step] /= d;
+}
+
+// B's first n rows <- (L L^T)^-1 B, in place; on columns [first, first + count) only when
+// given (count -1: to the last). The columns are independent: a split changes no bit.
+template <int N, int M, int Options>
 void choleskySolveInPlace(const Eigen::Matrix<double, N, N>& L, int n,
-                          Eigen::Matrix<double, N, M>& B) {
-  for (int c = 0; c < B.cols(); ++c) {
-    for (int i = 0; i < n; ++i) {  // forward: L y = b
-      double s = B(i, c);
-      for (int k = 0; k < i; ++k) s -= L(i, k) * B(k, c);
-      B(i, c) = s / L(i, i);
-    }
-    for (int i = n - 1; i >= 0; --i) {  // backward: L^T x = y
-      double s = B(i, c);
-      for (int k = i + 1; k < n; ++k) s -= L(k, i) * B(k, c);
-      B(i, c) = s / L(i, i);
-    }
+                          Eigen::Matrix<double, N, M, Options>& B, int first = 0, int count = -1) {
+  const int m = count < 0 ? static_cast<int>(B.cols()) - first : count;
+  if (m <= 0) return;
+  // Along a row of B: the next column's entry.
+  const int step = static_cast<int>(B.colStride());
+  for (int i = 0; i < n; ++i) {  // forward: L y = b
+    double* row = &B(i, first);
+    for (int k = 0; k < i; ++k) subtractScaledRow(row, &B(k, first), L(i, k), m, step);
+    divideRow(row, L(i, i), m, step);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // backward: L^T x = y
+    double* row = &B(i, first);
+    for (int k = i + 1; k < n; ++k) subtractScaledRow(row, &B(k, first), L(k, i), m, step);
+    divideRow(row, L(i, i), m, step);
   }
 }
 
