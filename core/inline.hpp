@@ -9,7 +9,22 @@
 #pragma once
 
 #if defined(__GNUC__) || defined(__clang__)
+// Inline every call inside the function it marks (the file header says why).
 #define JETDDP_FLATTEN __attribute__((flatten))
 #else
+// Without GCC or Clang: nothing.
 #define JETDDP_FLATTEN
+#endif
+
+// JETDDP_NOINLINE: never inline this function (GCC/Clang `noinline`; `flatten` respects it).
+//
+// Why: the compiler contracts a * b + c into one fused multiply-add, or not, depending on the
+// code a function is inlined into; two loops that run the same per-knot work (on one thread
+// and on several) get the same bits only if both call the one compiled copy.
+#if defined(__GNUC__) || defined(__clang__)
+// Never inline the function it marks (see above).
+#define JETDDP_NOINLINE __attribute__((noinline))
+#else
+// Without GCC or Clang: nothing.
+#define JETDDP_NOINLINE
 #endif

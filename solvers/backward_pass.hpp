@@ -16,13 +16,29 @@
 // loss m is a lower bound of the decrease the model predicts: the proximal-Newton decrement of
 // Lee, Sun and Saunders 2014). Buffers are allocated once; run() allocates nothing.
 //
-//   jetddp::BackwardPass<Model> bp(problem.knots);
+// Large states (48 tangent coordinates or more: the Valkyrie's 76) spend the pass in the
+// products V'_xx Fx, V'_xx Fu, Fx^T (.), Fu^T (.) and Qux^T K, O(n^3) a knot, while everything
+// else is O(n^2) or the small subproblem. There each product is computed as two fixed column
+// halves (the x columns [0, n/2), [n/2, n) and the u columns likewise), the same halves on any
+// number of threads: with two or more (threads, SolverOptions::threads), two threads compute
+// one half each between barriers, and the subproblem, V_x and the symmetrisation run on the
+// first; K's columns (StepSubproblem::gains) and V_xx's are split again. A column of a product
+// depends only on that column of its right factor, so the halves need no exchange until the
+// subproblem reads Q_uu and Q_ux whole. The split is fixed, so the bits do not depend on the
+// thread count.
+//
+//   jetddp::BackwardPass<Model> bp(problem.knots, options.threads);
 //   if (bp.run(problem, derivatives, traj.U, mu, feasible, subproblem, stage.exactLoss())) ...
 #pragma once
 
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "core/inline.hpp"
+#include "core/knot_parallel.hpp"
 #include "solvers/step_subproblem.hpp"
 #include "solvers/trajectory_derivatives.hpp"
 
@@ -37,9 +53,11 @@ class BackwardPass {
   // One knot's Q blocks, step and gains.
   using Knot = KnotStep<Traits::NU, Traits::NDX>;
 
-  // Buffers for a problem of this many knots.
-  explicit BackwardPass(int knots)
-      : steps_(static_cast<std::size_t>(knots - 1)),
+  // Buffers for a problem of this many knots; threads as SolverOptions::threads (0: the cores
+  // available), used by large states only (file header).
+  explicit BackwardPass(int knots, int threads = 1)
+      : team_(kBlockedProducts ? std::min(2, resolvedKnotThreads(threads)) : 1),
+        steps_(static_cast<std::size_t>(knots - 1)),
         Vx_(static_cast<std::size_t>(knots)),
         Vxx_(static_cast<std::size_t>(knots)) {}
 
@@ -62,53 +80,36 @@ class BackwardPass {
     Vx_[last] = derivatives.terminal().Lx;
     if (!derivatives.awaitKnot(last)) return false;
     if (!feasible) Vx_[last].noalias() += Vxx_[last] * derivatives.gap(last);
+    if constexpr (kBlockedProducts) {
+#ifdef _OPENMP
+      if (team_ > 1 && !omp_in_parallel())
+        return runTeamed(problem, derivatives, U, mu, feasible, subproblem, exact_loss);
+#endif
+    }
     for (int t = last - 1; t >= 0; --t) {
       if (!derivatives.awaitKnot(t)) return false;
-      const auto& f = derivatives.knot(t);
-      Knot& d = steps_[static_cast<std::size_t>(t)];
-      const auto& Vx_next = Vx_[t + 1];
-      const auto& Vxx_next = Vxx_[t + 1];
-      Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_next);
-      d.Qu.noalias() = f.L.Lu + f.Fu.transpose().lazyProduct(Vx_next);
-      multiply(VxxFx_, Vxx_next, f.Fx);
-      multiply(VxxFu_, Vxx_next, f.Fu);
-      sumProduct(Qxx_, f.L.Lxx, f.Fx.transpose(), VxxFx_);
-      sumProduct(d.Qux, f.L.Lux, f.Fu.transpose(), VxxFx_);
-      sumProduct(d.Quu, f.L.Luu, f.Fu.transpose(), VxxFu_);
-      if constexpr (DynamicsDerivatives<Model>::kSecondOrderAvailable) {
-        if (derivatives.secondOrder())
-          DynamicsDerivatives<Model>::contract(derivatives.tensor(t), Vx_next, Qxx_, d.Qux, d.Quu);
-      }
-      d.Quu.diagonal().array() += mu;
-      if (!subproblem.solve(U[static_cast<std::size_t>(t)], problem.lower, problem.upper, d)) {
-        // Values beyond the double range make every Q_uu "not positive definite": no
-        // regularisation helps, and the truth is the overflow (a time step too large, say).
-        // Checked only here, on the way out: the loop itself stays as it was.
-        overflowed_ = !d.Quu.allFinite() || !d.Qu.allFinite();
-        return false;
-      }
-      auto& Vx = Vx_[t];
-      auto& Vxx = Vxx_[t];
-      // The gradient of the step's model at k: Quu k + Qu, plus phi' on an exact loss's free
-      // controls (zero on the free controls when the subproblem is solved exactly).
-      Quuk_.noalias() = d.Quu * d.k + d.Qu;
-      if (exact_loss) Quuk_ += d.loss_slope;
-      Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
-      // K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly, because K is zero on the clamped
-      // controls and -Quu_FF^-1 Qux_F on the free ones (with the same regularised Quu; with an
-      // exact loss, Quu + its curvature on the free controls).
-      sumProduct(Vxx, Qxx_, d.Qux.transpose(), d.K);
-      // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
-      Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
-      Vxx.diagonal().array() += mu;
-      if (!feasible) Vx.noalias() += Vxx * derivatives.gap(t);
-      if (!Vx.allFinite() || !Vxx.allFinite()) {
-        overflowed_ = true;
-        return false;
+      if constexpr (kBlockedProducts) {
+        productsHalf(derivatives.knot(t), t, 0);
+        productsHalf(derivatives.knot(t), t, 1);
+        if (!sharedStepAt(problem, derivatives, U, mu, subproblem, t)) return false;
+        valueHessianHalf(subproblem, t, 0);
+        valueHessianHalf(subproblem, t, 1);
+        if (!sharedValueAt(derivatives, mu, feasible, exact_loss, t)) return false;
+      } else {
+        products(derivatives.knot(t), t);
+        if (!stepAt(problem, derivatives, U, mu, subproblem, t)) return false;
+        Knot& d = steps_[static_cast<std::size_t>(t)];
+        subproblem.gains(d, 0, NDX);
+        sumProduct(Vxx_[t], Qxx_, d.Qux.transpose(), d.K);
+        if (!valueAt(derivatives, mu, feasible, exact_loss, t)) return false;
       }
     }
     return true;
   }
+
+  // Whether run() computes its products on two threads (a large state and threads >= 2): it
+  // must then run outside any parallel region, not beside the derivatives.
+  bool teamed() const { return team_ > 1; }
 
   // Whether the last run() failed on non-finite values (not on a Q_uu that regularisation
   // could make positive definite).
@@ -142,24 +143,190 @@ class BackwardPass {
  private:
   // Up to ~48 tangent coordinates coefficient-based (lazy) products win: Eigen's blocked GEMM
   // kernel packs its operands, which costs more than the arithmetic at cart-pole or satellite
-  // sizes; beyond, the blocked kernel is faster.
+  // sizes; beyond, the blocked kernel is faster, on the column halves of the file header.
   static constexpr bool kBlockedProducts = Traits::NDX >= 48;
+  static constexpr int NDX = Traits::NDX;
+  static constexpr int NU = Traits::NU;
+
+  // Knot t's O(n^3) products for Q, whole (small states).
+  void products(const typename TrajectoryDerivatives<Model>::Knot& f, int t) {
+    Knot& d = steps_[static_cast<std::size_t>(t)];
+    const auto& Vxx_next = Vxx_[t + 1];
+    multiply(VxxFx_, Vxx_next, f.Fx);
+    multiply(VxxFu_, Vxx_next, f.Fu);
+    sumProduct(Qxx_, f.L.Lxx, f.Fx.transpose(), VxxFx_);
+    sumProduct(d.Qux, f.L.Lux, f.Fu.transpose(), VxxFx_);
+    sumProduct(d.Quu, f.L.Luu, f.Fu.transpose(), VxxFu_);
+  }
+  // The same for the x columns and the u columns of one half (0: the first, 1: the second).
+  // Out of line, like every function of the large-state loop: the loop on one thread and the
+  // loop on two then run the same compiled code, so the same bits (JETDDP_NOINLINE says why).
+  JETDDP_NOINLINE void productsHalf(const typename TrajectoryDerivatives<Model>::Knot& f, int t,
+                                    int half) {
+    if (half == 0) {
+      xColumns<0, NDX / 2>(f, t);
+      uColumns<0, NU / 2>(f, t);
+    } else {
+      xColumns<NDX / 2, NDX - NDX / 2>(f, t);
+      uColumns<NU / 2, NU - NU / 2>(f, t);
+    }
+  }
+  // Columns [B, B + C) of V'_xx Fx, Qxx and Qux: each reads only those columns of Fx.
+  template <int B, int C>
+  void xColumns(const typename TrajectoryDerivatives<Model>::Knot& f, int t) {
+    if constexpr (C > 0) {
+      Knot& d = steps_[static_cast<std::size_t>(t)];
+      auto VxxFx = VxxFx_.template middleCols<C>(B);
+      VxxFx.noalias() = Vxx_[t + 1] * f.Fx.template middleCols<C>(B);
+      auto Qxx = Qxx_.template middleCols<C>(B);
+      Qxx = f.L.Lxx.template middleCols<C>(B);
+      Qxx.noalias() += f.Fx.transpose() * VxxFx;
+      auto Qux = d.Qux.template middleCols<C>(B);
+      Qux = f.L.Lux.template middleCols<C>(B);
+      Qux.noalias() += f.Fu.transpose() * VxxFx;
+    }
+  }
+  // Columns [B, B + C) of V'_xx Fu and Quu.
+  template <int B, int C>
+  void uColumns(const typename TrajectoryDerivatives<Model>::Knot& f, int t) {
+    if constexpr (C > 0) {
+      Knot& d = steps_[static_cast<std::size_t>(t)];
+      auto VxxFu = VxxFu_.template middleCols<C>(B);
+      VxxFu.noalias() = Vxx_[t + 1] * f.Fu.template middleCols<C>(B);
+      auto Quu = d.Quu.template middleCols<C>(B);
+      Quu = f.L.Luu.template middleCols<C>(B);
+      Quu.noalias() += f.Fu.transpose() * VxxFu;
+    }
+  }
+  // K's columns of one half, then V_xx = Qxx + Qux^T K (before symmetrisation) on the same
+  // columns: V_xx's columns need only K's.
+  JETDDP_NOINLINE void valueHessianHalf(StepSubproblem<NU, NDX>& subproblem, int t, int half) {
+    Knot& d = steps_[static_cast<std::size_t>(t)];
+    if (half == 0)
+      subproblem.gains(d, 0, NDX / 2);
+    else
+      subproblem.gains(d, NDX / 2, NDX - NDX / 2);
+    auto& Vxx = Vxx_[t];
+    if (half == 0) {
+      Vxx.template leftCols<NDX / 2>() = Qxx_.template leftCols<NDX / 2>();
+      Vxx.template leftCols<NDX / 2>().noalias() +=
+          d.Qux.transpose() * d.K.template leftCols<NDX / 2>();
+    } else {
+      Vxx.template rightCols<NDX - NDX / 2>() = Qxx_.template rightCols<NDX - NDX / 2>();
+      Vxx.template rightCols<NDX - NDX / 2>().noalias() +=
+          d.Qux.transpose() * d.K.template rightCols<NDX - NDX / 2>();
+    }
+  }
+
+  // Knot t after its products: Qx, Qu, the second-order terms, mu, the step subproblem's k
+  // (its K follows: StepSubproblem::gains). False when the subproblem fails (overflowed_ set
+  // when that is an overflow).
+  bool stepAt(const ShootingProblem<Model>& problem,
+              const TrajectoryDerivatives<Model>& derivatives,
+              const std::vector<typename Traits::Control>& U, double mu,
+              StepSubproblem<Traits::NU, Traits::NDX>& subproblem, int t) {
+    const auto& f = derivatives.knot(t);
+    Knot& d = steps_[static_cast<std::size_t>(t)];
+    const auto& Vx_next = Vx_[t + 1];
+    Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_next);
+    d.Qu.noalias() = f.L.Lu + f.Fu.transpose().lazyProduct(Vx_next);
+    if constexpr (DynamicsDerivatives<Model>::kSecondOrderAvailable) {
+      if (derivatives.secondOrder())
+        DynamicsDerivatives<Model>::contract(derivatives.tensor(t), Vx_next, Qxx_, d.Qux, d.Quu);
+    }
+    d.Quu.diagonal().array() += mu;
+    if (!subproblem.step(U[static_cast<std::size_t>(t)], problem.lower, problem.upper, d)) {
+      // Values beyond the double range make every Q_uu "not positive definite": no
+      // regularisation helps, and the truth is the overflow (a time step too large, say).
+      // Checked only here, on the way out: the loop itself stays as it was.
+      overflowed_ = !d.Quu.allFinite() || !d.Qu.allFinite();
+      return false;
+    }
+    return true;
+  }
+
+  // Knot t after V_xx's products: V_x, the symmetrised V_xx, mu and the gap. False on a
+  // non-finite value (overflowed_ set).
+  bool valueAt(const TrajectoryDerivatives<Model>& derivatives, double mu, bool feasible,
+               bool exact_loss, int t) {
+    const Knot& d = steps_[static_cast<std::size_t>(t)];
+    auto& Vx = Vx_[t];
+    auto& Vxx = Vxx_[t];
+    // The gradient of the step's model at k: Quu k + Qu, plus phi' on an exact loss's free
+    // controls (zero on the free controls when the subproblem is solved exactly).
+    Quuk_.noalias() = d.Quu * d.k + d.Qu;
+    if (exact_loss) Quuk_ += d.loss_slope;
+    Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
+    // V_xx = Qxx + Qux^T K was formed before (K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly,
+    // because K is zero on the clamped controls and -Quu_FF^-1 Qux_F on the free ones, with the
+    // same regularised Quu; with an exact loss, Quu + its curvature on the free controls).
+    // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
+    Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+    Vxx.diagonal().array() += mu;
+    if (!feasible) Vx.noalias() += Vxx * derivatives.gap(t);
+    if (!Vx.allFinite() || !Vxx.allFinite()) {
+      overflowed_ = true;
+      return false;
+    }
+    return true;
+  }
+
+  // stepAt and valueAt for the large-state loops, out of line (productsHalf says why).
+  JETDDP_NOINLINE bool sharedStepAt(const ShootingProblem<Model>& problem,
+                                    const TrajectoryDerivatives<Model>& derivatives,
+                                    const std::vector<typename Traits::Control>& U, double mu,
+                                    StepSubproblem<Traits::NU, Traits::NDX>& subproblem, int t) {
+    return stepAt(problem, derivatives, U, mu, subproblem, t);
+  }
+  JETDDP_NOINLINE bool sharedValueAt(const TrajectoryDerivatives<Model>& derivatives, double mu,
+                                     bool feasible, bool exact_loss, int t) {
+    return valueAt(derivatives, mu, feasible, exact_loss, t);
+  }
+
+#ifdef _OPENMP
+  // run()'s loop for large states on two threads: each computes its half of the products, the
+  // first the rest, barriers between (the file header). The same operations as the loop on one
+  // thread, in the same order per entry: the same bits.
+  bool runTeamed(const ShootingProblem<Model>& problem,
+                 const TrajectoryDerivatives<Model>& derivatives,
+                 const std::vector<typename Traits::Control>& U, double mu, bool feasible,
+                 StepSubproblem<Traits::NU, Traits::NDX>& subproblem, bool exact_loss) {
+    const int last = problem.knots - 1;
+    bool ok = true;
+#pragma omp parallel num_threads(team_) shared(ok)
+    {
+      const int id = omp_get_thread_num();
+      const bool alone = omp_get_num_threads() == 1;
+      for (int t = last - 1; t >= 0; --t) {
+        if (alone || id == 0) productsHalf(derivatives.knot(t), t, 0);
+        if (alone || id == 1) productsHalf(derivatives.knot(t), t, 1);
+#pragma omp barrier
+        if (id == 0) ok = sharedStepAt(problem, derivatives, U, mu, subproblem, t);
+#pragma omp barrier
+        if (!ok) break;
+        if (alone || id == 0) valueHessianHalf(subproblem, t, 0);
+        if (alone || id == 1) valueHessianHalf(subproblem, t, 1);
+#pragma omp barrier
+        if (id == 0) ok = sharedValueAt(derivatives, mu, feasible, exact_loss, t);
+#pragma omp barrier
+        if (!ok) break;
+      }
+    }
+    return ok;
+  }
+#endif
+
+  int team_;  // threads of the products for large states (1 or 2)
+
+  // out = a b, coefficient-based (small states: see kBlockedProducts).
   template <class Out, class A, class B>
   static void multiply(Out& out, const A& a, const B& b) {
-    if constexpr (kBlockedProducts)
-      out.noalias() = a * b;
-    else
-      out = a.lazyProduct(b);
+    out = a.lazyProduct(b);
   }
   // out = c + a b; the lazy form stays one fused loop (measurably faster than two passes).
   template <class Out, class C, class A, class B>
   static void sumProduct(Out& out, const C& c, const A& a, const B& b) {
-    if constexpr (kBlockedProducts) {
-      out = c;
-      out.noalias() += a * b;
-    } else {
-      out = c + a.lazyProduct(b);
-    }
+    out = c + a.lazyProduct(b);
   }
 
   std::vector<Knot> steps_;

@@ -74,7 +74,7 @@ class DdpSolver {
         zero_guess_(problem_.knots),
         derivatives_(problem_.knots, variant_.second_order, options_.threads,
                      options_.thread_min_work_s),
-        backward_(problem_.knots),
+        backward_(problem_.knots, options_.threads),
         line_search_(problem_.knots),
         measure_(problem_.knots, options_.stationarity_absolute),
         support_(supportTrackerFor(problem_, clamp())),
@@ -265,11 +265,13 @@ class DdpSolver {
   // feasible trajectory of the problem itself). False on a non-finite value.
   // On threads the iteration's first backward pass runs beside the derivatives, following the
   // knots as they are done (TrajectoryDerivatives::computeBeside); direction() takes its
-  // outcome. Its time is the backward pass's, the rest of the region the derivatives'.
+  // outcome. Its time is the backward pass's, the rest of the region the derivatives'. A
+  // backward pass with threads of its own (large states: BackwardPass::teamed) follows the
+  // derivatives instead.
   bool derivatives(int iter) {
     double backward_s = 0.0;
     const double start = record_.seconds();
-    const bool finite = derivatives_.computeBeside(problem_, stage(), traj_, feasible_, [&] {
+    const auto backward = [&] {
       const double begin = record_.seconds();
       record_.countBackwardPass();
       pending_backward_ = backward_.run(problem_, derivatives_, traj_.U, mu_.value(), feasible_,
@@ -277,7 +279,11 @@ class DdpSolver {
                               ? PendingBackward::Succeeded
                               : PendingBackward::Failed;
       backward_s = record_.seconds() - begin;
-    });
+    };
+    const bool finite =
+        backward_.teamed()
+            ? derivatives_.compute(problem_, stage(), traj_, feasible_) && (backward(), true)
+            : derivatives_.computeBeside(problem_, stage(), traj_, feasible_, backward);
     record_.addPhaseTime(&SolvePhaseTimes::backward_s, backward_s);
     record_.addPhaseTime(&SolvePhaseTimes::derivatives_s, record_.seconds() - start - backward_s);
     if (!finite) return false;

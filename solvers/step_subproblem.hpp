@@ -12,7 +12,9 @@
 // differential dynamic programming", ICRA). With an exact loss the result also carries its
 // slope at u + k on the free controls (it enters V_x) and its exact change phi(u) - phi(u + k)
 // (the expected decrease). The box QPs warm-start from the knot's previous k. A kinked step
-// may be kept within the pieces of phi that touch u (pieceBox below). No allocation.
+// may be kept within the pieces of phi that touch u (pieceBox below). No allocation. solve()
+// is step() (k) then gains() (K, by columns: a range at a time, for the threads of a large
+// state's backward pass, backward_pass.hpp).
 //
 //   jetddp::StepSubproblem<1, 4> step;
 //   step.setStage(stage, bounded, options.steps_within_pieces);
@@ -74,13 +76,20 @@ class StepSubproblem {
   // k and K (and the exact loss's slope and change) at control u. False when the free block
   // is not positive definite.
   bool solve(const Control& u, const Control& lower, const Control& upper, Knot& d) {
+    if (!step(u, lower, upper, d)) return false;
+    gains(d, 0, NDX);
+    return true;
+  }
+
+  // solve() in two parts: k (and the exact loss's slope and change), keeping the factor...
+  bool step(const Control& u, const Control& lower, const Control& upper, Knot& d) {
     switch (kind_) {
-      case StepSubproblemKind::Newton: return newton(d);
+      case StepSubproblemKind::Newton: return newtonStep(d);
       case StepSubproblemKind::Box: {
         const auto& qp = box_qp_.solve(d.Quu, d.Qu, lower - u, upper - u, d.k);
         if (!qp.ok()) return false;
         d.k = qp.x;
-        freeControlGains(qp, d);
+        last_qp_ = &qp;
         return true;
       }
       case StepSubproblemKind::Kinked:
@@ -92,16 +101,31 @@ class StepSubproblem {
     return false;
   }
 
+  // ... then columns [begin, begin + count) of K from it. A column of K depends on that column
+  // of Qux alone, so any split of the columns gives the same bits, and two threads may compute
+  // two disjoint ranges of one knot at once (the large-state backward pass does).
+  void gains(Knot& d, int begin, int count) {
+    if (kind_ == StepSubproblemKind::Newton)
+      newtonGains(d, begin, count);
+    else
+      freeControlGains(*last_qp_, d, begin, count);
+  }
+
  private:
-  bool newton(Knot& d) {
+  // k = -Quu^-1 Qu; the factor stays for newtonGains.
+  bool newtonStep(Knot& d) {
     llt_.compute(d.Quu);
     if (llt_.info() != Eigen::Success) return false;
     rhs_.col(0) = d.Qu;
-    rhs_.template rightCols<NDX>() = d.Qux;
-    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_);
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_, 0, 1);
     d.k = -rhs_.col(0);
-    d.K = -rhs_.template rightCols<NDX>();
     return true;
+  }
+  // K = -Quu^-1 Qux on columns [begin, begin + count).
+  void newtonGains(Knot& d, int begin, int count) {
+    rhs_.middleCols(1 + begin, count) = d.Qux.middleCols(begin, count);
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_, 1 + begin, count);
+    d.K.middleCols(begin, count) = -rhs_.middleCols(1 + begin, count);
   }
 
   // The two QPs that keep a nonsmooth loss exact take the same inputs: the step's box (none
@@ -116,7 +140,7 @@ class StepSubproblem {
     d.k = qp.x;
     d.loss_slope = qp.slope;
     d.loss_change = loss.value(u) - loss.value(u + d.k);
-    freeControlGains(qp, d);
+    last_qp_ = &qp;
     return true;
   }
 
@@ -136,12 +160,15 @@ class StepSubproblem {
     }
   }
 
-  // K = -(factor factor^T)^-1 Qux_F on the QP's free controls, 0 on the held ones.
-  void freeControlGains(const QPResult<NU>& qp, Knot& d) {
-    d.K.setZero();
-    for (int j = 0; j < qp.num_free; ++j) rhsK_.row(j) = d.Qux.row(qp.free_index[j]);
-    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_);
-    for (int j = 0; j < qp.num_free; ++j) d.K.row(qp.free_index[j]) = -rhsK_.row(j);
+  // K = -(factor factor^T)^-1 Qux_F on the QP's free controls, 0 on the held ones; columns
+  // [begin, begin + count).
+  void freeControlGains(const QPResult<NU>& qp, Knot& d, int begin, int count) {
+    d.K.middleCols(begin, count).setZero();
+    for (int j = 0; j < qp.num_free; ++j)
+      rhsK_.row(j).segment(begin, count) = d.Qux.row(qp.free_index[j]).segment(begin, count);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_, begin, count);
+    for (int j = 0; j < qp.num_free; ++j)
+      d.K.row(qp.free_index[j]).segment(begin, count) = -rhsK_.row(j).segment(begin, count);
   }
 
   StepSubproblemKind kind_ = StepSubproblemKind::Newton;
@@ -150,8 +177,11 @@ class StepSubproblem {
   KinkedLoss<NU> phi_;
   GroupLoss<NU> groups_;
   Eigen::LLT<Eigen::Matrix<double, NU, NU>> llt_;
-  Eigen::Matrix<double, NU, 1 + NDX> rhs_;  // [Qu Qux], solved in place
-  Eigen::Matrix<double, NU, NDX> rhsK_;     // Qux on the free controls
+  // Row-major: the solves work a row at a time (cholesky_solve.hpp).
+  static constexpr int kRowsContiguous = NDX == 1 ? Eigen::ColMajor : Eigen::RowMajor;
+  Eigen::Matrix<double, NU, 1 + NDX, Eigen::RowMajor> rhs_;  // [Qu Qux], solved in place
+  Eigen::Matrix<double, NU, NDX, kRowsContiguous> rhsK_;     // Qux on the free controls
+  const QPResult<NU>* last_qp_ = nullptr;                    // step()'s QP, for gains()
   BoxQP<NU> box_qp_;
   KinkedQP<NU> kinked_qp_;
   GroupQP<NU> group_qp_;

@@ -11,6 +11,7 @@
 #include "problems/branch_robot_reach.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/double_integrator_reach.hpp"
+#include "problems/valkyrie_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/receding_horizon.hpp"
 #include "tests/support/tight_options.hpp"
@@ -134,6 +135,22 @@ TEST(NoAllocation, TreeReachBoxFddpIterationsDoNotAllocate) {
   o.gradient_tolerance = 0.0;
   o.cost_tolerance = 0.0;
   DdpSolver<JointSpaceDoubleIntegrator<10>> solver(problem, o);
+  EXPECT_EQ(allocationsSolvingFromZero(solver), 0);
+}
+
+// A large state (76 coordinates) on two threads: the backward pass's products and gains by
+// column halves between barriers (BackwardPass::teamed), the derivatives before it.
+TEST(NoAllocation, ValkyrieOnTwoThreadsDoesNotAllocate) {
+  const auto tree = loadValkyrie(std::string(JETDDP_TEST_DATA_DIR) + "/valkyrie/valkyrie.urdf", "");
+  const auto problem = makeTreeReach<38>(tree, valkyrieReachSettings(LossKind::PseudoHuber));
+  SolverOptions o = tightOptions();
+  o.kind = SolverKind::BoxFddp;
+  o.threads = 2;
+  o.thread_min_work_s = 0.0;  // split every loop, whatever this machine's speed
+  o.max_iterations = 15;
+  o.gradient_tolerance = 0.0;
+  o.cost_tolerance = 0.0;
+  DdpSolver<JointSpaceDoubleIntegrator<38>> solver(problem, o);
   EXPECT_EQ(allocationsSolvingFromZero(solver), 0);
 }
 

@@ -116,6 +116,20 @@ TEST(ThreadCount, ValkyriePseudoHuber) {
       makeTreeReach<38>(tree, valkyrieReachSettings(LossKind::PseudoHuber)), o);
 }
 
+// The large-state backward pass on two threads with the other step subproblems: the kinked QP
+// of an exact L1 (BoxFDDP), and Newton steps (FDDP, no bounds), both from states with gaps.
+TEST(ThreadCount, ValkyrieL1KinkedAndNewtonSteps) {
+  const auto tree = loadValkyrie(defaultValkyrieUrdf(), "");
+  SolverOptions o = valkyrieReachSolverOptions();
+  o.max_iterations = 12;
+  o.smoothing_stages = 0;
+  expectSameOnEveryThreadCount(makeTreeReach<38>(tree, valkyrieReachSettings(LossKind::L1)), o,
+                               true);
+  o.kind = SolverKind::Fddp;
+  expectSameOnEveryThreadCount(
+      makeTreeReach<38>(tree, valkyrieReachSettings(LossKind::PseudoHuber)), o, true);
+}
+
 TEST(ThreadCount, BranchRobot) {
   const auto tree = loadBranchRobot();
   expectSameOnEveryThreadCount(makeTreeReach<10>(tree, branchRobotReachSettings(LossKind::Huber)),
