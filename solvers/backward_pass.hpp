@@ -97,9 +97,8 @@ class BackwardPass {
         if (!sharedValueAt(derivatives, mu, feasible, exact_loss, t)) return false;
       } else {
         products(derivatives.knot(t), t);
-        if (!stepAt(problem, derivatives, U, mu, subproblem, t)) return false;
+        if (!stepAt<true>(problem, derivatives, U, mu, subproblem, t)) return false;
         Knot& d = steps_[static_cast<std::size_t>(t)];
-        subproblem.gains(d, 0, NDX);
         sumProduct(Vxx_[t], Qxx_, d.Qux.transpose(), d.K);
         if (!valueAt(derivatives, mu, feasible, exact_loss, t)) return false;
       }
@@ -203,9 +202,9 @@ class BackwardPass {
   JETDDP_NOINLINE void valueHessianHalf(StepSubproblem<NU, NDX>& subproblem, int t, int half) {
     Knot& d = steps_[static_cast<std::size_t>(t)];
     if (half == 0)
-      subproblem.gains(d, 0, NDX / 2);
+      subproblem.template gains<0, NDX / 2>(d);
     else
-      subproblem.gains(d, NDX / 2, NDX - NDX / 2);
+      subproblem.template gains<NDX / 2, NDX - NDX / 2>(d);
     auto& Vxx = Vxx_[t];
     if (half == 0) {
       Vxx.template leftCols<NDX / 2>() = Qxx_.template leftCols<NDX / 2>();
@@ -218,9 +217,10 @@ class BackwardPass {
     }
   }
 
-  // Knot t after its products: Qx, Qu, the second-order terms, mu, the step subproblem's k
-  // (its K follows: StepSubproblem::gains). False when the subproblem fails (overflowed_ set
-  // when that is an overflow).
+  // Knot t after its products: Qx, Qu, the second-order terms, mu, the step subproblem's k and,
+  // kWhole, its K (otherwise K follows by halves: StepSubproblem::gains). False when the
+  // subproblem fails (overflowed_ set when that is an overflow).
+  template <bool kWhole>
   bool stepAt(const ShootingProblem<Model>& problem,
               const TrajectoryDerivatives<Model>& derivatives,
               const std::vector<typename Traits::Control>& U, double mu,
@@ -235,7 +235,10 @@ class BackwardPass {
         DynamicsDerivatives<Model>::contract(derivatives.tensor(t), Vx_next, Qxx_, d.Qux, d.Quu);
     }
     d.Quu.diagonal().array() += mu;
-    if (!subproblem.step(U[static_cast<std::size_t>(t)], problem.lower, problem.upper, d)) {
+    const auto& u = U[static_cast<std::size_t>(t)];
+    const bool solved = kWhole ? subproblem.solve(u, problem.lower, problem.upper, d)
+                               : subproblem.step(u, problem.lower, problem.upper, d);
+    if (!solved) {
       // Values beyond the double range make every Q_uu "not positive definite": no
       // regularisation helps, and the truth is the overflow (a time step too large, say).
       // Checked only here, on the way out: the loop itself stays as it was.
@@ -276,7 +279,7 @@ class BackwardPass {
                                     const TrajectoryDerivatives<Model>& derivatives,
                                     const std::vector<typename Traits::Control>& U, double mu,
                                     StepSubproblem<Traits::NU, Traits::NDX>& subproblem, int t) {
-    return stepAt(problem, derivatives, U, mu, subproblem, t);
+    return stepAt<false>(problem, derivatives, U, mu, subproblem, t);
   }
   JETDDP_NOINLINE bool sharedValueAt(const TrajectoryDerivatives<Model>& derivatives, double mu,
                                      bool feasible, bool exact_loss, int t) {

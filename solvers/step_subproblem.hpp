@@ -76,8 +76,9 @@ class StepSubproblem {
   // k and K (and the exact loss's slope and change) at control u. False when the free block
   // is not positive definite.
   bool solve(const Control& u, const Control& lower, const Control& upper, Knot& d) {
+    if (kind_ == StepSubproblemKind::Newton) return newtonWhole(d);
     if (!step(u, lower, upper, d)) return false;
-    gains(d, 0, NDX);
+    gains<0, NDX>(d);
     return true;
   }
 
@@ -101,14 +102,16 @@ class StepSubproblem {
     return false;
   }
 
-  // ... then columns [begin, begin + count) of K from it. A column of K depends on that column
-  // of Qux alone, so any split of the columns gives the same bits, and two threads may compute
-  // two disjoint ranges of one knot at once (the large-state backward pass does).
-  void gains(Knot& d, int begin, int count) {
+  // ... then columns [Begin, Begin + Count) of K from it. A column of K depends on that column
+  // of Qux alone, so any split of the columns gives the same bits (solve() too), and two
+  // threads may compute two disjoint ranges of one knot at once (the large-state backward pass
+  // does).
+  template <int Begin, int Count>
+  void gains(Knot& d) {
     if (kind_ == StepSubproblemKind::Newton)
-      newtonGains(d, begin, count);
+      newtonGains<Begin, Count>(d);
     else
-      freeControlGains(*last_qp_, d, begin, count);
+      freeControlGains<Begin, Count>(*last_qp_, d);
   }
 
  private:
@@ -121,11 +124,23 @@ class StepSubproblem {
     d.k = -rhs_.col(0);
     return true;
   }
-  // K = -Quu^-1 Qux on columns [begin, begin + count).
-  void newtonGains(Knot& d, int begin, int count) {
-    rhs_.middleCols(1 + begin, count) = d.Qux.middleCols(begin, count);
-    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_, 1 + begin, count);
-    d.K.middleCols(begin, count) = -rhs_.middleCols(1 + begin, count);
+  // K = -Quu^-1 Qux on columns [Begin, Begin + Count).
+  template <int Begin, int Count>
+  void newtonGains(Knot& d) {
+    rhs_.template middleCols<Count>(1 + Begin) = d.Qux.template middleCols<Count>(Begin);
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_, 1 + Begin, Count);
+    d.K.template middleCols<Count>(Begin) = -rhs_.template middleCols<Count>(1 + Begin);
+  }
+  // k and K in one solve of [Qu Qux] (fewer passes for a small state; the same bits).
+  bool newtonWhole(Knot& d) {
+    llt_.compute(d.Quu);
+    if (llt_.info() != Eigen::Success) return false;
+    rhs_.col(0) = d.Qu;
+    rhs_.template rightCols<NDX>() = d.Qux;
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_);
+    d.k = -rhs_.col(0);
+    d.K = -rhs_.template rightCols<NDX>();
+    return true;
   }
 
   // The two QPs that keep a nonsmooth loss exact take the same inputs: the step's box (none
@@ -161,14 +176,17 @@ class StepSubproblem {
   }
 
   // K = -(factor factor^T)^-1 Qux_F on the QP's free controls, 0 on the held ones; columns
-  // [begin, begin + count).
-  void freeControlGains(const QPResult<NU>& qp, Knot& d, int begin, int count) {
-    d.K.middleCols(begin, count).setZero();
+  // [Begin, Begin + Count).
+  template <int Begin, int Count>
+  void freeControlGains(const QPResult<NU>& qp, Knot& d) {
+    d.K.template middleCols<Count>(Begin).setZero();
     for (int j = 0; j < qp.num_free; ++j)
-      rhsK_.row(j).segment(begin, count) = d.Qux.row(qp.free_index[j]).segment(begin, count);
-    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_, begin, count);
+      rhsK_.row(j).template segment<Count>(Begin) =
+          d.Qux.row(qp.free_index[j]).template segment<Count>(Begin);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_, Begin, Count);
     for (int j = 0; j < qp.num_free; ++j)
-      d.K.row(qp.free_index[j]).segment(begin, count) = -rhsK_.row(j).segment(begin, count);
+      d.K.row(qp.free_index[j]).template segment<Count>(Begin) =
+          -rhsK_.row(j).template segment<Count>(Begin);
   }
 
   StepSubproblemKind kind_ = StepSubproblemKind::Newton;
