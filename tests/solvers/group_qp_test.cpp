@@ -15,8 +15,11 @@ using Vec = Eigen::Matrix<double, N, 1>;
 using Mat = Eigen::Matrix<double, N, N>;
 
 // The largest violation of the optimality conditions at k.
-double kktViolation(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, const Vec& u,
-                    const GroupLoss<N>& loss, const Vec& k) {
+template <int M>
+double kktViolation(const QPMatrix<M>& H, const QPVector<M>& g, const QPVector<M>& lo,
+                    const QPVector<M>& hi, const QPVector<M>& u, const GroupLoss<M>& loss,
+                    const QPVector<M>& k) {
+  using Vec = QPVector<M>;
   const Vec y = u + k - loss.center, grad = H * k + g;
   // Zero groups: at their centre up to the round-off of u + k - c.
   const Vec norms = loss.groupNorms(u + k);
@@ -29,12 +32,12 @@ double kktViolation(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, co
     if (at_hi) return std::max(v, 0.0);
     return std::abs(v);
   };
-  for (int i = 0; i < N; ++i)
+  for (int i = 0; i < M; ++i)
     if (loss.group[i] < 0) worst = std::max(worst, sided(i, grad[i]));
   for (int gi = 0; gi < loss.num_groups; ++gi) {
     if (norms[gi] <= zero) {
       double r2 = 0.0;
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < M; ++i) {
         if (loss.group[i] != gi) continue;
         double r = grad[i];
         if (k[i] <= lo[i]) r = std::min(r, 0.0);
@@ -43,7 +46,7 @@ double kktViolation(const Mat& H, const Vec& g, const Vec& lo, const Vec& hi, co
       }
       worst = std::max(worst, std::sqrt(r2) - loss.weight[gi]);
     } else {
-      for (int i = 0; i < N; ++i)
+      for (int i = 0; i < M; ++i)
         if (loss.group[i] == gi)
           worst = std::max(worst, sided(i, grad[i] + loss.weight[gi] * y[i] / norms[gi]));
     }
@@ -93,7 +96,7 @@ TEST(GroupQP, RandomInstancesMeetTheOptimalityConditions) {
     sweeps += r.iterations;
     EXPECT_TRUE((r.x.array() >= lo.array() - 1e-15).all() &&
                 (r.x.array() <= hi.array() + 1e-15).all());
-    EXPECT_LE(kktViolation(H, g, lo, hi, u, loss, r.x), 1e-7)
+    EXPECT_LE(kktViolation<N>(H, g, lo, hi, u, loss, r.x), 1e-7)
         << "trial " << trial << " sweeps " << r.iterations << " groups " << loss.group.transpose()
         << " y " << (u + r.x - loss.center).transpose();
     const Vec norms = loss.groupNorms(u + r.x);
@@ -108,6 +111,50 @@ TEST(GroupQP, RandomInstancesMeetTheOptimalityConditions) {
   EXPECT_GT(zero_groups, 100);
   EXPECT_GT(moving_groups, 100);
   EXPECT_LT(sweeps / 600.0, 30.0);  // sweeps per solve, on average
+}
+
+// The satellite's subproblem: 18 thrusters in 9 pairs, each thrust in [0, 50] (the lower bound
+// is the group's zero), H = B^T B + a small diagonal: rank 6 plus round-off (six body wrenches
+// drive 18 thrusters), the coupling that makes block coordinate descent crawl. Cold solves meet
+// the KKT conditions; a DDP iteration's solve, warm-started from the last one's step on a
+// nearby instance (g moved by 1%), settles by projected Newton in a few steps (iterations
+// count Newton steps, then sweeps; 20 Newton steps is the budget before the sweeps).
+TEST(GroupQP, SatelliteLikeInstancesWarmStartedSettleInAFewNewtonSteps) {
+  constexpr int M = 18;
+  using V = QPVector<M>;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  GroupQP<M> qp;
+  int most = 0, total = 0, zero_groups = 0, moving_groups = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Matrix<double, 6, M> B =
+        Eigen::Matrix<double, 6, M>::NullaryExpr([&] { return unit(rng); });
+    const QPMatrix<M> H = B.transpose() * B + (trial % 2 ? 1e-6 : 1e-3) * QPMatrix<M>::Identity();
+    const V g = 0.1 * V::NullaryExpr([&] { return unit(rng); });
+    GroupLoss<M> loss;
+    loss.num_groups = 9;
+    for (int i = 0; i < M; ++i) loss.group[i] = i / 2;
+    for (int k = 0; k < 9; ++k) loss.weight[k] = 0.05 * std::abs(unit(rng));
+    V u;  // a third of the thrusters off
+    for (int i = 0; i < M; ++i) u[i] = (i + trial) % 3 == 0 ? 0.0 : 2.0 * std::abs(unit(rng));
+    const V lo = -u, hi = V::Constant(50.0) - u;
+    const auto& cold = qp.solve(H, g, lo, hi, u, loss, V::Zero());
+    ASSERT_TRUE(cold.ok()) << trial;
+    EXPECT_LE(kktViolation<M>(H, g, lo, hi, u, loss, cold.x), 1e-9) << trial;
+    const V last = cold.x;
+    const V g2 = g + 1e-3 * V::NullaryExpr([&] { return unit(rng); });
+    const auto& r = qp.solve(H, g2, lo, hi, u, loss, last);
+    ASSERT_TRUE(r.ok()) << trial;
+    EXPECT_LE(kktViolation<M>(H, g2, lo, hi, u, loss, r.x), 1e-9) << trial;
+    most = std::max(most, r.iterations);
+    total += r.iterations;
+    const V norms = loss.groupNorms(u + r.x);
+    for (int k = 0; k < 9; ++k) (norms[k] == 0.0 ? zero_groups : moving_groups) += 1;
+  }
+  EXPECT_LT(most, 20);            // no warm solve needed block coordinate descent
+  EXPECT_LT(total / 300.0, 4.0);  // Newton steps per warm solve, on average
+  EXPECT_GT(zero_groups, 300);    // both outcomes, zero groups exactly 0
+  EXPECT_GT(moving_groups, 300);
 }
 
 TEST(GroupQP, NoGroupsIsTheBoxNewtonStepAndAStrongGroupIsZero) {
