@@ -28,8 +28,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/shooting_problem.hpp"
 #include "core/solver_status.hpp"
 #include "solvers/backward_pass.hpp"
@@ -369,9 +371,10 @@ class DdpSolver {
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "expected improvement %g below gradient tolerance %g, stationarity %.3g "
-                    "<= %g (projected gradient %.3g), sparsity pattern held for %d iterations",
+                    "<= %g (projected gradient %.3g)%s",
                     record.stop_measure, options_.gradient_tolerance, stationarity_,
-                    options_.stationarity_tolerance, measure_.gradientNorm(), pattern_held_);
+                    options_.stationarity_tolerance, measure_.gradientNorm(),
+                    patternHeld().c_str());
     return finish(SolverStatus::Stalled,
                   "expected improvement %g below gradient tolerance %g but stationarity %.3g "
                   "> %g (projected gradient %.3g): the steps are frozen (regularisation %g)",
@@ -398,6 +401,18 @@ class DdpSolver {
            pattern_held_ >= options_.settle_iterations;
   }
 
+  // The converged message's account of the sparsity pattern: how long it held and, where an
+  // iteration may change some controls and still count as holding (settle_fraction), how
+  // many; nothing for a problem without a sparse loss (no pattern to hold).
+  std::string patternHeld() const {
+    if (!support_.sparse()) return "";
+    std::string text = concat(", sparsity pattern held for ", pattern_held_, " iterations");
+    if (settle_changes_ > 0)
+      text += concat(" (each changing at most ", settle_changes_, " of ", (problem_.knots - 1) * NU,
+                     " controls)");
+    return text;
+  }
+
   // A small cost change alone may be slow progress: the gradient where the step landed decides.
   StageOutcome stopOnCostChange(double decrease, int iter) {
     if (!computeDerivatives())
@@ -406,9 +421,10 @@ class DdpSolver {
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
-                    "%g (projected gradient %.3g), sparsity pattern held for %d iterations",
+                    "%g (projected gradient %.3g)%s",
                     std::abs(decrease), options_.cost_tolerance, stationarity_,
-                    options_.stationarity_tolerance, measure_.gradientNorm(), pattern_held_);
+                    options_.stationarity_tolerance, measure_.gradientNorm(),
+                    patternHeld().c_str());
     return finish(SolverStatus::Stalled,
                   "cost change %g below cost tolerance %g (relative) but stationarity %.3g > "
                   "%g (projected gradient %.3g)",
