@@ -77,7 +77,7 @@ class DdpSolver {
         derivatives_(problem_.knots, variant_.second_order, options_.threads,
                      options_.thread_min_work_s),
         backward_(problem_.knots, options_.threads),
-        line_search_(problem_.knots),
+        line_search_(problem_.knots, options_.threads, options_.thread_min_work_s),
         measure_(problem_.knots, options_.stationarity_absolute),
         support_(supportTrackerFor(problem_, clamp())),
         start_controls_(static_cast<std::size_t>(problem_.knots - 1)),

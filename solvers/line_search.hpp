@@ -14,16 +14,31 @@
 // On a feasible trajectory with a non-negative cost a trial is abandoned as soon as its
 // partial cost rules it out. The accepted trial becomes the trajectory (swapped, no copy).
 //
-//   jetddp::LineSearch<Model> ls(problem.knots);
+// Trials in pairs (threads >= 2, SolverOptions::threads): a rollout is a recursion over the
+// knots and cannot be split, but two step lengths can be tried at once. Where a rollout takes
+// at least thread_min_work_s (the first one is timed: the satellite's 1400 knots, 0.3 ms, not
+// the cart-pole's 2 us), alpha and alpha / 2 are rolled out together, on two threads, and
+// examined in that order: the step taken is the one the serial search takes, bit for bit, and
+// `evaluations` counts the trials the rule examined (not the second of a pair whose first was
+// accepted), so it does not depend on the thread count either.
+//
+//   jetddp::LineSearch<Model> ls(problem.knots, options.threads, options.thread_min_work_s);
 //   const auto step = ls.search(problem, stage, backward, derivatives, traj, cost, feasible,
 //                               clamp, nonnegative, dg, dq, options);
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <exception>
 #include <utility>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "core/inline.hpp"
+#include "core/knot_parallel.hpp"
 #include "solvers/backward_pass.hpp"
 #include "solvers/cost_stage.hpp"
 #include "solvers/solver_options.hpp"
@@ -44,8 +59,12 @@ class LineSearch {
   // N states and N - 1 controls.
   using TrajectoryType = TrajectoryOf<Model>;
 
-  // Buffers for a problem of this many knots.
-  explicit LineSearch(int knots) : trial_(knots) {}
+  // Buffers for a problem of this many knots; threads and min_work_s as SolverOptions::threads
+  // and thread_min_work_s (file header: trials in pairs).
+  explicit LineSearch(int knots, int threads = 1, double min_work_s = KnotLoop::kDefaultMinWork)
+      : trials_{TrajectoryType(knots), TrajectoryType(knots)},
+        threads_(resolvedKnotThreads(threads)),
+        min_work_s_(min_work_s) {}
 
   // Backtracks from alpha = 1 for line_search_steps trials. On acceptance `traj`, `cost` (and
   // `feasible` after a full step) are the trial's.
@@ -55,34 +74,43 @@ class LineSearch {
                         double& cost, bool& feasible, bool clamp, bool nonnegative_cost, double dg,
                         double dq, const SolverOptions& options) {
     LineSearchStep step;
-    double alpha = 1.0;
     // A kinked step kept within its pieces (step_subproblem.hpp): the feedback may not carry a
     // control across a breakpoint either.
     const bool within_pieces =
         stage.subproblem == StepSubproblemKind::Kinked && options.steps_within_pieces;
-    for (int i = 0; i < options.line_search_steps; ++i, alpha *= 0.5) {
+    const auto trial = [&](int j, double alpha) {
       // On a feasible trajectory the expected decrease is known before the rollout, and
       // with a non-negative cost a partial sum above the acceptance bound rejects the step.
       const double model_decrease = alpha * (dg + 0.5 * alpha * dq);
       const double reject_above = feasible && nonnegative_cost && model_decrease > 0.0
                                       ? cost - options.armijo_fraction * model_decrease
                                       : INFINITY;
-      const double trial_cost = forwardPass(problem, stage, backward, derivatives, traj, feasible,
-                                            clamp, within_pieces, alpha, reject_above);
-      if (!std::isfinite(trial_cost)) continue;
-      const double d1 = dg + dv_, d2 = dq - 2.0 * dv_;
-      const double expected = alpha * (d1 + 0.5 * alpha * d2);
-      const double actual = cost - trial_cost;
-      if (acceptable(expected, actual, d1, cost, options)) {
-        std::swap(traj.X, trial_.X);
-        std::swap(traj.U, trial_.U);
-        step.decrease = actual;
-        step.alpha = alpha;
-        step.expected = expected;
-        cost = trial_cost;
-        // A full step closes every gap: the rollout is then the true nonlinear one.
-        if (alpha == 1.0) feasible = true;
-        return step;
+      Trial& out = outcomes_[j];
+      out.cost = forwardPass(problem, stage, backward, derivatives, traj, trials_[j], out.dv,
+                             feasible, clamp, within_pieces, alpha, reject_above);
+    };
+    double alpha = 1.0;
+    for (int i = 0; i < options.line_search_steps;) {
+      const int count = pairs_ && i + 1 < options.line_search_steps ? 2 : 1;
+      rollOut(count, alpha, trial);
+      for (int j = 0; j < count; ++j, ++i, alpha *= 0.5) {
+        ++evaluations_;
+        const Trial& out = outcomes_[j];
+        if (!std::isfinite(out.cost)) continue;
+        const double d1 = dg + out.dv, d2 = dq - 2.0 * out.dv;
+        const double expected = alpha * (d1 + 0.5 * alpha * d2);
+        const double actual = cost - out.cost;
+        if (acceptable(expected, actual, d1, cost, options)) {
+          std::swap(traj.X, trials_[j].X);
+          std::swap(traj.U, trials_[j].U);
+          step.decrease = actual;
+          step.alpha = alpha;
+          step.expected = expected;
+          cost = out.cost;
+          // A full step closes every gap: the rollout is then the true nonlinear one.
+          if (alpha == 1.0) feasible = true;
+          return step;
+        }
       }
     }
     return step;
@@ -96,6 +124,54 @@ class LineSearch {
  private:
   static constexpr double kNegligibleSlope = 1e-12;
 
+  // A trial's outcome: its cost (infinity: rejected) and dv.
+  struct Trial {
+    double cost = INFINITY;
+    double dv = 0.0;
+  };
+
+  // trial(j, alpha / 2^j) for j < count: one trial on the calling thread (the first complete
+  // one timed, to decide whether pairs pay), two on two threads. An exception in a trial (a
+  // user's model) is rethrown here, after both have ended.
+  template <class RunTrial>
+  void rollOut(int count, double alpha, const RunTrial& trial) {
+    if (count == 1) {
+      if (decided_) return trial(0, alpha);
+      const auto start = std::chrono::steady_clock::now();
+      trial(0, alpha);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // A trial abandoned early (its partial cost ruled it out) does not measure a rollout.
+      if (!std::isfinite(outcomes_[0].cost)) return;
+      decided_ = true;
+      pairs_ = threads_ >= 2 && seconds >= min_work_s_;
+      return;
+    }
+#ifdef _OPENMP
+    std::exception_ptr failure;
+#pragma omp parallel num_threads(2)
+    {
+      try {
+        // OpenMP may give one thread (a nested region, a thread limit): both trials on it.
+        if (omp_get_num_threads() == 1) {
+          trial(0, alpha);
+          trial(1, 0.5 * alpha);
+        } else {
+          const int j = omp_get_thread_num();
+          trial(j, j == 0 ? alpha : 0.5 * alpha);
+        }
+      } catch (...) {
+#pragma omp critical(jetddp_trial_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
+#else
+    trial(0, alpha);
+    trial(1, 0.5 * alpha);
+#endif
+  }
+
   static bool acceptable(double expected, double actual, double d1, double cost,
                          const SolverOptions& options) {
     if (expected > 0.0) {
@@ -106,44 +182,48 @@ class LineSearch {
     return actual > options.negative_step_factor * expected;
   }
 
-  // Rolls out the step of length alpha into trial_; returns its cost, or infinity on a
-  // blow-up or once the partial cost exceeds reject_above. Sets dv_.
-  JETDDP_FLATTEN double forwardPass(const ShootingProblem<Model>& problem,
-                                    const CostStageOf<Model>& stage,
-                                    const BackwardPass<Model>& backward,
-                                    const TrajectoryDerivatives<Model>& derivatives,
-                                    const TrajectoryType& traj, bool feasible, bool clamp,
-                                    bool within_pieces, double alpha, double reject_above) {
+  // Rolls out the step of length alpha into `trial`; returns its cost, or infinity on a
+  // blow-up or once the partial cost exceeds reject_above. Sets dv.
+  JETDDP_FLATTEN static double forwardPass(const ShootingProblem<Model>& problem,
+                                           const CostStageOf<Model>& stage,
+                                           const BackwardPass<Model>& backward,
+                                           const TrajectoryDerivatives<Model>& derivatives,
+                                           const TrajectoryType& traj, TrajectoryType& trial,
+                                           double& dv, bool feasible, bool clamp,
+                                           bool within_pieces, double alpha, double reject_above) {
     const int last = problem.knots - 1;
     const double dt = problem.dt;
     const bool close_gaps = feasible || alpha == 1.0;
-    ++evaluations_;
     double cost = 0.0;
-    dv_ = 0.0;
+    dv = 0.0;
     using Space = typename ModelTraits<Model>::StateSpace;
     StateOf<Model> x_next = problem.x0;
     for (int t = 0; t <= last; ++t) {
-      trial_.X[t] = close_gaps ? x_next
-                               : StateOf<Model>(Space::integrate(
-                                     x_next, TangentOf<Model>((alpha - 1.0) * derivatives.gap(t))));
-      const TangentOf<Model> dx = Space::difference(traj.X[t], trial_.X[t]);
-      if (!feasible) dv_ += derivatives.gap(t).dot(backward.Vxx(t) * dx);
+      trial.X[t] = close_gaps ? x_next
+                              : StateOf<Model>(Space::integrate(
+                                    x_next, TangentOf<Model>((alpha - 1.0) * derivatives.gap(t))));
+      const TangentOf<Model> dx = Space::difference(traj.X[t], trial.X[t]);
+      if (!feasible) dv += derivatives.gap(t).dot(backward.Vxx(t) * dx);
       if (t == last) break;
       const auto& d = backward.step(t);
       ControlOf<Model> u = traj.U[t] + alpha * d.k + d.K * dx;
       if (clamp) u = problem.clamp(u);
       if (within_pieces) u = u.cwiseMax(d.step_lower).cwiseMin(d.step_upper);
-      trial_.U[t] = u;
-      cost += stageRunningCost(problem, stage, t, trial_.X[t], u);
-      x_next = problem.model.step(trial_.X[t], u, dt);
+      trial.U[t] = u;
+      cost += stageRunningCost(problem, stage, t, trial.X[t], u);
+      x_next = problem.model.step(trial.X[t], u, dt);
       if (!(cost <= reject_above) || !x_next.allFinite()) return INFINITY;
     }
-    cost += problem.terminalCost(trial_.X[last]);
+    cost += problem.terminalCost(trial.X[last]);
     return cost <= reject_above ? cost : INFINITY;
   }
 
-  TrajectoryType trial_;
-  double dv_ = 0.0;
+  TrajectoryType trials_[2];  // the trial trajectories (the second: a pair's alpha / 2)
+  Trial outcomes_[2];
+  int threads_;
+  double min_work_s_;
+  bool decided_ = false;  // whether the first rollout has been timed
+  bool pairs_ = false;    // trials in pairs (file header)
   int evaluations_ = 0;
 };
 

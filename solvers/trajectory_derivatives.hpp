@@ -113,10 +113,11 @@ class TrajectoryDerivatives {
 
   // compute(), with consume() run on the calling thread while other threads compute the
   // knots, from the last down (knot t by thread 1 + (N - 2 - t) mod (p - 1)): the backward pass
-  // follows them instead of waiting for all, through awaitKnot(t). The terminal blocks are done
-  // before consume starts. On one thread (the knot loop does not split: KnotLoop) it is
-  // compute(), then consume(). Returns compute()'s answer; the derivatives are the same bits
-  // either way.
+  // follows them instead of waiting for all, through awaitKnot(t). With one such thread
+  // (p = 2) the calling thread first computes the lowest kConsumerShare of the knots itself,
+  // which the backward pass reaches last. The terminal blocks are done before consume starts. On
+  // one thread (the knot loop does not split: KnotLoop) it is compute(), then consume(). Returns
+  // compute()'s answer; the derivatives are the same bits either way.
   template <class Consume>
   bool computeBeside(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
                      const TrajectoryOf<Model>& traj, bool feasible, const Consume& consume) {
@@ -200,14 +201,20 @@ class TrajectoryDerivatives {
     {
       const int id = omp_get_thread_num();
       const int workers = omp_get_num_threads() - 1;
+      // Why the lead: a knot's backward step costs about what its derivatives cost (the
+      // satellite: 4.0 and 3.3 us on one thread), so one computing thread sets the pace and
+      // the backward pass waits on every knot; taking the lowest knots off it first lets it
+      // run ahead. Two or more computing threads outpace the backward pass: no lead.
+      const int lead = workers == 1 ? static_cast<int>(kConsumerShare * last) : 0;
       try {
         if (workers == 0) {  // OpenMP gave one thread: the knots first, then the consumer
           for (int t = last - 1; t >= 0; --t) markDone(problem, stage, dt, traj, feasible, t);
           consume();
         } else if (id == 0) {
+          for (int t = lead - 1; t >= 0; --t) markDone(problem, stage, dt, traj, feasible, t);
           consume();
         } else {
-          for (int i = id - 1; i < last; i += workers)
+          for (int i = id - 1; i < last - lead; i += workers)
             markDone(problem, stage, dt, traj, feasible, last - 1 - i);
         }
       } catch (...) {
@@ -222,6 +229,10 @@ class TrajectoryDerivatives {
       if (!ok) return false;
     return true;
   }
+
+  // The calling thread's share of the knots in computeOverlapped with one computing thread.
+  static constexpr double kConsumerShare = 0.12;
+
   void markDone(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage, double dt,
                 const TrajectoryOf<Model>& traj, bool feasible, int t) {
     computeKnot(problem, stage, dt, traj, feasible, t);

@@ -1,6 +1,7 @@
 // The same solve on 1, 2 and 3 threads (SolverOptions::threads, every loop split:
-// thread_min_work_s = 0) gives the same result bitwise, on every built-in problem: status,
-// iterations, cost and every state and control of the solution (core/knot_parallel.hpp).
+// thread_min_work_s = 0: the line search's trials in pairs too) gives the same result bitwise,
+// on every built-in problem: status, iterations, cost evaluations, cost and every state and
+// control of the solution (core/knot_parallel.hpp, solvers/line_search.hpp).
 // 3 threads on a 2-core machine also checks a partition that is not the cores'.
 #include <gtest/gtest.h>
 
@@ -61,6 +62,8 @@ void expectSameOnEveryThreadCount(const ShootingProblem<Model>& problem,
     const auto traj = solved(problem, options, threads, gaps, r);
     EXPECT_EQ(r.status, one.status) << threads << " threads: " << r.message;
     EXPECT_EQ(r.iterations, one.iterations) << threads << " threads";
+    // The line search's trials in pairs count only the trials the serial search examines.
+    EXPECT_EQ(r.evaluations, one.evaluations) << threads << " threads";
     EXPECT_EQ(std::memcmp(&r.cost, &one.cost, sizeof(double)), 0)
         << threads << " threads: cost " << r.cost << " against " << one.cost;
     EXPECT_TRUE(bitwiseEqual(traj.U, reference.U)) << threads << " threads: controls differ";
