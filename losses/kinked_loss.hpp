@@ -109,6 +109,12 @@ struct KinkedLoss {
     else if (u < right)
       upper = right;
   }
+  // Whether u_i sits on a breakpoint of control i's loss (the kink, or z - b or z + b).
+  bool onBreakpoint(int i, double u) const {
+    if (slope[i] == 0.0) return false;
+    const double z = center[i], b = width[i];
+    return b > 0.0 ? u == z - b || u == z + b : u == z;
+  }
   // Some control has a loss.
   bool any() const { return (slope.array() > 0.0).any(); }
 };

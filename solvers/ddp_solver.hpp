@@ -187,7 +187,8 @@ class DdpSolver {
     stage_ = k;
     pattern_held_ = 0;  // a new stage moves the pattern
     quiet_ = 0;
-    subproblem_.setStage(stages_[k], box_, options_.steps_within_pieces);
+    subproblem_.setStage(stages_[k], box_, options_.steps_within_pieces,
+                         options_.one_sided_breakpoints);
     cost_ = stageCost(problem_, stages_[k], traj_);
   }
   bool finalStage() const { return stage_ + 1 == stages_.size(); }

@@ -42,6 +42,7 @@ void forEachSolverOption(F&& f) {
   f("smoothing_stage_iterations", &SolverOptions::smoothing_stage_iterations);
   f("smoothing_always", &SolverOptions::smoothing_always);
   f("steps_within_pieces", &SolverOptions::steps_within_pieces);
+  f("one_sided_breakpoints", &SolverOptions::one_sided_breakpoints);
   f("settle_support", &SolverOptions::settle_support);
   f("settle_iterations", &SolverOptions::settle_iterations);
   f("settle_fraction", &SolverOptions::settle_fraction);

@@ -78,6 +78,14 @@ struct SolverOptions {
   // swing-up to tight tolerances, 537 -> 343 iterations (Huber 25), 632 -> 401 (SmoothL1 0.023),
   // 5000 (the limit) -> 466 (SmoothL1 0.01) (docs/sparse_convergence.md).
   bool steps_within_pieces = true;
+  // Within pieces, a control on a breakpoint that its step moves off keeps, in the forward
+  // pass, to the side it moves to (step_subproblem.hpp, sideOfBreakpoint): its feedback may
+  // hold it on the breakpoint but not carry it across, where the loss's slope jumps and the
+  // cost leaves the model at first order. Off by default until the stop on the settled pattern
+  // is reworked: measured on the cart-pole it takes 216-239 iterations instead of 232-319 but
+  // stops with 92.8-99.3% of the zeros instead of 95.4-100%; Valkyrie L1 reaches its best known
+  // cost (0.13% above before) (docs/sparse_convergence.md, section 5).
+  bool one_sided_breakpoints = false;
   // Smoothing continuation (beyond the paper): before the problem itself, solve up to
   // smoothing_stages versions of it whose sparsity-inducing losses are smoothed
   // (SparseControlPart::smoothed) to widths W rho^k, k = 0, 1, ..., each from where the last ended

@@ -12,12 +12,13 @@
 // differential dynamic programming", ICRA). With an exact loss the result also carries its
 // slope at u + k on the free controls (it enters V_x) and its exact change phi(u) - phi(u + k)
 // (the expected decrease). The box QPs warm-start from the knot's previous k. A kinked step
-// may be kept within the pieces of phi that touch u (pieceBox below). No allocation. solve()
+// may be kept within the pieces of phi that touch u (pieceBox below), and off a breakpoint on
+// the side it moves to (sideOfBreakpoint). No allocation. solve()
 // is step() (k) then gains() (K, by columns: a range at a time, for the threads of a large
 // state's backward pass, backward_pass.hpp).
 //
 //   jetddp::StepSubproblem<1, 4> step;
-//   step.setStage(stage, bounded, options.steps_within_pieces);
+//   step.setStage(stage, bounded, options.steps_within_pieces, options.one_sided_breakpoints);
 //   if (!step.solve(u, lower, upper, knot)) ...   // Quu (+ the loss) not positive definite
 #pragma once
 
@@ -63,12 +64,14 @@ class StepSubproblem {
 
   // The stage's subproblem; `bounded`: the step keeps the control bounds (box variants).
   // `within_pieces`: a kinked step stays on the pieces of phi that touch u (SolverOptions::
-  // steps_within_pieces).
+  // steps_within_pieces), and with `one_sided` on the side of a breakpoint it moves to
+  // (one_sided_breakpoints).
   template <class Stage>
-  void setStage(const Stage& stage, bool bounded, bool within_pieces) {
+  void setStage(const Stage& stage, bool bounded, bool within_pieces, bool one_sided = false) {
     kind_ = stage.subproblem;
     bounded_ = bounded;
     within_pieces_ = within_pieces;
+    one_sided_ = one_sided;
     phi_ = stage.phi;
     groups_ = stage.groups;
   }
@@ -96,7 +99,9 @@ class StepSubproblem {
       case StepSubproblemKind::Kinked:
         if (!within_pieces_) return exactLoss(u, lower, upper, kinked_qp_, phi_, d);
         pieceBox(u, lower, upper, d);
-        return exactLoss(u, d.step_lower, d.step_upper, kinked_qp_, phi_, d, true);
+        if (!exactLoss(u, d.step_lower, d.step_upper, kinked_qp_, phi_, d, true)) return false;
+        if (one_sided_) sideOfBreakpoint(u, d);
+        return true;
       case StepSubproblemKind::Group: return exactLoss(u, lower, upper, group_qp_, groups_, d);
     }
     return false;
@@ -175,6 +180,22 @@ class StepSubproblem {
     }
   }
 
+  // A control on a breakpoint that the step moves off it keeps to the side it moves to: the
+  // forward pass's box loses the other side. Why: its gain K is the free block's on the piece
+  // the QP chose, where the model's gradient in u_i vanishes, so where the feedback K dx
+  // would push it back, holding it on the breakpoint costs only second order; across the
+  // breakpoint the slope jumps, and the cost departs from the model at first order (the line
+  // search then fails at every step length, however short).
+  void sideOfBreakpoint(const Control& u, Knot& d) const {
+    for (int i = 0; i < NU; ++i) {
+      if (d.k[i] == 0.0 || !phi_.onBreakpoint(i, u[i])) continue;
+      if (d.k[i] > 0.0)
+        d.step_lower[i] = u[i];
+      else
+        d.step_upper[i] = u[i];
+    }
+  }
+
   // K = -(factor factor^T)^-1 Qux_F on the QP's free controls, 0 on the held ones; columns
   // [Begin, Begin + Count).
   template <int Begin, int Count>
@@ -192,6 +213,7 @@ class StepSubproblem {
   StepSubproblemKind kind_ = StepSubproblemKind::Newton;
   bool bounded_ = false;
   bool within_pieces_ = false;
+  bool one_sided_ = false;
   KinkedLoss<NU> phi_;
   GroupLoss<NU> groups_;
   Eigen::LLT<Eigen::Matrix<double, NU, NU>> llt_;

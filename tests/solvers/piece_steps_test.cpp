@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "losses/kinked_loss.hpp"
 #include "problems/cart_pole_swingup.hpp"
@@ -127,6 +129,88 @@ TEST(PieceSteps, TightCartPoleSolvesNeedFewerIterations) {
     EXPECT_LT(a.iterations, 0.8 * b.iterations)
         << lambda << ": " << a.iterations << " vs " << b.iterations;
   }
+}
+
+// One-sided breakpoints (SolverOptions::one_sided_breakpoints): a control on a breakpoint that
+// its step moves off has the side it leaves cut from its box, at u exactly; a control held on
+// the breakpoint, or inside a piece, keeps the touching pieces. Off, both sides stay.
+TEST(PieceSteps, OneSidedBreakpointsCutTheSideTheStepLeaves) {
+  CostStage<4, 4, 3> stage;
+  stage.subproblem = StepSubproblemKind::Kinked;
+  stage.phi.slope << 1.0, 1.0, 1.0;
+  stage.phi.width << 0.0, 0.2, 0.2;
+  const Eigen::Vector3d lower = Eigen::Vector3d::Constant(-5.0), upper = -lower;
+  // u_0 on the L1 kink, u_1 on the well's upper edge, u_2 inside the well; Quu = I and a
+  // gradient that moves u_0 up, u_1 down (into the well) and u_2 down.
+  const Eigen::Vector3d u(0.0, 0.2, 0.05);
+  KnotStep<3, 4> d;
+  d.Quu.setIdentity();
+  d.Qu << -3.0, 2.0, 0.5;
+  d.Qux.setOnes();
+  for (const bool one_sided : {false, true}) {
+    StepSubproblem<3, 4> step;
+    step.setStage(stage, true, true, one_sided);
+    ASSERT_TRUE(step.solve(u, lower, upper, d));
+    ASSERT_GT(d.k[0], 0.0);
+    ASSERT_LT(d.k[1], 0.0);
+    ASSERT_LT(d.k[2], 0.0);
+    EXPECT_EQ(d.step_lower[0], one_sided ? 0.0 : -5.0) << one_sided;
+    EXPECT_EQ(d.step_upper[0], 5.0) << one_sided;
+    EXPECT_EQ(d.step_lower[1], -0.2) << one_sided;
+    EXPECT_EQ(d.step_upper[1], one_sided ? 0.2 : 5.0) << one_sided;
+    EXPECT_EQ(d.step_lower[2], -0.2) << one_sided;  // inside a piece: its closure
+    EXPECT_EQ(d.step_upper[2], 0.2) << one_sided;
+  }
+  // Held on its kink (the gradient within the subdifferential): both sides stay.
+  d.Qu << 0.5, 2.0, 0.5;
+  StepSubproblem<3, 4> step;
+  step.setStage(stage, true, true, true);
+  ASSERT_TRUE(step.solve(u, lower, upper, d));
+  EXPECT_EQ(d.k[0], 0.0);
+  EXPECT_EQ(d.step_lower[0], -5.0);
+  EXPECT_EQ(d.step_upper[0], 5.0);
+}
+
+// Whole solves with one-sided breakpoints (measured, docs/sparse_convergence.md section 5): the
+// seven cart-pole settings converge in at most 250 iterations (232-319 without) within 0.1% of
+// their best known cost; L1 to tight tolerances converges (it stalls without) below the best
+// cost known before, with every control of the off phases exactly 0.
+TEST(PieceSteps, OneSidedBreakpointsCartPoleInAtMost250Iterations) {
+  const std::pair<LossKind, double> settings[] = {
+      {LossKind::Huber, 25.0},    {LossKind::Huber, 7.0},        {LossKind::SmoothL1, 0.023},
+      {LossKind::SmoothL1, 0.01}, {LossKind::PseudoHuber, 25.0}, {LossKind::PseudoHuber, 9.0},
+      {LossKind::L1, 0.025}};
+  const double best_known[] = {0.32815, 0.091936, 0.30192, 0.13133, 0.32814, 0.11820, 0.32818};
+  for (std::size_t i = 0; i < 7; ++i) {
+    CartPoleSwingUpSettings s;
+    s.control.loss = settings[i].first;
+    s.control.lambda = {settings[i].second};
+    SolverOptions o = cartPoleSwingUpSolverOptions();
+    o.one_sided_breakpoints = true;
+    DdpSolver<CartPoleModel> solver(makeCartPoleSwingUp(s), o);
+    const SolverResult& r = solver.solve();
+    const std::string what =
+        to_string(settings[i].first) + " " + std::to_string(settings[i].second);
+    EXPECT_EQ(r.status, SolverStatus::Converged) << what << ": " << r.message;
+    EXPECT_LE(r.iterations, 250) << what;
+    EXPECT_LE(r.cost, best_known[i] * 1.001) << what;
+  }
+  CartPoleSwingUpSettings s;
+  s.control.loss = LossKind::L1;
+  s.control.lambda = {0.025};
+  SolverOptions o = cartPoleSwingUpSolverOptions();
+  o.one_sided_breakpoints = true;
+  o.max_iterations = 3000;
+  o.gradient_tolerance = 1e-12;
+  o.cost_tolerance = 1e-14;
+  o.stationarity_tolerance = 1e-9;
+  DdpSolver<CartPoleModel> solver(makeCartPoleSwingUp(s), o);
+  const SolverResult& r = solver.solve();
+  EXPECT_EQ(r.status, SolverStatus::Converged) << r.message;
+  EXPECT_LT(r.cost, 0.3281734);  // the best known before (bench/best_known_costs.csv)
+  int exact = 0;
+  for (const auto& u : solver.solution().U) exact += u[0] == 0.0 ? 1 : 0;
+  EXPECT_GE(exact, 150);  // 133 at the best known before
 }
 
 }  // namespace
