@@ -10,8 +10,12 @@ configuration that found it to bench/best_known_costs.csv, which the benchmark a
 the sparse optimum read (the zeros a default solve must reach: docs/sparse_convergence.md).
 
   scripts/best_known.py [--jetddp build/jetddp] [--jobs 2] [--out bench/best_known_costs.csv]
+                        [--only PROBLEM[,PROBLEM..]]
 
-Takes about 40 minutes on 2 cores (the satellite and Valkyrie runs dominate).
+Takes about 40 minutes on 2 cores (the satellite and Valkyrie runs dominate). With --only, the
+settings of those problems are solved again and the others' rows kept from --out; a row of
+--out whose cost is lower than every new solve's stays (a best known optimum is never lost to
+a later solver that does not find it again; its found_by says which configuration did).
 """
 import argparse
 import concurrent.futures
@@ -42,7 +46,8 @@ SETTINGS = [
 
 TIGHT = ["--gradient-tol", "1e-12", "--cost-tol", "1e-9"]
 # Beyond the cart-pole the configurations that have found a best cost there.
-LARGE_PROBLEM_CONFIGS = ("default", "exact_no_smoothing", "smoothing_8", "smoothing_5_secant")
+LARGE_PROBLEM_CONFIGS = ("default", "exact_no_smoothing", "smoothing_8", "smoothing_5_secant",
+                         "one_sided")
 DDP_CONFIGS = {
     "default": [],
     "paper": ["--reg-init", "0.1", "--smoothing-stages", "0", "--loss-model", "taylor"],
@@ -52,6 +57,7 @@ DDP_CONFIGS = {
     "smoothing_8": ["--smoothing-stages", "8", "--smoothing-ratio", "0.4"],
     "smoothing_5_secant": ["--curvature", "secant"],
     "fddp_default": ["--solver", "fddp", "--clamp"],
+    "one_sided": ["--solver-options", "one_sided_breakpoints=true"],
 }
 
 
@@ -76,15 +82,34 @@ def solve(jetddp, problem, loss, lam, flags):
         return summary, summary["status"]
 
 
+def read_rows(path):
+    """The rows of an earlier table by setting ({} when there is none)."""
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as f:
+        return {row["setting"]: row
+                for row in csv.DictReader(line for line in f if not line.startswith("#"))}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--jetddp", default="build/jetddp")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     parser.add_argument("--out", default="bench/best_known_costs.csv")
+    parser.add_argument("--only", default="",
+                        help="solve only these problems' settings (comma-separated)")
     args = parser.parse_args()
+    only = set(filter(None, args.only.split(",")))
+    problems = {problem for _, problem, _, _ in SETTINGS}
+    if only - problems:
+        sys.exit("best_known: --only names %s; expected some of %s"
+                 % (", ".join(sorted(only - problems)), ", ".join(sorted(problems))))
+    kept = read_rows(args.out) if only else {}
     tasks = []
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         for name, problem, loss, lam in SETTINGS:
+            if only and problem not in only:
+                continue
             for config, flags in configurations(problem):
                 future = pool.submit(solve, args.jetddp, problem, loss, lam, flags)
                 tasks.append((name, config, future))
@@ -97,6 +122,10 @@ def main():
                 best[name] = (cost, config, status, summary)
     rows = []
     for name, problem, loss, lam in SETTINGS:
+        old = kept.get(name)
+        if old and (name not in best or float(old["best_cost"]) <= best[name][0]):
+            rows.append(old)
+            continue
         if name not in best:
             sys.exit("best_known: no configuration solved %s" % name)
         cost, config, status, summary = best[name]
