@@ -17,7 +17,7 @@
 // Trials in pairs (threads >= 2, SolverOptions::threads): a rollout is a recursion over the
 // knots and cannot be split, but two step lengths can be tried at once. Where a rollout takes
 // at least thread_min_work_s (the first one is timed: the satellite's 1400 knots, 0.3 ms, not
-// the cart-pole's 2 us), alpha and alpha / 2 are rolled out together, on two threads, and
+// the cart-pole's 7 us), alpha and alpha / 2 are rolled out together, on two threads, and
 // examined in that order: the step taken is the one the serial search takes, bit for bit, and
 // `evaluations` counts the trials the rule examined (not the second of a pair whose first was
 // accepted), so it does not depend on the thread count either.
