@@ -23,8 +23,9 @@
 // block by more than `tolerance`.
 // Measured (tests/solvers/group_qp_test.cpp): 600 random instances, n = 6, KKT residual
 // <= 1e-7, 4.5 steps per solve; satellite-like instances (18 thrusters in 9 pairs, H of rank 6
-// plus 1e-6 I) to 1e-9. The satellite's group lasso: 12-14 ms per iteration against 11 ms
-// without the groups (bench/bench_satellite.cpp; block coordinate descent alone took 86 ms).
+// plus 1e-6 I) to 1e-8 from k = 0 and 1e-9 warm-started. The satellite's group lasso: 12-14 ms
+// per iteration against 11 ms without the groups (bench/bench_satellite.cpp; block coordinate
+// descent alone took 86 ms).
 // Result: the step k; the free controls (in no zero group, at no bound) with the Cholesky factor
 // of (H + C)_FF, C = lambda_g / ||y_g|| (I - y^_g y^_g^T) the loss's curvature on each moving
 // group (the feedback gains K_F = -(H + C)_FF^-1 Q_ux,F); the loss's gradient on the free
