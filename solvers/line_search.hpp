@@ -16,11 +16,11 @@
 //
 // Trials in pairs (threads >= 2, SolverOptions::threads): a rollout is a recursion over the
 // knots and cannot be split, but two step lengths can be tried at once. Where a rollout takes
-// at least thread_min_work_s (the first one is timed: the satellite's 1400 knots, 0.3 ms, not
-// the cart-pole's 7 us), alpha and alpha / 2 are rolled out together, on two threads, and
-// examined in that order: the step taken is the one the serial search takes, bit for bit, and
-// `evaluations` counts the trials the rule examined (not the second of a pair whose first was
-// accepted), so it does not depend on the thread count either.
+// at least 5 thread_min_work_s (100 us by default; the first one is timed: the satellite's 1400
+// knots, 0.3 ms, not its 100-knot MPC window's 23 us or the cart-pole's 7 us), alpha and alpha / 2
+// are rolled out together, on two threads, and examined in that order: the step taken is the one
+// the serial search takes, bit for bit, and `evaluations` counts the trials the rule examined (not
+// the second of a pair whose first was accepted), so it does not depend on the thread count either.
 //
 //   jetddp::LineSearch<Model> ls(problem.knots, options.threads, options.thread_min_work_s);
 //   const auto step = ls.search(problem, stage, backward, derivatives, traj, cost, feasible,
@@ -123,6 +123,10 @@ class LineSearch {
 
  private:
   static constexpr double kNegligibleSlope = 1e-12;
+  // A rollout pairs when it takes this many times thread_min_work_s. Why not once: measured
+  // in bench_mpc, the satellite's 100-knot window (rollouts of about 23 us) was 7% slower per
+  // cycle with pairs (p50 2.48 -> 2.66 ms); the 1400-knot solve (0.3 ms) gains.
+  static constexpr double kPairWork = 5.0;
 
   // A trial's outcome: its cost (infinity: rejected) and dv.
   struct Trial {
@@ -144,7 +148,7 @@ class LineSearch {
       // A trial abandoned early (its partial cost ruled it out) does not measure a rollout.
       if (!std::isfinite(outcomes_[0].cost)) return;
       decided_ = true;
-      pairs_ = threads_ >= 2 && seconds >= min_work_s_;
+      pairs_ = threads_ >= 2 && seconds >= kPairWork * min_work_s_;
       return;
     }
 #ifdef _OPENMP
