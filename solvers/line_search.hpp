@@ -30,12 +30,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <utility>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "core/inline.hpp"
 #include "core/knot_parallel.hpp"
@@ -135,8 +130,7 @@ class LineSearch {
   };
 
   // trial(j, alpha / 2^j) for j < count: one trial on the calling thread (the first complete
-  // one timed, to decide whether pairs pay), two on two threads. An exception in a trial (a
-  // user's model) is rethrown here, after both have ended.
+  // one timed, to decide whether pairs pay), two on two threads.
   template <class RunTrial>
   void rollOut(int count, double alpha, const RunTrial& trial) {
     if (count == 1) {
@@ -151,29 +145,11 @@ class LineSearch {
       pairs_ = threads_ >= 2 && seconds >= kPairWork * min_work_s_;
       return;
     }
-#ifdef _OPENMP
-    std::exception_ptr failure;
-#pragma omp parallel num_threads(2)
-    {
-      try {
-        // OpenMP may give one thread (a nested region, a thread limit): both trials on it.
-        if (omp_get_num_threads() == 1) {
-          trial(0, alpha);
-          trial(1, 0.5 * alpha);
-        } else {
-          const int j = omp_get_thread_num();
-          trial(j, j == 0 ? alpha : 0.5 * alpha);
-        }
-      } catch (...) {
-#pragma omp critical(jetddp_trial_failure)
-        if (!failure) failure = std::current_exception();
-      }
-    }
-    if (failure) std::rethrow_exception(failure);
-#else
-    trial(0, alpha);
-    trial(1, 0.5 * alpha);
-#endif
+    // Two blocks of one trial each, on two threads (knot_parallel.hpp: one thread inside a
+    // parallel region or without OpenMP; an exception rethrown on the caller).
+    forEachKnotBlock(2, 2, [&](int begin, int end) {
+      for (int j = begin; j < end; ++j) trial(j, j == 0 ? alpha : 0.5 * alpha);
+    });
   }
 
   static bool acceptable(double expected, double actual, double d1, double cost,
