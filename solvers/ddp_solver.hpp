@@ -42,6 +42,7 @@
 #include "solvers/solver_options.hpp"
 #include "solvers/stationarity_measure.hpp"
 #include "solvers/step_subproblem.hpp"
+#include "solvers/support_polish.hpp"
 #include "solvers/support_tracker.hpp"
 #include "solvers/trajectory_derivatives.hpp"
 
@@ -78,6 +79,8 @@ class DdpSolver {
                      options_.thread_min_work_s),
         backward_(problem_.knots, options_.threads),
         line_search_(problem_.knots, options_.threads, options_.thread_min_work_s),
+        polish_(problem_.knots),
+        polish_trial_(problem_.knots),
         measure_(problem_.knots, options_.stationarity_absolute),
         support_(supportTrackerFor(problem_, clamp())),
         start_controls_(static_cast<std::size_t>(problem_.knots - 1)),
@@ -186,6 +189,7 @@ class DdpSolver {
   void enterStage(std::size_t k) {
     stage_ = k;
     pattern_held_ = 0;  // a new stage moves the pattern
+    polish_taken_ = 0;
     quiet_ = 0;
     subproblem_.setStage(stages_[k], box_, options_.steps_within_pieces,
                          options_.one_sided_breakpoints);
@@ -227,7 +231,7 @@ class DdpSolver {
                    : 0;
       if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
         if (!finalStage()) return {StageOutcome::NextStage, iter + 1};
-        if (supportSettled() || quiet_ >= options_.settle_iterations)
+        if (supportSettled() || quiet_ >= options_.settle_iterations || polishes())
           return stopOnModelDecrease(record);
       }
       // 4. Line search.
@@ -254,7 +258,8 @@ class DdpSolver {
                       "the callback stopped the solver at iteration %d", iter);
       // 6. Stopping test on the cost change (a smoothing stage: its own, and its budget).
       const bool stage_ends = !finalStage() && endsStage(step, iter - (first - 1));
-      if (finalStage() && smallCostChange(step, options_.cost_tolerance) && supportSettled())
+      if (finalStage() && smallCostChange(step, options_.cost_tolerance) &&
+          (supportSettled() || polishes()))
         return stopOnCostChange(step.decrease, iter);
       if (record.time_s >= options_.max_time_s)
         return finish(SolverStatus::TimeLimit, "reached the time limit %g s after %d iterations",
@@ -360,7 +365,12 @@ class DdpSolver {
     record.zeros_within_beta = c.within_beta;
     record.at_bound = c.at_bound;
     record.support_changes = c.changed;
-    pattern_held_ = c.changed <= settle_changes_ ? pattern_held_ + 1 : 0;
+    // A step shorter than settle_min_step neither holds the pattern nor resets it unless it
+    // changes it (solver_options.hpp: a crawl is not a settled pattern).
+    if (c.changed > settle_changes_)
+      pattern_held_ = 0;
+    else if (alpha >= options_.settle_min_step)
+      ++pattern_held_;
     record_.add(record, options_.log);
   }
 
@@ -369,6 +379,7 @@ class DdpSolver {
   // decrease.
   StageOutcome stopOnModelDecrease(IterationRecord& record) {
     completeRecord(record, 0.0);
+    polishSupport(record.iteration);
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "expected improvement %g below gradient tolerance %g, stationarity %.3g "
@@ -411,6 +422,8 @@ class DdpSolver {
     if (settle_changes_ > 0)
       text += concat(" (each changing at most ", settle_changes_, " of ", (problem_.knots - 1) * NU,
                      " controls)");
+    if (polish_taken_ > 0)
+      text += concat(", support polished in ", polish_taken_, " steps, ended by ", polish_end_);
     return text;
   }
 
@@ -419,6 +432,7 @@ class DdpSolver {
     if (!computeDerivatives())
       return finish(SolverStatus::NonFinite, "non-finite derivatives at iteration %d", iter);
     stationarity_ = measuredStationarity();
+    iter = polishSupport(iter);
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
@@ -431,6 +445,75 @@ class DdpSolver {
                   "%g (projected gradient %.3g)",
                   std::abs(decrease), options_.cost_tolerance, stationarity_,
                   options_.stationarity_tolerance, measure_.gradientNorm());
+  }
+
+  // The support polish (support_polish.hpp) where a sparse solve with its kinked loss exact
+  // is about to stop: trajectory-wide projected-Newton steps on the exact model, each accepted
+  // when the true cost falls by a tenth of the predicted decrease (else mu x 10), until the
+  // model predicts nothing the cost can resolve. Each step is an iteration (logged, counted);
+  // the derivatives and stationarity are then the polished trajectory's. Returns the last
+  // iteration's number.
+  bool polishes() const {
+    return options_.polish_support && options_.polish_steps > 0 && feasible_ && finalStage() &&
+           stage().subproblem == StepSubproblemKind::Kinked && support_.sparse();
+  }
+  int polishSupport(int iter) {
+    if (!polishes()) return iter;
+    double mu = std::max(mu_.value(), options_.reg_min);
+    bool moved = false;
+    polish_end_ = "its step limit";
+    for (int k = 0; k < options_.polish_steps && iter < options_.max_iterations; ++k) {
+      polish_taken_ = k;
+      double predicted = 0.0;
+      const bool descent = record_.timed(&SolvePhaseTimes::backward_s, [&] {
+        return polish_.solve(problem_, derivatives_, traj_.U, stage().phi, clamp(), mu, predicted);
+      });
+      if (!descent || !(predicted > kUnresolvable * std::max(1.0, std::abs(cost_)))) {
+        polish_end_ = "no descent left in its model";
+        break;
+      }
+      polish_taken_ = k + 1;
+      const double trial_cost = record_.timed(&SolvePhaseTimes::line_search_s, [&] {
+        std::copy(polish_.controls().begin(), polish_.controls().end(), polish_trial_.U.begin());
+        problem_.rollout(polish_trial_);
+        return stageCost(problem_, stage(), polish_trial_);
+      });
+      line_search_.resetEvaluations(line_search_.evaluations() + 1);
+      IterationRecord record;
+      record.iteration = ++iter;
+      record.regularization = mu;
+      record.expected_improvement = predicted;
+      record.stop_measure = predicted;
+      record.stationarity = stationarity_;
+      const double decrease = cost_ - trial_cost;
+      const bool accept = std::isfinite(trial_cost) && decrease >= 0.1 * predicted;
+      if (accept) {
+        std::swap(traj_.X, polish_trial_.X);
+        std::swap(traj_.U, polish_trial_.U);
+        cost_ = trial_cost;
+        record.step_expected = predicted;
+        record.step_actual = decrease;
+        // The trust-region rule: mu falls only after a step the model predicted well.
+        if (decrease >= 0.75 * predicted) mu = std::max(mu / options_.reg_factor, options_.reg_min);
+        moved = true;
+      } else {
+        mu *= options_.reg_factor;
+      }
+      completeRecord(record, accept ? 1.0 : 0.0);
+      if (!accept && mu > options_.reg_max) {
+        polish_end_ = "regularisation at its maximum";
+        break;
+      }
+      if (accept && !computeDerivatives()) break;
+      // Done when a step changes no control's state and the cost by less than the tolerance.
+      if (accept && support_.counts().changed == 0 &&
+          decrease < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
+        polish_end_ = "a step that changed no control";
+        break;
+      }
+    }
+    if (moved) stationarity_ = measuredStationarity();
+    return iter;
   }
 
   bool clamp() const { return (options_.clamp_controls || box_) && problem_.has_bounds; }
@@ -477,6 +560,8 @@ class DdpSolver {
   BackwardPass<Model> backward_;
   StepSubproblem<NU, NDX> subproblem_;
   LineSearch<Model> line_search_;
+  SupportPolish<Model> polish_;
+  TrajectoryType polish_trial_;  // the polished controls' rollout
   StationarityMeasure<Model> measure_;
   SupportTracker<NU> support_;           // the controls' support, per iteration
   std::vector<Control> start_controls_;  // the solve's initial controls
@@ -485,9 +570,11 @@ class DdpSolver {
   Callback callback_;
   SolveRecord record_;  // the history and the result
   std::size_t stage_ = 0;
-  int settle_changes_;    // changes of the pattern an iteration may make and leave it held
-  int pattern_held_ = 0;  // iterations the sparsity pattern has held
-  int quiet_ = 0;         // iterations in a row whose predicted decrease is below kUnresolvable
+  int settle_changes_;           // changes of the pattern an iteration may make and leave it held
+  int pattern_held_ = 0;         // iterations the sparsity pattern has held
+  int polish_taken_ = 0;         // support polish steps before the stop (polishSupport)
+  const char* polish_end_ = "";  // what ended them
+  int quiet_ = 0;  // iterations in a row whose predicted decrease is below kUnresolvable
   // A decrease, relative to the cost, that a sum of double-precision terms cannot confirm.
   static constexpr double kUnresolvable = 1e-11;
   RegularizationSchedule mu_;

@@ -46,6 +46,9 @@ void forEachSolverOption(F&& f) {
   f("settle_support", &SolverOptions::settle_support);
   f("settle_iterations", &SolverOptions::settle_iterations);
   f("settle_fraction", &SolverOptions::settle_fraction);
+  f("settle_min_step", &SolverOptions::settle_min_step);
+  f("polish_support", &SolverOptions::polish_support);
+  f("polish_steps", &SolverOptions::polish_steps);
   f("clamp_controls", &SolverOptions::clamp_controls);
   f("max_time_s", &SolverOptions::max_time_s);
   f("threads", &SolverOptions::threads);

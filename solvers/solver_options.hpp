@@ -120,6 +120,28 @@ struct SolverOptions {
   bool settle_support = true;
   int settle_iterations = 7;      // iterations the pattern must hold
   double settle_fraction = 1e-3;  // share of the controls that may change state in each
+  // An iteration whose accepted step is shorter than settle_min_step (none taken: 0) neither
+  // holds the pattern nor, unless it changes it, resets the count: a crawl of steps of
+  // 1/32-1/256 moves the last controls towards their zero too slowly for 7 iterations of it to
+  // change the pattern, and is not a pattern that holds. 0 (the default): every iteration
+  // counts. Where the support polish runs (below) it decides instead; elsewhere (a Taylor
+  // model, polish_support off) measured on the cart-pole with one_sided_breakpoints and 1/16:
+  // every kinked setting stops with >= 97% of its optimum's zeros, in 225-328 iterations.
+  double settle_min_step = 0.0;
+  // Where a sparse solve whose kinked loss is kept exact (the last stage's kinked subproblem)
+  // meets either stopping rule, up to polish_steps steps of the support polish
+  // (solvers/support_polish.hpp): projected Newton over the loss's pieces for the whole
+  // control trajectory at once on the linearised dynamics, each step accepted on the true
+  // cost. It replaces the wait for the pattern to hold there: the pattern the polish ends on is
+  // the trajectory-wide model's optimum. Why: DDP's per-knot pieces and linear feedback cut
+  // the last steps to 1/32-1/256 (docs/sparse_convergence.md, section 6). Measured on the
+  // cart-pole: every setting converges in <= 250 iterations with >= 98% of its optimum's
+  // zeros (95.4% and up to 319 iterations without); L1 on its optimum (153 exact zeros). Off
+  // by default until it serves every model: the quadrotor (open-loop polish steps on an
+  // unstable flyer, mu 1e-3 alternating with rejections) stops with 381 instead of 390 zeros
+  // in 0.77 s instead of 35 ms.
+  bool polish_support = false;
+  int polish_steps = 60;
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
@@ -174,6 +196,10 @@ struct SolverOptions {
             "SolverOptions: settle_iterations must be in [1, 1000], got ", settle_iterations);
     require(settle_fraction >= 0.0 && settle_fraction < 1.0,
             "SolverOptions: settle_fraction must be in [0, 1), got ", settle_fraction);
+    require(settle_min_step >= 0.0 && settle_min_step <= 1.0,
+            "SolverOptions: settle_min_step must be in [0, 1], got ", settle_min_step);
+    require(polish_steps >= 0 && polish_steps <= 10000,
+            "SolverOptions: polish_steps must be in [0, 10000], got ", polish_steps);
     require(threads >= 0 && threads <= kMaxKnotThreads, "SolverOptions: threads must be in [0, ",
             kMaxKnotThreads, "] (0: the cores available), got ", threads);
     finiteNonNegative(thread_min_work_s, "thread_min_work_s");

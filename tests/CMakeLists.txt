@@ -42,6 +42,7 @@ jetddp_add_test(test_solvers
   solvers/box_qp_test.cpp
   solvers/kinked_qp_test.cpp
   solvers/piece_steps_test.cpp
+  solvers/support_polish_test.cpp
   solvers/group_qp_test.cpp
   solvers/group_lasso_solve_test.cpp
   solvers/exact_l1_solve_test.cpp
