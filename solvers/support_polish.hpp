@@ -54,11 +54,11 @@ namespace jetddp {
 template <class Model>
 class SupportPolish {
  public:
-  using Traits = ModelTraits<Model>;                 // the model's sizes and types
-  static constexpr int NU = Traits::NU;              // controls
-  static constexpr int NDX = Traits::NDX;            // state tangent dimension
-  using Control = typename Traits::Control;          // u (NU)
-  using Tangent = Eigen::Matrix<double, NDX, 1>;     // dx (NDX)
+  using Traits = ModelTraits<Model>;              // the model's sizes and types
+  static constexpr int NU = Traits::NU;           // controls
+  static constexpr int NDX = Traits::NDX;         // state tangent dimension
+  using Control = typename Traits::Control;       // u (NU)
+  using Tangent = Eigen::Matrix<double, NDX, 1>;  // dx (NDX)
 
   // Buffers for a problem of this many knots.
   explicit SupportPolish(int knots)
@@ -164,8 +164,8 @@ class SupportPolish {
     const int last = problem.knots - 1;
     dx_[0].setZero();
     for (int t = 0; t < last; ++t)
-      dx_[t + 1] = d.knot(t).Fx * dx_[t] +
-                   d.knot(t).Fu * (w_[static_cast<std::size_t>(t)] - U[static_cast<std::size_t>(t)]);
+      dx_[t + 1] = d.knot(t).Fx * dx_[t] + d.knot(t).Fu * (w_[static_cast<std::size_t>(t)] -
+                                                           U[static_cast<std::size_t>(t)]);
     Tangent lambda = d.terminal().Lx + d.terminal().Lxx * dx_[last];
     double residual = 0.0, qmax = 0.0;
     for (int t = last - 1; t >= 0; --t) {
@@ -263,7 +263,8 @@ class SupportPolish {
 
   // Step 3: p by the Riccati recursion with the held controls fixed (their rows and columns
   // replaced by the identity's, their gradient by 0); false if a Q_uu is not positive definite.
-  bool newtonDirection(const ShootingProblem<Model>& problem, const TrajectoryDerivatives<Model>& d) {
+  bool newtonDirection(const ShootingProblem<Model>& problem,
+                       const TrajectoryDerivatives<Model>& d) {
     const int last = problem.knots - 1;
     Tangent Vx = Tangent::Zero();
     Eigen::Matrix<double, NDX, NDX> Vxx = d.terminal().Lxx;

@@ -24,9 +24,9 @@ struct Setting {
 };
 
 constexpr Setting kSettings[] = {
-    {LossKind::Huber, 25.0, 0.3281455, 153},       {LossKind::Huber, 7.0, 0.0919354, 152},
-    {LossKind::SmoothL1, 0.023, 0.3019137, 153},   {LossKind::SmoothL1, 0.01, 0.1313238, 152},
-    {LossKind::PseudoHuber, 25.0, 0.3281368, 90},  {LossKind::PseudoHuber, 9.0, 0.1181915, 90},
+    {LossKind::Huber, 25.0, 0.3281455, 153},      {LossKind::Huber, 7.0, 0.0919354, 152},
+    {LossKind::SmoothL1, 0.023, 0.3019137, 153},  {LossKind::SmoothL1, 0.01, 0.1313238, 152},
+    {LossKind::PseudoHuber, 25.0, 0.3281368, 90}, {LossKind::PseudoHuber, 9.0, 0.1181915, 90},
     {LossKind::L1, 0.025, 0.3281592, 153}};
 
 struct Outcome {
