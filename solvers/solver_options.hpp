@@ -141,7 +141,7 @@ struct SolverOptions {
   // unstable flyer, mu 1e-3 alternating with rejections) stops with 381 instead of 390 zeros
   // in 0.77 s instead of 35 ms.
   bool polish_support = false;
-  int polish_steps = 60;
+  int polish_steps = 60;  // polish steps at most (each an iteration)
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.
   bool clamp_controls = false;
