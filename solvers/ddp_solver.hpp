@@ -447,23 +447,26 @@ class DdpSolver {
                   options_.stationarity_tolerance, measure_.gradientNorm());
   }
 
-  // The support polish (support_polish.hpp) where a sparse solve with its kinked loss exact
-  // is about to stop: trajectory-wide projected-Newton steps on the exact model, each accepted
-  // when the true cost falls by a tenth of the predicted decrease (else mu x 10), until the
-  // model predicts nothing the cost can resolve. Each step is an iteration (logged, counted);
-  // the derivatives and stationarity are then the polished trajectory's. Returns the last
-  // iteration's number.
+  // Whether the support polish runs at this stop (SolverOptions::polish_support): a feasible
+  // trajectory in the last stage, whose sparse loss the kinked subproblem keeps exact. It then
+  // settles the pattern itself, so the stopping rules need not wait for it to hold.
   bool polishes() const {
     return options_.polish_support && options_.polish_steps > 0 && feasible_ && finalStage() &&
            stage().subproblem == StepSubproblemKind::Kinked && support_.sparse();
   }
+
+  // The support polish (support_polish.hpp) where the solve is about to stop: trajectory-wide
+  // projected-Newton steps on the exact model, each accepted when the true cost falls by a
+  // tenth of the predicted decrease (else mu x 10), until the model predicts nothing the cost
+  // can resolve. Each step is an iteration (logged, counted); the derivatives and stationarity
+  // are then the polished trajectory's. Returns the last iteration's number.
   int polishSupport(int iter) {
     if (!polishes()) return iter;
     double mu = std::max(mu_.value(), options_.reg_min);
     bool moved = false;
+    polish_taken_ = 0;
     polish_end_ = "its step limit";
-    for (int k = 0; k < options_.polish_steps && iter < options_.max_iterations; ++k) {
-      polish_taken_ = k;
+    while (polish_taken_ < options_.polish_steps && iter < options_.max_iterations) {
       double predicted = 0.0;
       const bool descent = record_.timed(&SolvePhaseTimes::backward_s, [&] {
         return polish_.solve(problem_, derivatives_, traj_.U, stage().phi, clamp(), mu, predicted);
@@ -472,7 +475,7 @@ class DdpSolver {
         polish_end_ = "no descent left in its model";
         break;
       }
-      polish_taken_ = k + 1;
+      ++polish_taken_;
       const double trial_cost = record_.timed(&SolvePhaseTimes::line_search_s, [&] {
         std::copy(polish_.controls().begin(), polish_.controls().end(), polish_trial_.U.begin());
         problem_.rollout(polish_trial_);

@@ -8,7 +8,7 @@
 //           s.t. lower <= u + du <= upper                         (N - 1 knots, NU controls)
 //
 // (phi: the stage's kinked loss, losses/kinked_loss.hpp), then takes u + du if the true cost
-// falls by at least a tenth of what M predicts, raising mu tenfold (at most 6 times) if not.
+// falls by at least a tenth of what M predicts, raising mu tenfold if not (DdpSolver).
 // Why: near a sparse optimum DDP's step is a linear policy k + K dx fixed to the pieces each
 // knot's subproblem chose; the ramps at the ends of the cart-pole's bursts must move together
 // (the terminal cost couples them, rank NX over all N NU controls) and each control's feedback
@@ -27,7 +27,9 @@
 //     gradient g = q + phi' there; stop when max |g| over the free controls (the minimum-norm
 //     subgradient) is below 1e-10 (1 + max |q| + max slope);
 //  3. the Newton direction p on the free controls, held ones fixed: the Riccati recursion of
-//     min 0.5 p'(H + diag a) p + g'p (H: M's Hessian, never formed), V_N = (0, Lxx_N);
+//     min 0.5 p'(H + diag a) p + g'p (H: M's Hessian, never formed), V_N = (0, Lxx_N); a
+//     plain one with a mask, not backward_pass.hpp's, whose per-knot subproblems would choose
+//     the pieces again knot by knot (what step 2 decides for the whole trajectory);
 //  4. du <- P(du + s p), P clipping each free control to its piece (and bounds), s = 1, 1/2,
 //     ... by Armijo on M, which the linear rollout evaluates exactly.
 // Every buffer is made once here; polish steps allocate nothing.
