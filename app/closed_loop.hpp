@@ -24,6 +24,7 @@
 #include "core/model_names.hpp"
 #include "costs/control_loss_cost.hpp"
 #include "io/json_writer.hpp"
+#include "losses/sparsity.hpp"
 #include "solvers/receding_horizon.hpp"
 
 namespace jetddp {
@@ -120,7 +121,7 @@ MpcRun closedLoop(const Problem& problem, const Plant& plant, const RunSettings&
     csv << ',' << r.iterations << ',' << times.back() << ',' << to_string(r.status) << '\n';
     for (int i = 0; i < NU; ++i) {
       const double e = std::abs(u[i] - u_ref[i]);
-      zeros += e <= beta[i] ? 1 : 0;
+      zeros += inZeroWell(u[i], u_ref[i], beta[i]) ? 1 : 0;
       exact += e == 0.0 ? 1 : 0;
     }
     max_abs = std::max(max_abs, u.cwiseAbs().maxCoeff());

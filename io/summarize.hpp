@@ -31,6 +31,7 @@
 #include "core/solver_status.hpp"
 #include "costs/control_loss_cost.hpp"
 #include "io/run_summary.hpp"
+#include "losses/sparsity.hpp"
 
 namespace jetddp {
 
@@ -119,7 +120,7 @@ SolveSummary summarize(const Problem& problem, const SolverResult& result,
   for (const auto& u : traj.U) {
     for (int i = 0; i < NU; ++i) {
       const double e = std::abs(u[i] - reference[i]);
-      s.zero_controls += e <= beta[i] ? 1 : 0;
+      s.zero_controls += inZeroWell(u[i], reference[i], beta[i]) ? 1 : 0;
       s.zero_controls_tol += e <= labels.zero_tolerance ? 1 : 0;
       s.exact_zero_controls += e == 0.0 ? 1 : 0;
     }

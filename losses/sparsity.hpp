@@ -4,6 +4,7 @@
 //   countSmallControls(U, tol):  number of (t, i) with |u_t,i| <= tol      (comparable across beta;
 //                                                                          1e-2 in the public
 //                                                                          scripts)
+//   inZeroWell(u, c, beta):      center - beta <= u <= center + beta (the same, about a reference)
 //   std::size_t z = jetddp::countZeroControls(traj.U, loss.beta());
 #pragma once
 
@@ -13,6 +14,15 @@
 #include <vector>
 
 namespace jetddp {
+
+// Whether control u lies in the zero well about its reference: |u - center| <= beta, compared
+// in u with the well's edges center -/+ beta rounded as losses/kinked_loss.hpp places its
+// breakpoints. Why not |u - center| <= beta: the exact solvers set a control on the edge
+// center + beta, and with center != 0 (a quadrotor's hover thrust) (center + beta) - center
+// may exceed beta by an ulp, so a control on the edge would count as outside the well.
+inline bool inZeroWell(double u, double center, double beta) {
+  return u >= center - beta && u <= center + beta;
+}
 
 // The (t, i) with |u_t,i| <= beta_i.
 template <int NU>

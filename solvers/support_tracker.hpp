@@ -2,7 +2,8 @@
 // next. Each control u_t,i (t = 0 .. N-2, i = 0 .. NU-1), e = u_t,i - c_i (c: the loss's
 // reference), is in one of four pattern states:
 //   zero       e == 0.0 exactly when the zeros are exact (an L1 kink: L1, the elastic net),
-//              else |e| <= beta_i (the paper's zero criterion: Huber, SmoothL1, PseudoHuber)
+//              else |e| <= beta_i (the paper's zero criterion: Huber, SmoothL1, PseudoHuber;
+//              compared in u, losses/sparsity.hpp's inZeroWell)
 //   at lower   u_t,i <= lower_i and not zero      (bounded problems only)
 //   at upper   u_t,i >= upper_i and not zero
 //   free       anything else
@@ -24,6 +25,7 @@
 
 #include "losses/group_loss.hpp"
 #include "losses/kinked_loss.hpp"
+#include "losses/sparsity.hpp"
 
 namespace jetddp {
 
@@ -86,7 +88,7 @@ class SupportTracker {
       for (int i = 0; i < u.size(); ++i, ++k) {
         const double e = u[i] - center_[i];
         const bool exact = e == 0.0;
-        const bool within = e <= beta_[i] && e >= -beta_[i];
+        const bool within = inZeroWell(u[i], center_[i], beta_[i]);
         State s = kFree;
         if (exact_zeros_ ? exact : within)
           s = kZero;
