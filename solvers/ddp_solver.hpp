@@ -190,6 +190,8 @@ class DdpSolver {
     stage_ = k;
     pattern_held_ = 0;  // a new stage moves the pattern
     polish_taken_ = 0;
+    polish_spent_ = false;
+    polish_resumed_ = false;
     quiet_ = 0;
     subproblem_.setStage(stages_[k], box_, options_.steps_within_pieces,
                          options_.one_sided_breakpoints);
@@ -231,8 +233,13 @@ class DdpSolver {
                    : 0;
       if (feasible_ && record.stop_measure < options_.gradient_tolerance) {
         if (!finalStage()) return {StageOutcome::NextStage, iter + 1};
-        if (supportSettled() || quiet_ >= options_.settle_iterations || polishes())
-          return stopOnModelDecrease(record);
+        if (supportSettled() || quiet_ >= options_.settle_iterations || polishes()) {
+          const StageOutcome stop = stopOnModelDecrease(record);
+          if (stop.end != StageOutcome::Resume) return stop;
+          iter = stop.next_iteration - 1;  // the loop's ++iter makes it next_iteration
+          recalc = true;
+          continue;
+        }
       }
       // 4. Line search.
       const LineSearchStep step = record_.timed(&SolvePhaseTimes::line_search_s, [this] {
@@ -253,14 +260,17 @@ class DdpSolver {
                       mu_.value(), iter);
       }
       completeRecord(record, step.alpha);
-      if (callback_ && !callback_(record))
-        return finish(SolverStatus::StoppedByCallback,
-                      "the callback stopped the solver at iteration %d", iter);
+      if (callback_ && !callback_(record)) return stoppedByCallback(iter);
       // 6. Stopping test on the cost change (a smoothing stage: its own, and its budget).
       const bool stage_ends = !finalStage() && endsStage(step, iter - (first - 1));
       if (finalStage() && smallCostChange(step, options_.cost_tolerance) &&
-          (supportSettled() || polishes()))
-        return stopOnCostChange(step.decrease, iter);
+          (supportSettled() || polishes())) {
+        const StageOutcome stop = stopOnCostChange(step.decrease, iter);
+        if (stop.end != StageOutcome::Resume) return stop;
+        iter = stop.next_iteration - 1;
+        recalc = true;
+        continue;
+      }
       if (record.time_s >= options_.max_time_s)
         return finish(SolverStatus::TimeLimit, "reached the time limit %g s after %d iterations",
                       options_.max_time_s, iter);
@@ -374,12 +384,22 @@ class DdpSolver {
     record_.add(record, options_.log);
   }
 
+  // The stop the callback asks for, after iteration iter.
+  StageOutcome stoppedByCallback(int iter) {
+    return finish(SolverStatus::StoppedByCallback,
+                  "the callback stopped the solver at iteration %d", iter);
+  }
+
   // Step 3: the model predicts (almost) no decrease. Convergence only where the gradient is
   // small too: a huge regularisation or curvature floor shrinks every step, and with it the
   // decrease.
   StageOutcome stopOnModelDecrease(IterationRecord& record) {
     completeRecord(record, 0.0);
-    polishSupport(record.iteration);
+    // The solve goes on past this record where the polish runs: the callback sees it then.
+    if (polishes() && callback_ && !callback_(record)) return stoppedByCallback(record.iteration);
+    const int iter = polishSupport(record.iteration);
+    if (polish_callback_stop_) return stoppedByCallback(iter);
+    if (polishHandsBack()) return {StageOutcome::Resume, iter + 1};
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "expected improvement %g below gradient tolerance %g, stationarity %.3g "
@@ -423,7 +443,8 @@ class DdpSolver {
       text += concat(" (each changing at most ", settle_changes_, " of ", (problem_.knots - 1) * NU,
                      " controls)");
     if (polish_taken_ > 0)
-      text += concat(", support polished in ", polish_taken_, " steps, ended by ", polish_end_);
+      text += concat(", support polished in ", polish_taken_, " steps, ended by ", polish_end_,
+                     polish_resumed_ ? " (DDP iterations went on after it)" : "");
     return text;
   }
 
@@ -433,6 +454,8 @@ class DdpSolver {
       return finish(SolverStatus::NonFinite, "non-finite derivatives at iteration %d", iter);
     stationarity_ = measuredStationarity();
     iter = polishSupport(iter);
+    if (polish_callback_stop_) return stoppedByCallback(iter);
+    if (polishHandsBack()) return {StageOutcome::Resume, iter + 1};
     if (stationarity_ <= options_.stationarity_tolerance)
       return finish(SolverStatus::Converged,
                     "cost change %g below cost tolerance %g (relative), stationarity %.3g <= "
@@ -451,8 +474,8 @@ class DdpSolver {
   // trajectory in the last stage, whose sparse loss the kinked subproblem keeps exact. It then
   // settles the pattern itself, so the stopping rules need not wait for it to hold.
   bool polishes() const {
-    return options_.polish_support && options_.polish_steps > 0 && feasible_ && finalStage() &&
-           stage().subproblem == StepSubproblemKind::Kinked && support_.sparse();
+    return options_.polish_support && options_.polish_steps > 0 && !polish_spent_ && feasible_ &&
+           finalStage() && stage().subproblem == StepSubproblemKind::Kinked && support_.sparse();
   }
 
   // The support polish (support_polish.hpp) where the solve is about to stop: trajectory-wide
@@ -461,9 +484,13 @@ class DdpSolver {
   // can resolve. Each step is an iteration (logged, counted); the derivatives and stationarity
   // are then the polished trajectory's. Returns the last iteration's number.
   int polishSupport(int iter) {
+    hand_back_ = false;
+    polish_callback_stop_ = false;
     if (!polishes()) return iter;
     double mu = std::max(mu_.value(), options_.reg_min);
     bool moved = false;
+    polish_spent_ = true;
+    polish_settled_ = false;
     polish_taken_ = 0;
     polish_end_ = "its step limit";
     while (polish_taken_ < options_.polish_steps && iter < options_.max_iterations) {
@@ -473,12 +500,12 @@ class DdpSolver {
       });
       if (!descent || !(predicted > kUnresolvable * std::max(1.0, std::abs(cost_)))) {
         polish_end_ = "no descent left in its model";
+        polish_settled_ = true;
         break;
       }
       ++polish_taken_;
       const double trial_cost = record_.timed(&SolvePhaseTimes::line_search_s, [&] {
-        std::copy(polish_.controls().begin(), polish_.controls().end(), polish_trial_.U.begin());
-        problem_.rollout(polish_trial_);
+        polish_.rollout(problem_, derivatives_, traj_, stage().phi, polish_trial_);
         return stageCost(problem_, stage(), polish_trial_);
       });
       line_search_.resetEvaluations(line_search_.evaluations() + 1);
@@ -503,6 +530,10 @@ class DdpSolver {
         mu *= options_.reg_factor;
       }
       completeRecord(record, accept ? 1.0 : 0.0);
+      if (callback_ && !callback_(record)) {
+        polish_callback_stop_ = true;
+        return iter;
+      }
       if (!accept && mu > options_.reg_max) {
         polish_end_ = "regularisation at its maximum";
         break;
@@ -512,12 +543,22 @@ class DdpSolver {
       if (accept && support_.counts().changed == 0 &&
           decrease < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
         polish_end_ = "a step that changed no control";
+        polish_settled_ = true;
         break;
       }
     }
     if (moved) stationarity_ = measuredStationarity();
+    hand_back_ = !polish_settled_ || !(stationarity_ <= options_.stationarity_tolerance);
+    polish_resumed_ = hand_back_;
     return iter;
   }
+  // Whether the polish that just ran leaves the solve unfinished: it ended without settling
+  // the pattern (its step limit, mu at its maximum) or short of the stationarity tolerance.
+  // DDP's iterations then go on from the polished trajectory with the polish spent, under the
+  // stopping rules that wait for the pattern to hold (a frozen solve then stops as stalled or
+  // at the iteration limit, as without the polish; no stop claims what the polish did not
+  // reach).
+  bool polishHandsBack() const { return hand_back_; }
 
   bool clamp() const { return (options_.clamp_controls || box_) && problem_.has_bounds; }
   static bool allFinite(const TrajectoryType& traj) {
@@ -576,7 +617,12 @@ class DdpSolver {
   int settle_changes_;           // changes of the pattern an iteration may make and leave it held
   int pattern_held_ = 0;         // iterations the sparsity pattern has held
   int polish_taken_ = 0;         // support polish steps before the stop (polishSupport)
-  const char* polish_end_ = "";  // what ended them
+  bool polish_spent_ = false;    // the polish has run in this stage (it runs once)
+  bool polish_settled_ = false;  // ... and ended on a settled pattern (no descent, no change)
+  bool hand_back_ = false;       // the polish that just ran leaves the solve unfinished
+  bool polish_resumed_ = false;  // ... and so the iterations went on after it
+  bool polish_callback_stop_ = false;  // the callback stopped the solve in the polish
+  const char* polish_end_ = "";        // what ended them
   int quiet_ = 0;  // iterations in a row whose predicted decrease is below kUnresolvable
   // A decrease, relative to the cost, that a sum of double-precision terms cannot confirm.
   static constexpr double kUnresolvable = 1e-11;

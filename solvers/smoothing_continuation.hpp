@@ -44,10 +44,11 @@ namespace jetddp {
 
 // How one stage's inner loop ended.
 struct StageOutcome {
-  // Handed over to the next stage, stopped the solve, or ran out of iterations.
-  enum End { NextStage, Stopped, OutOfIterations };
+  // Handed over to the next stage, stopped the solve, ran out of iterations, or (inside a
+  // stage only: DdpSolver's support polish handing back) goes on with the stage's iterations.
+  enum End { NextStage, Stopped, OutOfIterations, Resume };
   End end = Stopped;       // which
-  int next_iteration = 0;  // NextStage: the first iteration of the next stage
+  int next_iteration = 0;  // NextStage, Resume: the iteration that comes next
 };
 
 // Runs stage k = 0, 1, ... as run_stage(k, first_iteration) -> StageOutcome until one does not

@@ -135,12 +135,10 @@ struct SolverOptions {
   // cost. It replaces the wait for the pattern to hold there: the pattern the polish ends on is
   // the trajectory-wide model's optimum. Why: DDP's per-knot pieces and linear feedback cut
   // the last steps to 1/32-1/256 (docs/sparse_convergence.md, section 6). Measured on the
-  // cart-pole: every setting converges in <= 250 iterations with >= 98% of its optimum's
-  // zeros (95.4% and up to 319 iterations without); L1 on its optimum (153 exact zeros). Off
-  // by default until it serves every model: the quadrotor (open-loop polish steps on an
-  // unstable flyer, mu 1e-3 alternating with rejections) stops with 381 instead of 390 zeros
-  // in 0.77 s instead of 35 ms.
-  bool polish_support = false;
+  // cart-pole: every setting converges in <= 224 iterations at its optimum's zeros (95.4% and
+  // up to 319 iterations without); L1 on its optimum (153 exact zeros); the quadrotor at 390
+  // of 390 zeros in 136 iterations. false: the stopping rules wait for the pattern to hold.
+  bool polish_support = true;
   int polish_steps = 60;  // polish steps at most (each an iteration)
   // Project each trial control onto [lower, upper] in the forward pass (when the problem
   // has bounds). The backward pass does not know the bounds: the box solvers do.

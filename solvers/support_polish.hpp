@@ -37,7 +37,7 @@
 //   jetddp::SupportPolish<Model> polish(problem.knots);
 //   double predicted;
 //   if (polish.solve(problem, derivatives, traj.U, stage.phi, true, mu, predicted))
-//     ... roll out polish.controls(), accept on the true cost ...
+//     polish.rollout(problem, derivatives, traj, stage.phi, trial);  // then the true cost
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -133,6 +133,34 @@ class SupportPolish {
   // The polished controls U + du of the last solve(), each exactly on the breakpoint or
   // bound it was clipped to (the iterate lives in u, not du, for that).
   const std::vector<Control>& controls() const { return w_; }
+
+  // Rolls the last solve()'s controls out from x0 into `trial` in closed loop around the
+  // linear model's prediction: u_t = w_t + K_t (x_t - X_t - dx_t), clipped to the piece w_t
+  // lies on, with K the gains of M's Riccati pass at w (zero for a held control). Why not the
+  // open-loop w: on an unstable model (the quadrotor) the true states drift from the linear
+  // prediction and the true cost meets M only at a large mu (the polish then alternated
+  // accepted steps at mu 1e-3 with rejected ones at 1e-4); the feedback keeps the states near
+  // the prediction, and the clipping keeps each control on the piece the polish chose (a
+  // held zero stays exactly zero). On a linear model this is the open-loop w exactly.
+  void rollout(const ShootingProblem<Model>& problem, const TrajectoryDerivatives<Model>& d,
+               const typename ShootingProblem<Model>::TrajectoryType& traj,
+               const KinkedLoss<NU>& phi, typename ShootingProblem<Model>::TrajectoryType& trial) {
+    using Space = typename Traits::StateSpace;
+    classify(problem, d, traj.U, phi);
+    const bool gains = newtonDirection(problem, d);
+    const int last = problem.knots - 1;
+    trial.X[0] = problem.x0;
+    for (int t = 0; t < last; ++t) {
+      const std::size_t s = static_cast<std::size_t>(t);
+      Control u = w_[s];
+      if (gains) {
+        const Tangent e = Space::difference(traj.X[s], trial.X[s]) - dx_[s];
+        u = (u + K_[s] * e).cwiseMax(lo_[s]).cwiseMin(hi_[s]);
+      }
+      trial.U[s] = u;
+      trial.X[s + 1] = problem.model.step(trial.X[s], u, problem.dt);
+    }
+  }
 
  private:
   static constexpr int kMaxInner = 50;

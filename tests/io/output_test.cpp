@@ -97,10 +97,12 @@ TEST(Summarize, UserProblemGetsTheSummaryFields) {
   EXPECT_NEAR(s.task_cost + s.control_cost, r.cost, 1e-12 * std::max(1.0, r.cost));
   EXPECT_EQ(s.state_names, (std::vector<std::string>{"position", "speed"}));
   EXPECT_EQ(s.umax, std::vector<double>{4.0});
-  // Zeros count deviations from the loss's reference (0.5), not from 0.
+  // Zeros count deviations from the loss's reference (0.5), not from 0, in the well
+  // [0.5 - 1e-3, 0.5 + 1e-3] as the loss places its edges: the support polish sets controls
+  // exactly on 0.5 + 1e-3, which is 0.501 while 0.501 - 0.5 exceeds 1e-3 by an ulp.
   std::size_t near_reference = 0, exactly = 0;
   for (const auto& u : solver.solution().U) {
-    near_reference += std::abs(u[0] - 0.5) <= 1e-3;
+    near_reference += u[0] >= 0.5 - 1e-3 && u[0] <= 0.5 + 1e-3;
     exactly += u[0] == 0.5;
   }
   EXPECT_EQ(s.zero_controls, near_reference);

@@ -73,7 +73,7 @@ def test_history_is_a_structured_array_of_the_iterations_file(cli, tmp_path):
     r = jetddp.solve(jetddp.cartpole())
     assert list(r.history.dtype.names) == HISTORY_COLUMNS
     assert r.history.dtype["iteration"] == np.int64 and r.history.dtype["cost"] == np.float64
-    assert len(r.history) == r.iterations == 266
+    assert len(r.history) == r.iterations == 208
     assert r.history["iteration"][0] == 1 and (np.diff(r.history["iteration"]) > 0).all()
     subprocess.run([cli, "solve", "--out", str(tmp_path)], check=True, capture_output=True)
     file = np.genfromtxt(tmp_path / "iterations.csv", delimiter=",", names=True)
@@ -125,10 +125,12 @@ def test_bad_input_raises_value_error_with_the_program_message(program_error):
 def test_callback_sees_every_iteration_and_can_stop_the_solve():
     seen = []
     r = jetddp.solve(jetddp.cartpole(), callback=lambda rec: seen.append(rec))
-    # Every record but the last, the stopping test's (no step taken), is a callback's.
-    assert len(seen) == len(r.history) - 1 and set(seen[0]) == set(HISTORY_COLUMNS)
+    # Every record is a callback's but a last one where the stopping test took no step and no
+    # support polish came after it (the default cart-pole's polish: every record seen).
+    assert len(r.history) - 1 <= len(seen) <= len(r.history)
+    assert set(seen[0]) == set(HISTORY_COLUMNS)
     for name in HISTORY_COLUMNS:
-        np.testing.assert_array_equal([s[name] for s in seen], r.history[name][:-1], name)
+        np.testing.assert_array_equal([s[name] for s in seen], r.history[name][:len(seen)], name)
     for solver in ("boxfddp", "ddp", "lbfgs"):
         stopped = jetddp.solve(jetddp.cartpole(), solver=solver,
                                callback=lambda rec: rec["iteration"] >= 7)

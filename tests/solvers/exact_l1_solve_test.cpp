@@ -52,20 +52,23 @@ TEST(ExactL1, BoxFddpConvergesWithExactZeros) {
   expectSwungUp(exact);
   EXPECT_EQ(exact.result.status, SolverStatus::Converged) << exact.result.message;
   EXPECT_LE(exact.result.stationarity, 0.05);
-  // Measured: 293 iterations, cost 0.32820, 132 of 199 controls exactly 0.0 (the best known
-  // optimum has 133: bench/best_known_costs.csv).
-  EXPECT_LE(exact.result.iterations, 350);
-  EXPECT_GE(exact.exact_zeros, 129u);
+  // Measured: 209 iterations, cost 0.3281592, 153 of 199 controls exactly 0.0 (the support
+  // polish ends on the optimum: bench/best_known_costs.csv).
+  EXPECT_LE(exact.result.iterations, 250);
+  EXPECT_GE(exact.exact_zeros, 150u);
   EXPECT_EQ(exact.near_zeros, 0u);
   // Without the continuation the exact loss still keeps its zeros exact, but the solve enters
-  // a worse basin and crawls: the pattern never settles in 1000 iterations (measured 0.467,
-  // 106 exact zeros), and the stop says so instead of calling it converged.
+  // a worse basin. It used to crawl there (the pattern never settled in 1000 iterations); the
+  // support polish runs to its step limit, hands back, and DDP's iterations then settle the
+  // pattern: converged, honestly, at that basin's optimum (measured 130 iterations, 0.3810,
+  // 130 exact zeros), 16% above the continuation's.
   const Outcome cold = solveL1(SolverKind::BoxFddp, LossModel::Auto);
   EXPECT_EQ(cold.near_zeros, 0u);
   EXPECT_GE(cold.exact_zeros, 80u);
-  EXPECT_NE(cold.result.status, SolverStatus::Converged);
-  EXPECT_NE(cold.result.message.find("sparsity pattern still changing"), std::string::npos)
+  EXPECT_EQ(cold.result.status, SolverStatus::Converged) << cold.result.message;
+  EXPECT_NE(cold.result.message.find("DDP iterations went on after it"), std::string::npos)
       << cold.result.message;
+  EXPECT_GT(cold.result.cost, 1.1 * exact.result.cost);
   // The Taylor model of |u| (flat, floored) leaves no exact zero and a higher cost.
   const Outcome taylor = solveL1(SolverKind::BoxFddp, LossModel::Taylor);
   EXPECT_EQ(taylor.exact_zeros, 0u);

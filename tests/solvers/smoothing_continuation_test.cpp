@@ -1,10 +1,11 @@
 // The smoothing continuation (SolverOptions::smoothing_stages) with the recommended cart-pole
-// options: the seven sparse settings of docs/sparse_convergence.md reach their best known
-// optimum (bench/best_known_costs.csv, scripts/best_known.py: the lowest cost of every solver and
-// setting with 5000 iterations, and its zeros) within 0.1% of its cost and with at least 95% of
-// its zeros (exact ones for L1), converged, in at most 330 iterations; the paper's settings do
-// not. Also: the smoothed copies of each loss keep its far-field slope, stages
-// leave no trace in the reported cost, and warm starts skip the continuation.
+// options (the support polish included): the seven sparse settings of
+// docs/sparse_convergence.md reach their best known optimum (bench/best_known_costs.csv,
+// scripts/best_known.py: the lowest cost of every solver and setting with 5000 iterations, and
+// its zeros) within 0.1% of its cost and with at least 97% of its zeros (exact ones for L1),
+// converged, in at most 250 iterations; the paper's settings do not. Also: the smoothed copies of
+// each loss keep its far-field slope, stages leave no trace in the reported cost, and warm starts
+// skip the continuation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,10 +27,10 @@ struct Setting {
 
 // The best known costs, rounded up in the 5th digit (the table holds them in full).
 const Setting kSettings[] = {
-    {LossKind::Huber, 25.0, 0.32815, 153},      {LossKind::Huber, 7.0, 0.091936, 152},
-    {LossKind::SmoothL1, 0.023, 0.30192, 153},  {LossKind::SmoothL1, 0.01, 0.13133, 152},
+    {LossKind::Huber, 25.0, 0.32815, 153},      {LossKind::Huber, 7.0, 0.091936, 153},
+    {LossKind::SmoothL1, 0.023, 0.30192, 153},  {LossKind::SmoothL1, 0.01, 0.13133, 153},
     {LossKind::PseudoHuber, 25.0, 0.32814, 90}, {LossKind::PseudoHuber, 9.0, 0.11820, 90},
-    {LossKind::L1, 0.025, 0.32818, 133},
+    {LossKind::L1, 0.025, 0.32816, 153},
 };
 
 CartPoleProblem problemOf(const Setting& s) {
@@ -45,13 +46,13 @@ TEST(SmoothingContinuation, EverySparseSettingReachesItsBestKnownOptimum) {
     const SolverResult& r = solver.solve();
     const std::string what = to_string(s.loss) + " " + std::to_string(s.lambda);
     EXPECT_EQ(r.status, SolverStatus::Converged) << what << ": " << r.message;
-    // Measured 132-319 iterations (docs/sparse_convergence.md).
-    EXPECT_LE(r.iterations, 330) << what;
+    // Measured 133-224 iterations (docs/sparse_convergence.md, section 6).
+    EXPECT_LE(r.iterations, 250) << what;
     EXPECT_LE(r.cost, s.best_known * 1.001) << what;
     int zeros = 0;
     for (const auto& u : solver.solution().U)
       zeros += (s.loss == LossKind::L1 ? u[0] == 0.0 : std::abs(u[0]) <= 1e-3) ? 1 : 0;
-    EXPECT_GE(zeros, 0.95 * s.zeros) << what;
+    EXPECT_GE(zeros, 0.97 * s.zeros) << what;
     const Eigen::Vector4d& x = solver.solution().X.back();
     EXPECT_NEAR(x[1], M_PI, 1e-2) << what;
     // The reported cost is the problem's own, not a smoothed stage's.
