@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "losses/sparsity.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/quadrotor_flight.hpp"
 #include "problems/satellite_tracking.hpp"
@@ -64,7 +65,8 @@ const std::map<std::string, BestKnown>& bestKnown() {
   return table;
 }
 
-// `reference`: the loss's u_ref (zeros count |u - u_ref| <= beta); zero unless given.
+// `reference`: the loss's u_ref (zeros count |u - u_ref| <= beta, in u: losses/sparsity.hpp's
+// inZeroWell); zero unless given.
 template <class Problem, class Loss>
 void solveAndReport(benchmark::State& state, const std::string& setting, const Problem& problem,
                     const jetddp::SolverOptions& options, const Loss& loss,
@@ -82,7 +84,7 @@ void solveAndReport(benchmark::State& state, const std::string& setting, const P
     for (int i = 0; i < u.size(); ++i) {
       const double e = u[i] - reference[i];
       exact += e == 0.0 ? 1 : 0;
-      within += std::abs(e) <= loss.beta()[i] ? 1 : 0;
+      within += jetddp::inZeroWell(u[i], reference[i], loss.beta()[i]) ? 1 : 0;
     }
   state.counters["iterations"] = result.iterations;
   state.counters["cost"] = result.cost;

@@ -12,11 +12,15 @@
 //   regularization_schedule.hpp    mu and its schedule
 //   solve_record.hpp               the history, the result and its message
 //   support_tracker.hpp            exact zeros and bound contacts per iteration
+//   support_polish.hpp             the end of a sparse solve: projected Newton over the loss's
+//                                  pieces for the whole trajectory (Bertsekas 1982)
 //
 // An iteration (iterateStage): derivatives; the backward pass, raising mu until it succeeds; the
 // stop on the model's decrease; the line search; mu's schedule; the stop on the cost change once
-// the sparsity pattern has held for settle_iterations iterations (settle_support). `converged`
-// needs stationarity <= its tolerance. All buffers are fixed-size Eigen objects allocated once in
+// the sparsity pattern has held for settle_iterations iterations (settle_support). Where the
+// loss is kept exact either stop first runs the support polish (polish_support), which settles
+// the pattern itself or hands back to the iterations. `converged` needs stationarity <= its
+// tolerance. All buffers are fixed-size Eigen objects allocated once in
 // the constructor; an iteration allocates nothing (tests/solvers/no_allocation_test.cpp checks it).
 //
 //   jetddp::SolverOptions o;  o.kind = jetddp::SolverKind::Fddp;
@@ -499,8 +503,9 @@ class DdpSolver {
         return polish_.solve(problem_, derivatives_, traj_.U, stage().phi, clamp(), mu, predicted);
       });
       if (!descent || !(predicted > kUnresolvable * std::max(1.0, std::abs(cost_)))) {
-        polish_end_ = "no descent left in its model";
-        polish_settled_ = true;
+        polish_end_ = polish_.complete() ? "no descent left in its model"
+                                         : "its model's inner iteration limit";
+        polish_settled_ = polish_.complete();
         break;
       }
       ++polish_taken_;
@@ -539,8 +544,10 @@ class DdpSolver {
         break;
       }
       if (accept && !computeDerivatives()) break;
-      // Done when a step changes no control's state and the cost by less than the tolerance.
-      if (accept && support_.counts().changed == 0 &&
+      // Done when a step of a complete inner solve changes no control's state and the cost by
+      // less than the tolerance (a truncated one may change none and still be far from M's
+      // minimum).
+      if (accept && support_.counts().changed == 0 && polish_.complete() &&
           decrease < options_.cost_tolerance * std::max(1.0, std::abs(cost_))) {
         polish_end_ = "a step that changed no control";
         polish_settled_ = true;

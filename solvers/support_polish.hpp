@@ -83,12 +83,17 @@ class SupportPolish {
              const std::vector<Control>& U, const KinkedLoss<NU>& phi, bool bounded, double mu,
              double& predicted) {
     mu_ = mu;
+    complete_ = true;
     bounded_ = bounded && problem.has_bounds;
     std::copy(U.begin(), U.end(), w_.begin());
     const double start = objective(d, U, phi, w_);
     double value = start;
     int stalled = 0;
-    for (int iter = 0; iter < kMaxInner; ++iter) {
+    for (int iter = 0;; ++iter) {
+      if (iter == kMaxInner) {
+        complete_ = false;
+        break;
+      }
       const double residual = classify(problem, d, U, phi);
       if (residual <= kTolerance * scale_) break;
       // A free control on the edge of its piece whose Newton step leaves the piece is held
@@ -133,6 +138,11 @@ class SupportPolish {
   // The polished controls U + du of the last solve(), each exactly on the breakpoint or
   // bound it was clipped to (the iterate lives in u, not du, for that).
   const std::vector<Control>& controls() const { return w_; }
+  // Whether the last solve() ended on its own test (M minimised to its tolerance, no descent
+  // direction, or round-off steps only), not at its limit of kMaxInner inner iterations: only
+  // then does a polish step that changed no control, or a model that promises nothing, say the
+  // pattern has settled (truncated, the inner steps to the first breakpoint may promise 1e-12).
+  bool complete() const { return complete_; }
 
   // Rolls the last solve()'s controls out from x0 into `trial` in closed loop around the
   // linear model's prediction: u_t = w_t + K_t (x_t - X_t - dx_t), clipped to the piece w_t
@@ -339,6 +349,7 @@ class SupportPolish {
   std::vector<Tangent> dx_;
   Eigen::LLT<Eigen::Matrix<double, NU, NU>> llt_;
   double mu_ = 0.0, scale_ = 1.0;
+  bool complete_ = true;  // the last solve ended on its own test
   bool bounded_ = false;  // the controls keep [lower, upper]
 };
 
