@@ -131,6 +131,7 @@ def cartpole_claims(data):
     # A3: artefacts at small lambda, removed by a larger one.
     profile_rows, levels = [], []
     all_ok = True
+    tuned_huber_zeros = None
     for loss, (small, tuned) in {"huber": ("1", "25"), "pseudohuber": ("1", "25"),
                                  "smoothl1": ("0.001", "0.023")}.items():
         s_sum, s_u = read_solve(os.path.join(data, "cartpole_profile_%s_%s" % (loss, small)))
@@ -138,6 +139,8 @@ def cartpole_claims(data):
         if s_sum is None or t_sum is None:
             continue
         rs, rt = reversals(s_u, 1e-3), reversals(t_u, 1e-3)
+        if loss == "huber":
+            tuned_huber_zeros = t_sum["zero_controls"]
         profile_rows.append("%s lambda %s: task cost %s, %d zeros, %d reversals; lambda %s: task cost %s, "
                             "%d zeros, %d reversals" % (LABEL[loss], small, g(s_sum["task_cost"]), s_sum["zero_controls"], rs,
                                                        tuned, g(t_sum["task_cost"]), t_sum["zero_controls"], rt))
@@ -157,6 +160,13 @@ def cartpole_claims(data):
                          "belonged to stops before the pattern had settled, at higher costs (Huber lambda 1, measured: "
                          "0.013209 with 24 zeros and 35 reversals at the old stop, 0.013138 with 152 zeros and 3 "
                          "reversals now; that solve still changes 2 controls at its 1000-iteration limit).")
+        if tuned_huber_zeros is not None:
+            notes.append("Our cart-pole counts moved with the support polish, on by default (docs/sparse_convergence.md, "
+                         "section 6): a sparse solve whose loss is kept exact now ends on its optimum's pattern, "
+                         "not near it. Huber lambda 25 ends with %d zeros (146 before, at the stop of section 3, "
+                         "at a 0.01%% higher cost); every kinked cart-pole optimum we know has 153. The paper "
+                         "counted zeros at its own stops, so its counts belong to patterns that had not settled."
+                         % tuned_huber_zeros)
         notes.append("Our tuned cart-pole task costs (%s to %s) lie in the range Crocoddyl's "
                      "BoxFDDP reaches on the same problem (3e-5 to 4e-4), above the paper's 1e-4; the small-lambda ones (%s to "
                      "%s) sit %s the paper's 1e-5 level." % (g(min(b for _, b in levels), 2), g(max(b for _, b in levels), 2),
