@@ -135,9 +135,6 @@ class SupportPolish {
     return start - value > 0.0;
   }
 
-  // The polished controls U + du of the last solve(), each exactly on the breakpoint or
-  // bound it was clipped to (the iterate lives in u, not du, for that).
-  const std::vector<Control>& controls() const { return w_; }
   // Whether the last solve() ended on its own test (M minimised to its tolerance, no descent
   // direction, or round-off steps only), not at its limit of kMaxInner inner iterations: only
   // then does a polish step that changed no control, or a model that promises nothing, say the
@@ -343,6 +340,8 @@ class SupportPolish {
     return true;
   }
 
+  // w_: the iterate U + du, kept in u (not du) so that a control clipped onto a breakpoint or
+  // bound sits exactly on it; the others are the inner method's per-knot work buffers.
   std::vector<Control> w_, trial_, p_, g_, a_, lo_, hi_, k_;
   std::vector<Eigen::Matrix<double, NU, NDX>> K_;
   std::vector<Eigen::Matrix<bool, NU, 1>> held_;
