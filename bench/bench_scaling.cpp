@@ -2,7 +2,8 @@
 // knots, the cart-pole at 100 .. 6400) and with the state (a joint-space double integrator of
 // 6, 12, 24 and 38 coordinates: 12 .. 76 states, as many controls, 50 knots, Huber controls).
 // Each run solves from zero controls for 10 iterations, stopping rules off; `per_iteration` is
-// wall time per iteration (derivatives, backward pass, rollouts). A DDP iteration is linear in
+// wall time per iteration (derivatives, backward pass, rollouts), `rollouts_per_iteration` the
+// line search's trials per iteration. A DDP iteration is linear in
 // the horizon and cubic in the state at worst (the backward pass's products);
 // scripts/plot_scaling.py fits the log-log slopes and draws docs/images/scaling.png:
 //

@@ -80,19 +80,27 @@ void forEachKnotBlock(int n, int blocks, const Body& body) {
 
 // One loop over the knots, run again and again (each iteration's derivatives): its first run is
 // on the calling thread and timed, and later runs use as many threads as that work pays for,
-// one per `min_work_s` seconds of it, up to `threads`. A region costs a few microseconds (4-5
-// on a 2-core virtual machine with the pool's threads spinning, 20-80 once they sleep): with
-// the default 20 us the cart-pole's 100 knots of derivatives (12 us in all) stay on one
-// thread, the satellite's 1400 (7 ms) use every core; 0 splits every loop. The choice changes
+// one per `min_work_s` seconds of it, up to `threads`, and only if each knot took at least
+// `min_knot_s`. A region costs a few microseconds (4-5 on a 2-core virtual machine with the
+// pool's threads spinning, 20-80 once they sleep): with the default 20 us the cart-pole's 100
+// knots of derivatives (12 us in all) stay on one thread, the satellite's 1400 (5-7 ms) use
+// every core. Why the per-knot floor: a knot computed on another core is read by the backward
+// pass on this one, a few cache-line transfers each, which cheap knots do not repay (measured,
+// 2 threads against 1: the cart-pole's 0.055 us knots 1.6x slower per iteration at 1600 to
+// 6400 knots, the quadrotor's 0.8 us knots 12-18% slower per solve; the satellite's 3.8 us
+// knots 0.68x). 0 for min_work_s splits every loop, whatever its knots. The choice changes
 // which thread computes a knot, never what is computed.
 class KnotLoop {
  public:
   // s: the default of SolverOptions::thread_min_work_s.
   static constexpr double kDefaultMinWork = 20e-6;
+  // s: the default of SolverOptions::thread_min_knot_work_s.
+  static constexpr double kDefaultMinKnotWork = 2e-6;
 
   // threads as SolverOptions::threads (0: the cores available).
-  explicit KnotLoop(int threads, double min_work_s = kDefaultMinWork)
-      : threads_(resolvedKnotThreads(threads)), min_work_s_(min_work_s) {}
+  explicit KnotLoop(int threads, double min_work_s = kDefaultMinWork,
+                    double min_knot_s = kDefaultMinKnotWork)
+      : threads_(resolvedKnotThreads(threads)), min_work_s_(min_work_s), min_knot_s_(min_knot_s) {}
 
   // body(i) for i = 0 .. n-1, split over the threads when the first run says it pays.
   template <class Body>
@@ -102,9 +110,12 @@ class KnotLoop {
     body(0, n);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    blocks_ = min_work_s_ > 0.0
-                  ? std::max(1, static_cast<int>(std::min<double>(threads_, seconds / min_work_s_)))
-                  : threads_;
+    if (min_work_s_ <= 0.0)
+      blocks_ = threads_;
+    else if (seconds < min_knot_s_ * n)
+      blocks_ = 1;
+    else
+      blocks_ = std::max(1, static_cast<int>(std::min<double>(threads_, seconds / min_work_s_)));
   }
   // Threads of the runs after the first (0 before it).
   int blocks() const { return blocks_; }
@@ -112,6 +123,7 @@ class KnotLoop {
  private:
   int threads_;
   double min_work_s_;
+  double min_knot_s_;
   int blocks_ = 0;
 };
 

@@ -80,7 +80,7 @@ class DdpSolver {
         traj_(problem_.knots),
         zero_guess_(problem_.knots),
         derivatives_(problem_.knots, variant_.second_order, options_.threads,
-                     options_.thread_min_work_s),
+                     options_.thread_min_work_s, options_.thread_min_knot_work_s),
         backward_(problem_.knots, options_.threads),
         line_search_(problem_.knots, options_.threads, options_.thread_min_work_s),
         polish_(problem_.knots),

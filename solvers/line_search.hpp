@@ -15,9 +15,10 @@
 // partial cost rules it out. The accepted trial becomes the trajectory (swapped, no copy).
 //
 // Trials in pairs (threads >= 2, SolverOptions::threads): a rollout is a recursion over the
-// knots and cannot be split, but two step lengths can be tried at once. Where a rollout takes
-// at least 5 thread_min_work_s (100 us by default; the first one is timed: the satellite's 1400
-// knots, 0.3 ms, not its 100-knot MPC window's 23 us or the cart-pole's 7 us), alpha and alpha / 2
+// knots and cannot be split, but two step lengths can be tried at once. Where the knots'
+// derivatives split over threads (heavy knots, KnotLoop) and a rollout takes at least 5
+// thread_min_work_s (100 us by default; the first one is timed: the satellite's 1400 knots,
+// 0.3 ms, not its 100-knot MPC window's 23 us or the cart-pole's 7 us), alpha and alpha / 2
 // are rolled out together, on two threads, and examined in that order: the step taken is the one
 // the serial search takes, bit for bit, and `evaluations` counts the trials the rule examined (not
 // the second of a pair whose first was accepted), so it does not depend on the thread count either.
@@ -87,7 +88,7 @@ class LineSearch {
     double alpha = 1.0;
     for (int i = 0; i < options.line_search_steps;) {
       const int count = pairs_ && i + 1 < options.line_search_steps ? 2 : 1;
-      rollOut(count, alpha, trial);
+      rollOut(count, alpha, trial, derivatives.splitsKnots());
       for (int j = 0; j < count; ++j, ++i, alpha *= 0.5) {
         ++evaluations_;
         const Trial& out = outcomes_[j];
@@ -130,9 +131,14 @@ class LineSearch {
   };
 
   // trial(j, alpha / 2^j) for j < count: one trial on the calling thread (the first complete
-  // one timed, to decide whether pairs pay), two on two threads.
+  // one timed, to decide whether pairs pay), two on two threads. knots_split: the derivatives'
+  // knot loop splits (its knots are heavy enough, KnotLoop). Why pairs need it too: the
+  // second trial reads this iteration's gains on the other core and, when it is taken,
+  // leaves the trajectory there, cache lines that the next backward pass writes and reads
+  // back; on cheap knots that costs more than the rollout saves (the cart-pole at 6400
+  // knots, rollouts of 130 us: 2.0 against 1.4 ms per iteration with pairs, bench_scaling).
   template <class RunTrial>
-  void rollOut(int count, double alpha, const RunTrial& trial) {
+  void rollOut(int count, double alpha, const RunTrial& trial, bool knots_split) {
     if (count == 1) {
       if (decided_) return trial(0, alpha);
       const auto start = std::chrono::steady_clock::now();
@@ -142,7 +148,7 @@ class LineSearch {
       // A trial abandoned early (its partial cost ruled it out) does not measure a rollout.
       if (!std::isfinite(outcomes_[0].cost)) return;
       decided_ = true;
-      pairs_ = threads_ >= 2 && seconds >= kPairWork * min_work_s_;
+      pairs_ = threads_ >= 2 && knots_split && seconds >= kPairWork * min_work_s_;
       return;
     }
     // Two blocks of one trial each, on two threads (knot_parallel.hpp: one thread inside a

@@ -53,6 +53,7 @@ void forEachSolverOption(F&& f) {
   f("max_time_s", &SolverOptions::max_time_s);
   f("threads", &SolverOptions::threads);
   f("thread_min_work_s", &SolverOptions::thread_min_work_s);
+  f("thread_min_knot_work_s", &SolverOptions::thread_min_knot_work_s);
 }
 
 // "max_iterations, gradient_tolerance, ...": the names, for messages and help.

@@ -155,6 +155,9 @@ struct SolverOptions {
   // first run is timed; knot_parallel.hpp, KnotLoop): a parallel region costs microseconds.
   // 0 splits every loop over `threads` threads.
   double thread_min_work_s = KnotLoop::kDefaultMinWork;
+  // ... and only when its knots took at least this long each (cheap knots cost more in the
+  // transfers to the core that reads them than they save: KnotLoop).
+  double thread_min_knot_work_s = KnotLoop::kDefaultMinKnotWork;
   // Print one line per iteration here when set.
   std::ostream* log = nullptr;
 
@@ -201,6 +204,7 @@ struct SolverOptions {
     require(threads >= 0 && threads <= kMaxKnotThreads, "SolverOptions: threads must be in [0, ",
             kMaxKnotThreads, "] (0: the cores available), got ", threads);
     finiteNonNegative(thread_min_work_s, "thread_min_work_s");
+    finiteNonNegative(thread_min_knot_work_s, "thread_min_knot_work_s");
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
             line_search_steps);
     require(armijo_fraction > 0.0 && armijo_fraction < 1.0,

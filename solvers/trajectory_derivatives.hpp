@@ -52,11 +52,12 @@ class TrajectoryDerivatives {
 
   // second_order: also the tensors f_zz of full DDP (InvalidInput for a model too large for them).
   TrajectoryDerivatives(int knots, bool second_order, int threads = 1,
-                        double thread_min_work_s = KnotLoop::kDefaultMinWork)
+                        double thread_min_work_s = KnotLoop::kDefaultMinWork,
+                        double thread_min_knot_work_s = KnotLoop::kDefaultMinKnotWork)
       : knots_(static_cast<std::size_t>(knots - 1)),
         gaps_(static_cast<std::size_t>(knots), Traits::Tangent::Zero()),
         finite_(static_cast<std::size_t>(knots - 1), 1),
-        loop_(threads, thread_min_work_s),
+        loop_(threads, thread_min_work_s, thread_min_knot_work_s),
         done_(new std::atomic<int>[static_cast<std::size_t>(knots - 1)]) {
     for (int t = 0; t < knots - 1; ++t) done_[static_cast<std::size_t>(t)].store(0);
     require(!second_order || Dynamics::kSecondOrderAvailable,
@@ -144,6 +145,9 @@ class TrajectoryDerivatives {
     return true;
 #endif
   }
+
+  // Whether the knot loop runs on several threads (after its first, timed run: KnotLoop).
+  bool splitsKnots() const { return loop_.blocks() >= 2; }
 
   // Knot t's derivatives (the last computation's).
   const Knot& knot(int t) const { return knots_[static_cast<std::size_t>(t)]; }

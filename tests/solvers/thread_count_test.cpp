@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <vector>
 
@@ -169,6 +170,27 @@ TEST(KnotLoop, FirstRunOnCallerThenFixedBlocksOnDistinctThreads) {
 #else
   ASSERT_EQ(blocks.size(), 1u);
 #endif
+}
+
+// The work decides: a loop whose first run exceeds the total floor splits only when each knot
+// also took the per-knot floor (cheap knots stay on the calling thread, KnotLoop's header).
+TEST(KnotLoop, SplitsOnlyWhenEachKnotTakesItsFloor) {
+  const auto busy = [](int begin, int end) {  // about 20 us a knot
+    for (int t = begin; t < end; ++t) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+      while (std::chrono::steady_clock::now() < until) {
+      }
+    }
+  };
+  KnotLoop cheap_knots(2, 1e-6, 1.0);  // 1 s a knot: never reached
+  cheap_knots.run(10, busy);
+  EXPECT_EQ(cheap_knots.blocks(), 1);
+  KnotLoop heavy_knots(2, 1e-6, 1e-6);
+  heavy_knots.run(10, busy);
+  EXPECT_EQ(heavy_knots.blocks(), 2);
+  KnotLoop forced(2, 0.0, 1.0);  // min_work_s 0 splits every loop, whatever its knots
+  forced.run(10, [](int, int) {});
+  EXPECT_EQ(forced.blocks(), 2);
 }
 
 // An exception in a block reaches the caller (it may not leave a parallel region).
