@@ -105,6 +105,7 @@ struct SolvePhaseTimes {
   double stationarity_s = 0.0;  // the projected gradient's costate recursion
   int backward_passes = 0;      // with the regularisation's retries
   int rollouts = 0;             // line-search trials (SolverResult::evaluations less the first)
+  int side_by_side = 0;  // trials rolled out two side by side on one thread (line_search.hpp)
 };
 
 // What a solve returns: how it ended and why, its cost and measures, and its history.

@@ -19,8 +19,12 @@ struct HuberLoss : UnitWellLossTraits<HuberLoss> {
   static constexpr const char* kName = "huber";
   // l(x; beta).
   static double value(double x, double beta) {
+    // min(|x|, beta) (|x| - min / 2) is both pieces, bit for bit (a - a / 2 is exact), with no
+    // branch: which piece a control is on varies along the knots, and in the rollouts the
+    // mispredicted branch cost more than the arithmetic (bench_cartpole_solvers).
     const double a = x < 0.0 ? -x : x;
-    return a <= beta ? 0.5 * x * x : beta * (a - 0.5 * beta);
+    const double m = a < beta ? a : beta;
+    return m * (a - 0.5 * m);
   }
   // l'(x; beta).
   static double gradient(double x, double beta) {

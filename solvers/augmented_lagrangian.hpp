@@ -237,6 +237,7 @@ class AugmentedLagrangianSolver {
     result_.phases.stationarity_s += inner.phases.stationarity_s;
     result_.phases.backward_passes += inner.phases.backward_passes;
     result_.phases.rollouts += inner.phases.rollouts;
+    result_.phases.side_by_side += inner.phases.side_by_side;
   }
 
   Problem problem_;

@@ -250,6 +250,7 @@ class DdpSolver {
         return line_search_.search(problem_, stage(), backward_, derivatives_, traj_, cost_,
                                    feasible_, clamp(), nonnegative_cost_, dg_, dq_, options_);
       });
+      record_.countSideBySide(step.side_by_side);
       if (step.alpha > 0.0) {
         record.step_expected = step.expected;
         record.step_actual = step.decrease;

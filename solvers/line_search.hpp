@@ -23,6 +23,18 @@
 // the serial search takes, bit for bit, and `evaluations` counts the trials the rule examined (not
 // the second of a pair whose first was accepted), so it does not depend on the thread count either.
 //
+// Trials side by side (one thread, or where pairs on threads do not pay): a rollout waits on
+// its own chain of knots (x_{t+1} needs x_t: the cart-pole's sincos and division), and the
+// core has room for a second, independent chain; alpha and alpha / 2 rolled out knot by knot
+// in one loop, each with its own arithmetic unchanged, take 1.4 times one rollout on the
+// cart-pole (two on the satellite, the quadrotor 1.7, Valkyrie 2: their knots fill the core).
+// So, where a second trial is likely (after a rejected one, or from the start when the last
+// search took no full step), the pair is rolled out side by side when it was measured at
+// most SolverOptions::interleave_max_ratio (1.5) times the fastest single rollout (three
+// of each timed, the first searches). Examined in the same order as above: the same step,
+// bit for bit, and the same count (docs/threads.md: how the bits were kept). Measured
+// (bench_cartpole_solvers, boxfddp_huber): 48.3 against 45.4 us per iteration.
+//
 //   jetddp::LineSearch<Model> ls(problem.knots, options.threads, options.thread_min_work_s);
 //   const auto step = ls.search(problem, stage, backward, derivatives, traj, cost, feasible,
 //                               clamp, nonnegative, dg, dq, options);
@@ -46,6 +58,7 @@ struct LineSearchStep {
   double alpha = 0.0;     // the step length
   double decrease = 0.0;  // J before minus J after
   double expected = 0.0;  // the model's decrease for that step
+  int side_by_side = 0;   // trials rolled out side by side in pairs (file header)
 };
 
 // The forward pass and its backtracking of the file header, trial buffers made once.
@@ -74,21 +87,35 @@ class LineSearch {
     // control across a breakpoint either.
     const bool within_pieces =
         stage.subproblem == StepSubproblemKind::Kinked && options.steps_within_pieces;
-    const auto trial = [&](int j, double alpha) {
-      // On a feasible trajectory the expected decrease is known before the rollout, and
-      // with a non-negative cost a partial sum above the acceptance bound rejects the step.
-      const double model_decrease = alpha * (dg + 0.5 * alpha * dq);
-      const double reject_above = feasible && nonnegative_cost && model_decrease > 0.0
-                                      ? cost - options.armijo_fraction * model_decrease
-                                      : INFINITY;
-      Trial& out = outcomes_[j];
-      out.cost = forwardPass(problem, stage, backward, derivatives, traj, trials_[j], out.dv,
-                             feasible, clamp, within_pieces, alpha, reject_above);
+    // Trials j0 .. j0 + count - 1 at alpha, alpha / 2, side by side on this thread.
+    const auto trials = [&](int j0, int count, double alpha) {
+      double alphas[2], reject_above[2], costs[2], dvs[2];
+      TrajectoryType* outs[2];
+      for (int j = 0; j < count; ++j) {
+        alphas[j] = j == 0 ? alpha : 0.5 * alpha;
+        // On a feasible trajectory the expected decrease is known before the rollout, and
+        // with a non-negative cost a partial sum above the acceptance bound rejects the step.
+        const double model_decrease = alphas[j] * (dg + 0.5 * alphas[j] * dq);
+        reject_above[j] = feasible && nonnegative_cost && model_decrease > 0.0
+                              ? cost - options.armijo_fraction * model_decrease
+                              : INFINITY;
+        outs[j] = &trials_[j0 + j];
+      }
+      const RolloutContext context{problem, stage,    backward, derivatives,
+                                   traj,    feasible, clamp,    within_pieces};
+      forwardPasses(context, count, outs, alphas, reject_above, costs, dvs);
+      for (int j = 0; j < count; ++j) outcomes_[j0 + j] = Trial{costs[j], dvs[j]};
     };
     double alpha = 1.0;
     for (int i = 0; i < options.line_search_steps;) {
-      const int count = pairs_ && i + 1 < options.line_search_steps ? 2 : 1;
-      rollOut(count, alpha, trial, derivatives.splitsKnots());
+      const bool side_by_side = !pairs_ && sideBySide(i, options.interleave_max_ratio);
+      const int count = (pairs_ || side_by_side) && i + 1 < options.line_search_steps ? 2 : 1;
+      if (side_by_side && count == 2) {
+        sideBySidePair(alpha, trials, options.interleave_max_ratio);
+        step.side_by_side += 2;
+      } else {
+        rollOut(count, alpha, trials, derivatives.splitsKnots());
+      }
       for (int j = 0; j < count; ++j, ++i, alpha *= 0.5) {
         ++evaluations_;
         const Trial& out = outcomes_[j];
@@ -101,6 +128,7 @@ class LineSearch {
           std::swap(traj.U, trials_[j].U);
           step.decrease = actual;
           step.alpha = alpha;
+          last_alpha_ = alpha;
           step.expected = expected;
           cost = out.cost;
           // A full step closes every gap: the rollout is then the true nonlinear one.
@@ -109,6 +137,7 @@ class LineSearch {
         }
       }
     }
+    last_alpha_ = 0.0;
     return step;
   }
 
@@ -123,6 +152,8 @@ class LineSearch {
   // in bench_mpc, the satellite's 100-knot window (rollouts of about 23 us) was 7% slower per
   // cycle with pairs (p50 2.48 -> 2.66 ms); the 1400-knot solve (0.3 ms) gains.
   static constexpr double kPairWork = 5.0;
+  // Complete rollouts timed, singles and side-by-side pairs, before pairs are chosen.
+  static constexpr int kTimedSamples = 3;
 
   // A trial's outcome: its cost (infinity: rejected) and dv.
   struct Trial {
@@ -130,23 +161,24 @@ class LineSearch {
     double dv = 0.0;
   };
 
-  // trial(j, alpha / 2^j) for j < count: one trial on the calling thread (the first complete
-  // one timed, to decide whether pairs pay), two on two threads. knots_split: the derivatives'
-  // knot loop splits (its knots are heavy enough, KnotLoop). Why pairs need it too: the
-  // second trial reads this iteration's gains on the other core and, when it is taken,
-  // leaves the trajectory there, cache lines that the next backward pass writes and reads
+  // trials(j, 1, alpha / 2^j) for j < count: one trial on the calling thread (the first
+  // complete ones timed: the first decides whether pairs on two threads pay, the fastest of
+  // kTimedSamples is what side-by-side pairs are measured against), two on two threads.
+  // knots_split: the derivatives' knot loop splits (its knots are heavy enough, KnotLoop). Why
+  // pairs need it too: the second trial reads this iteration's gains on the other core and, when it
+  // is taken, leaves the trajectory there, cache lines that the next backward pass writes and reads
   // back; on cheap knots that costs more than the rollout saves (the cart-pole at 6400
   // knots, rollouts of 130 us: 2.0 against 1.4 ms per iteration with pairs, bench_scaling).
   template <class RunTrial>
-  void rollOut(int count, double alpha, const RunTrial& trial, bool knots_split) {
+  void rollOut(int count, double alpha, const RunTrial& trials, bool knots_split) {
     if (count == 1) {
-      if (decided_) return trial(0, alpha);
-      const auto start = std::chrono::steady_clock::now();
-      trial(0, alpha);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (decided_ && single_samples_ >= kTimedSamples) return trials(0, 1, alpha);
+      const double seconds = timed([&] { trials(0, 1, alpha); });
       // A trial abandoned early (its partial cost ruled it out) does not measure a rollout.
       if (!std::isfinite(outcomes_[0].cost)) return;
+      ++single_samples_;
+      single_s_ = std::min(single_s_, seconds);
+      if (decided_) return;
       decided_ = true;
       pairs_ = threads_ >= 2 && knots_split && seconds >= kPairWork * min_work_s_;
       return;
@@ -154,8 +186,35 @@ class LineSearch {
     // Two blocks of one trial each, on two threads (knot_parallel.hpp: one thread inside a
     // parallel region or without OpenMP; an exception rethrown on the caller).
     forEachKnotBlock(2, 2, [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) trial(j, j == 0 ? alpha : 0.5 * alpha);
+      for (int j = begin; j < end; ++j) trials(j, 1, j == 0 ? alpha : 0.5 * alpha);
     });
+  }
+
+  // Whether trial i of this search starts a side-by-side pair (file header): with max_ratio
+  // > 0 (SolverOptions::interleave_max_ratio), once single rollouts have been timed, unless
+  // pairs were measured slower than max_ratio singles, and where a second trial is likely:
+  // after a rejected trial, or from the first when the last search took no full step.
+  bool sideBySide(int i, double max_ratio) const {
+    return max_ratio > 0.0 && single_samples_ >= kTimedSamples && side_by_side_ != Decision::No &&
+           (i > 0 || last_alpha_ < 1.0);
+  }
+  // alpha and alpha / 2 side by side on this thread; the first kTimedSamples complete pairs
+  // are timed, and then compared with the fastest single rollout (a minimum, so that the
+  // first, cold rollouts and a busy moment do not decide).
+  template <class RunTrial>
+  void sideBySidePair(double alpha, const RunTrial& trials, double max_ratio) {
+    if (side_by_side_ == Decision::Yes) return trials(0, 2, alpha);
+    const double seconds = timed([&] { trials(0, 2, alpha); });
+    if (!std::isfinite(outcomes_[0].cost) || !std::isfinite(outcomes_[1].cost)) return;
+    pair_s_ = std::min(pair_s_, seconds);
+    if (++pair_samples_ < kTimedSamples) return;
+    side_by_side_ = pair_s_ <= max_ratio * single_s_ ? Decision::Yes : Decision::No;
+  }
+  template <class Work>
+  static double timed(const Work& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   static bool acceptable(double expected, double actual, double d1, double cost,
@@ -168,40 +227,86 @@ class LineSearch {
     return actual > options.negative_step_factor * expected;
   }
 
-  // Rolls out the step of length alpha into `trial`; returns its cost, or infinity on a
-  // blow-up or once the partial cost exceeds reject_above. Sets dv.
-  JETDDP_FLATTEN static double forwardPass(const ShootingProblem<Model>& problem,
-                                           const CostStageOf<Model>& stage,
-                                           const BackwardPass<Model>& backward,
-                                           const TrajectoryDerivatives<Model>& derivatives,
-                                           const TrajectoryType& traj, TrajectoryType& trial,
-                                           double& dv, bool feasible, bool clamp,
-                                           bool within_pieces, double alpha, double reject_above) {
-    const int last = problem.knots - 1;
-    const double dt = problem.dt;
-    const bool close_gaps = feasible || alpha == 1.0;
-    double cost = 0.0;
-    dv = 0.0;
-    using Space = typename ModelTraits<Model>::StateSpace;
-    StateOf<Model> x_next = problem.x0;
-    for (int t = 0; t <= last; ++t) {
-      trial.X[t] = close_gaps ? x_next
-                              : StateOf<Model>(Space::integrate(
-                                    x_next, TangentOf<Model>((alpha - 1.0) * derivatives.gap(t))));
-      const TangentOf<Model> dx = Space::difference(traj.X[t], trial.X[t]);
-      if (!feasible) dv += derivatives.gap(t).dot(backward.Vxx(t) * dx);
-      if (t == last) break;
-      const auto& d = backward.step(t);
-      ControlOf<Model> u = traj.U[t] + alpha * d.k + d.K * dx;
-      if (clamp) u = problem.clamp(u);
-      if (within_pieces) u = u.cwiseMax(d.step_lower).cwiseMin(d.step_upper);
-      trial.U[t] = u;
-      cost += stageRunningCost(problem, stage, t, trial.X[t], u);
-      x_next = problem.model.step(trial.X[t], u, dt);
-      if (!(cost <= reject_above) || !x_next.allFinite()) return INFINITY;
+  // What every knot of a trial reads.
+  struct RolloutContext {
+    const ShootingProblem<Model>& problem;
+    const CostStageOf<Model>& stage;
+    const BackwardPass<Model>& backward;
+    const TrajectoryDerivatives<Model>& derivatives;
+    const TrajectoryType& traj;  // the trajectory the step starts from
+    bool feasible, clamp, within_pieces;
+  };
+  // One trial as it is rolled out: its step, bound, next state and sums so far.
+  struct TrialRollout {
+    TrajectoryType* out;
+    double alpha, reject_above;
+    StateOf<Model> x_next;
+    double cost = 0.0, dv = 0.0;
+  };
+
+  // Rolls out the steps of length alpha[j] into trial[j], j < count (1 or 2), knot by knot
+  // side by side; sets cost[j] (infinity on a blow-up or once the partial cost exceeds
+  // reject_above[j]) and dv[j]. Why two side by side on one thread: a rollout is a chain of
+  // dependent knots (the cart-pole's sincos and division) that keeps the core waiting; a
+  // second, independent chain fills the waits (file header).
+  JETDDP_FLATTEN static void forwardPasses(const RolloutContext& c, int count,
+                                           TrajectoryType* const* trial, const double* alpha,
+                                           const double* reject_above, double* cost, double* dv) {
+    const int last = c.problem.knots - 1;
+    TrialRollout r[2];
+    bool alive[2] = {false, false};
+    for (int j = 0; j < count; ++j) {
+      r[j] = TrialRollout{trial[j], alpha[j], reject_above[j], c.problem.x0};
+      alive[j] = true;
     }
-    cost += problem.terminalCost(trial.X[last]);
-    return cost <= reject_above ? cost : INFINITY;
+    for (int t = 0; t < last && (alive[0] || alive[1]); ++t)
+      for (int j = 0; j < count; ++j)
+        if (alive[j]) alive[j] = runningKnot(c, r[opaque(j)], t);
+    for (int j = 0; j < count; ++j) {
+      cost[j] = alive[j] ? lastKnot(c, r[opaque(j)]) : INFINITY;
+      dv[j] = r[j].dv;
+    }
+  }
+  // i, hidden from the optimiser. Why: knowing which trial a copy of the loop body serves (a
+  // peeled first trial), GCC contracted a * b + c into a fused multiply-add in one copy and
+  // not in the other, and the cart-pole's trials side by side differed from one after the
+  // other in their last bits; with the slot unknown every copy is compiled alike.
+  static int opaque(int i) {
+#if defined(__GNUC__) || defined(__clang__)
+    asm("" : "+r"(i));
+#endif
+    return i;
+  }
+  // x^_t of a trial (and its share of dv); returns x^_t (-) x_t.
+  static TangentOf<Model> placeKnot(const RolloutContext& c, TrialRollout& r, int t) {
+    using Space = typename ModelTraits<Model>::StateSpace;
+    const bool close_gaps = c.feasible || r.alpha == 1.0;
+    r.out->X[t] = close_gaps
+                      ? r.x_next
+                      : StateOf<Model>(Space::integrate(
+                            r.x_next, TangentOf<Model>((r.alpha - 1.0) * c.derivatives.gap(t))));
+    const TangentOf<Model> dx = Space::difference(c.traj.X[t], r.out->X[t]);
+    if (!c.feasible) r.dv += c.derivatives.gap(t).dot(c.backward.Vxx(t) * dx);
+    return dx;
+  }
+  // Running knot t of a trial: its control, cost and next state; false once it is ruled out.
+  static bool runningKnot(const RolloutContext& c, TrialRollout& r, int t) {
+    const TangentOf<Model> dx = placeKnot(c, r, t);
+    const auto& d = c.backward.step(t);
+    ControlOf<Model> u = c.traj.U[t] + r.alpha * d.k + d.K * dx;
+    if (c.clamp) u = c.problem.clamp(u);
+    if (c.within_pieces) u = u.cwiseMax(d.step_lower).cwiseMin(d.step_upper);
+    r.out->U[t] = u;
+    r.cost += stageRunningCost(c.problem, c.stage, t, r.out->X[t], u);
+    r.x_next = c.problem.model.step(r.out->X[t], u, c.problem.dt);
+    return r.cost <= r.reject_above && r.x_next.allFinite();
+  }
+  // The last knot of a trial: its state and the terminal cost; the trial's cost, or infinity.
+  static double lastKnot(const RolloutContext& c, TrialRollout& r) {
+    const int last = c.problem.knots - 1;
+    placeKnot(c, r, last);
+    r.cost += c.problem.terminalCost(r.out->X[last]);
+    return r.cost <= r.reject_above ? r.cost : INFINITY;
   }
 
   TrajectoryType trials_[2];  // the trial trajectories (the second: a pair's alpha / 2)
@@ -209,7 +314,13 @@ class LineSearch {
   int threads_;
   double min_work_s_;
   bool decided_ = false;  // whether the first rollout has been timed
-  bool pairs_ = false;    // trials in pairs (file header)
+  bool pairs_ = false;    // trials in pairs on two threads (file header)
+  // Side-by-side pairs on one thread (file header): undecided until timed.
+  enum class Decision { Undecided, Yes, No };
+  Decision side_by_side_ = Decision::Undecided;
+  int single_samples_ = 0, pair_samples_ = 0;       // complete rollouts timed
+  double single_s_ = INFINITY, pair_s_ = INFINITY;  // the fastest of them, s
+  double last_alpha_ = 1.0;                         // the last search's step (0: none)
   int evaluations_ = 0;
 };
 

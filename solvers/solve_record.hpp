@@ -73,6 +73,8 @@ class SolveRecord {
   }
   // One more backward pass (the regularisation's retries included).
   void countBackwardPass() { ++phases_.backward_passes; }
+  // Adds trials rolled out side by side (LineSearchStep::side_by_side).
+  void countSideBySide(int trials) { phases_.side_by_side += trials; }
   // Adds seconds to one phase's time.
   void addPhaseTime(double SolvePhaseTimes::*field, double seconds) { phases_.*field += seconds; }
 

@@ -54,6 +54,7 @@ void forEachSolverOption(F&& f) {
   f("threads", &SolverOptions::threads);
   f("thread_min_work_s", &SolverOptions::thread_min_work_s);
   f("thread_min_knot_work_s", &SolverOptions::thread_min_knot_work_s);
+  f("interleave_max_ratio", &SolverOptions::interleave_max_ratio);
 }
 
 // "max_iterations, gradient_tolerance, ...": the names, for messages and help.

@@ -158,6 +158,10 @@ struct SolverOptions {
   // ... and only when its knots took at least this long each (cheap knots cost more in the
   // transfers to the core that reads them than they save: KnotLoop).
   double thread_min_knot_work_s = KnotLoop::kDefaultMinKnotWork;
+  // Two line-search trials are rolled out side by side on one thread when such a pair took
+  // at most this many times one rollout (timed in the first searches: line_search.hpp). The
+  // steps are the same either way; 0: never.
+  double interleave_max_ratio = 1.5;
   // Print one line per iteration here when set.
   std::ostream* log = nullptr;
 
@@ -205,6 +209,7 @@ struct SolverOptions {
             kMaxKnotThreads, "] (0: the cores available), got ", threads);
     finiteNonNegative(thread_min_work_s, "thread_min_work_s");
     finiteNonNegative(thread_min_knot_work_s, "thread_min_knot_work_s");
+    finiteNonNegative(interleave_max_ratio, "interleave_max_ratio");
     require(line_search_steps >= 1, "SolverOptions: line_search_steps must be >= 1, got ",
             line_search_steps);
     require(armijo_fraction > 0.0 && armijo_fraction < 1.0,

@@ -53,7 +53,8 @@ jetddp_add_test(test_solvers
   solvers/valkyrie_reach_test.cpp
   solvers/quadrotor_flight_test.cpp
   solvers/warm_start_test.cpp
-  solvers/lambda_path_test.cpp)
+  solvers/lambda_path_test.cpp
+  solvers/side_by_side_trials_test.cpp)
 jetddp_add_test(test_constraints
   constraints/constraint_derivatives_test.cpp
   constraints/augmented_lagrangian_test.cpp)

@@ -35,7 +35,7 @@ TEST(SolverOptionFields, EachNameSetsItsOwnFieldOnly) {
       }
     });
   });
-  EXPECT_EQ(fields, 33);
+  EXPECT_EQ(fields, 34);
 }
 
 // summary.json's "solver_options": every field by the name --solver-options takes, each value
@@ -51,7 +51,7 @@ TEST(SolverOptionFields, SummaryJsonRecordsEveryFieldAndTheQuotedDefaults) {
     ++fields;
     EXPECT_NE(json.find(std::string("\"") + name + "\": "), std::string::npos) << name;
   });
-  EXPECT_EQ(fields, 33);
+  EXPECT_EQ(fields, 34);
   EXPECT_NE(json.find("\"max_iterations\": 321"), std::string::npos) << json;
   EXPECT_NE(json.find("\"settle_support\": false"), std::string::npos) << json;
   EXPECT_NE(json.find("\"armijo_fraction\": 0.25"), std::string::npos) << json;

@@ -19,36 +19,19 @@
 #include "problems/satellite_tracking.hpp"
 #include "problems/valkyrie_reach.hpp"
 #include "solvers/ddp_solver.hpp"
+#include "tests/solvers/same_bits.hpp"
 
 namespace jetddp {
 namespace {
 
-template <class Vectors>
-bool bitwiseEqual(const Vectors& a, const Vectors& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::memcmp(a[i].data(), b[i].data(), sizeof(double) * a[i].size()) != 0) return false;
-  return true;
-}
-
-// Solves `problem` with `threads` threads; the FDDP case starts from states that leave gaps
-// (the gaps are computed per knot too).
+// Solves `problem` with `threads` threads, every loop split when more than one.
 template <class Model>
 Trajectory<ModelTraits<Model>::NX, ModelTraits<Model>::NU> solved(
     const ShootingProblem<Model>& problem, SolverOptions options, int threads, bool gaps,
     SolverResult& result) {
   options.threads = threads;
   options.thread_min_work_s = threads > 1 ? 0.0 : options.thread_min_work_s;
-  DdpSolver<Model> solver(problem, options);
-  if (gaps) {
-    Trajectory<ModelTraits<Model>::NX, ModelTraits<Model>::NU> guess(problem.knots);
-    for (int t = 0; t < problem.knots; ++t)
-      guess.X[t] = problem.x0 + 0.01 * t * StateOf<Model>::Ones() / problem.knots;
-    result = solver.solve(guess, true);
-  } else {
-    result = solver.solve();
-  }
-  return solver.solution();
+  return solveForBits(problem, options, gaps, result);
 }
 
 template <class Model>
