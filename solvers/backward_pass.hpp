@@ -21,8 +21,9 @@
 // else is O(n^2) or the small subproblem. There each product is computed as two fixed column
 // halves (the x columns [0, n/2), [n/2, n) and the u columns likewise), the same halves on any
 // number of threads: with two or more (threads, SolverOptions::threads), two threads compute
-// one half each between barriers, and the subproblem, V_x and the symmetrisation run on the
-// first; K's columns (StepSubproblem::gains) and V_xx's are split again. A column of a product
+// one half each between barriers; the subproblem runs on the first while the second forms
+// Q_x, and V_x on the first while the second symmetrises V_xx; K's columns
+// (StepSubproblem::gains) and V_xx's are split again. A column of a product
 // depends only on that column of its right factor, so the halves need no exchange until the
 // subproblem reads Q_uu and Q_ux whole. The split is fixed, so the bits do not depend on the
 // thread count.
@@ -91,10 +92,16 @@ class BackwardPass {
       if constexpr (kBlockedProducts) {
         productsHalf(derivatives.knot(t), t, 0);
         productsHalf(derivatives.knot(t), t, 1);
+        stateGradientAt(derivatives, t);
         if (!sharedStepAt(problem, derivatives, U, mu, subproblem, t)) return false;
         valueHessianHalf(subproblem, t, 0);
         valueHessianHalf(subproblem, t, 1);
-        if (!sharedValueAt(derivatives, mu, feasible, exact_loss, t)) return false;
+        const bool gradient = valueGradientAt(exact_loss, t);
+        const bool hessian = symmetricValueHessianAt(mu, t);
+        if (!(feasible ? gradient : valueGradientAtGap(derivatives, t)) || !hessian) {
+          overflowed_ = true;
+          return false;
+        }
       } else {
         products(derivatives.knot(t), t);
         if (!stepAt<true>(problem, derivatives, U, mu, subproblem, t)) return false;
@@ -220,6 +227,7 @@ class BackwardPass {
   // Knot t after its products: Qx, Qu, the second-order terms, mu, the step subproblem's k and,
   // kWhole, its K (otherwise K follows by halves: StepSubproblem::gains). False when the
   // subproblem fails (overflowed_ set when that is an overflow).
+  // (kWhole also Qx; otherwise stateGradientAt computes it, on the second thread when teamed.)
   template <bool kWhole>
   bool stepAt(const ShootingProblem<Model>& problem,
               const TrajectoryDerivatives<Model>& derivatives,
@@ -228,7 +236,7 @@ class BackwardPass {
     const auto& f = derivatives.knot(t);
     Knot& d = steps_[static_cast<std::size_t>(t)];
     const auto& Vx_next = Vx_[t + 1];
-    Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_next);
+    if constexpr (kWhole) Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_next);
     d.Qu.noalias() = f.L.Lu + f.Fu.transpose().lazyProduct(Vx_next);
     if constexpr (DynamicsDerivatives<Model>::kSecondOrderAvailable) {
       if (derivatives.secondOrder())
@@ -274,16 +282,38 @@ class BackwardPass {
     return true;
   }
 
-  // stepAt and valueAt for the large-state loops, out of line (productsHalf says why).
+  // stepAt for the large-state loops, out of line (productsHalf says why); Qx apart from it.
   JETDDP_NOINLINE bool sharedStepAt(const ShootingProblem<Model>& problem,
                                     const TrajectoryDerivatives<Model>& derivatives,
                                     const std::vector<typename Traits::Control>& U, double mu,
                                     StepSubproblem<Traits::NU, Traits::NDX>& subproblem, int t) {
     return stepAt<false>(problem, derivatives, U, mu, subproblem, t);
   }
-  JETDDP_NOINLINE bool sharedValueAt(const TrajectoryDerivatives<Model>& derivatives, double mu,
-                                     bool feasible, bool exact_loss, int t) {
-    return valueAt(derivatives, mu, feasible, exact_loss, t);
+  // Qx = Lx + Fx^T V'_x: needed only by V_x, so beside the subproblem (the second thread's).
+  JETDDP_NOINLINE void stateGradientAt(const TrajectoryDerivatives<Model>& derivatives, int t) {
+    Qx_.noalias() =
+        derivatives.knot(t).L.Lx + derivatives.knot(t).Fx.transpose().lazyProduct(Vx_[t + 1]);
+  }
+  // valueAt for the large-state loops in three parts: V_x on the first thread while the second
+  // symmetrises V_xx, then (with gaps) V_x at the gap, which needs the symmetrised V_xx. Each
+  // entry is computed as in valueAt, so the bits are valueAt's. False on a non-finite value.
+  JETDDP_NOINLINE bool valueGradientAt(bool exact_loss, int t) {
+    const Knot& d = steps_[static_cast<std::size_t>(t)];
+    Quuk_.noalias() = d.Quu * d.k + d.Qu;
+    if (exact_loss) Quuk_ += d.loss_slope;
+    Vx_[t].noalias() =
+        Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
+    return Vx_[t].allFinite();
+  }
+  JETDDP_NOINLINE bool symmetricValueHessianAt(double mu, int t) {
+    auto& Vxx = Vxx_[t];
+    Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+    Vxx.diagonal().array() += mu;
+    return Vxx.allFinite();
+  }
+  JETDDP_NOINLINE bool valueGradientAtGap(const TrajectoryDerivatives<Model>& derivatives, int t) {
+    Vx_[t].noalias() += Vxx_[t] * derivatives.gap(t);
+    return Vx_[t].allFinite();
   }
 
 #ifdef _OPENMP
@@ -295,8 +325,8 @@ class BackwardPass {
                  const std::vector<typename Traits::Control>& U, double mu, bool feasible,
                  StepSubproblem<Traits::NU, Traits::NDX>& subproblem, bool exact_loss) {
     const int last = problem.knots - 1;
-    bool ok = true;
-#pragma omp parallel num_threads(team_) shared(ok)
+    bool ok = true, gradient = true, hessian = true;
+#pragma omp parallel num_threads(team_) shared(ok, gradient, hessian)
     {
       const int id = omp_get_thread_num();
       const bool alone = omp_get_num_threads() == 1;
@@ -305,17 +335,24 @@ class BackwardPass {
         if (alone || id == 1) productsHalf(derivatives.knot(t), t, 1);
 #pragma omp barrier
         if (id == 0) ok = sharedStepAt(problem, derivatives, U, mu, subproblem, t);
+        if (alone || id == 1) stateGradientAt(derivatives, t);
 #pragma omp barrier
         if (!ok) break;
         if (alone || id == 0) valueHessianHalf(subproblem, t, 0);
         if (alone || id == 1) valueHessianHalf(subproblem, t, 1);
 #pragma omp barrier
-        if (id == 0) ok = sharedValueAt(derivatives, mu, feasible, exact_loss, t);
+        if (id == 0) gradient = valueGradientAt(exact_loss, t);
+        if (alone || id == 1) hessian = symmetricValueHessianAt(mu, t);
 #pragma omp barrier
-        if (!ok) break;
+        if (!feasible) {
+          if (id == 0) gradient = valueGradientAtGap(derivatives, t);
+#pragma omp barrier
+        }
+        if (!gradient || !hessian) break;
       }
     }
-    return ok;
+    if (ok && (!gradient || !hessian)) overflowed_ = true;
+    return ok && gradient && hessian;
   }
 #endif
 

@@ -132,9 +132,10 @@ class StepSubproblem {
   // K = -Quu^-1 Qux on columns [Begin, Begin + Count).
   template <int Begin, int Count>
   void newtonGains(Knot& d) {
-    rhs_.template middleCols<Count>(1 + Begin) = d.Qux.template middleCols<Count>(Begin);
-    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs_, 1 + Begin, Count);
-    d.K.template middleCols<Count>(Begin) = -rhs_.template middleCols<Count>(1 + Begin);
+    auto& rhs = gainColumns<Begin, Count>();
+    rhs = d.Qux.template middleCols<Count>(Begin);
+    choleskySolveInPlace(llt_.matrixLLT(), NU, rhs);
+    d.K.template middleCols<Count>(Begin) = -rhs;
   }
   // k and K in one solve of [Qu Qux] (fewer passes for a small state; the same bits).
   bool newtonWhole(Knot& d) {
@@ -200,14 +201,33 @@ class StepSubproblem {
   // [Begin, Begin + Count).
   template <int Begin, int Count>
   void freeControlGains(const QPResult<NU>& qp, Knot& d) {
+    auto& rhs = gainColumns<Begin, Count>();
     d.K.template middleCols<Count>(Begin).setZero();
     for (int j = 0; j < qp.num_free; ++j)
-      rhsK_.row(j).template segment<Count>(Begin) =
-          d.Qux.row(qp.free_index[j]).template segment<Count>(Begin);
-    choleskySolveInPlace(qp.factor, qp.num_free, rhsK_, Begin, Count);
+      rhs.row(j) = d.Qux.row(qp.free_index[j]).template segment<Count>(Begin);
+    choleskySolveInPlace(qp.factor, qp.num_free, rhs);
     for (int j = 0; j < qp.num_free; ++j)
-      d.K.row(qp.free_index[j]).template segment<Count>(Begin) =
-          -rhsK_.row(j).template segment<Count>(Begin);
+      d.K.row(qp.free_index[j]).template segment<Count>(Begin) = -rhs.row(j);
+  }
+
+  // The right-hand sides of K's columns [Begin, Begin + Count): all of them, or one of the two
+  // halves the large-state backward pass solves on two threads at once. Why a buffer per half:
+  // in one row-major buffer the halves meet inside a cache line of every row, which both
+  // threads then write at once, hundreds of times a knot (false sharing): Valkyrie's K solves
+  // took 1.4-1.7x as long on the second thread as on the first, and more at some hours.
+  template <int Begin, int Count>
+  auto& gainColumns() {
+    if constexpr (Begin == 0 && Count == NDX) {
+      return rhsK_;
+    } else {
+      static_assert(
+          (Begin == 0 && Count == NDX / 2) || (Begin == NDX / 2 && Count == NDX - NDX / 2),
+          "K's columns are solved whole or in the two halves");
+      if constexpr (Begin == 0)
+        return rhsFirstHalf_;
+      else
+        return rhsSecondHalf_;
+    }
   }
 
   StepSubproblemKind kind_ = StepSubproblemKind::Newton;
@@ -217,11 +237,17 @@ class StepSubproblem {
   KinkedLoss<NU> phi_;
   GroupLoss<NU> groups_;
   Eigen::LLT<Eigen::Matrix<double, NU, NU>> llt_;
-  // Row-major: the solves work a row at a time (cholesky_solve.hpp).
-  static constexpr int kRowsContiguous = NDX == 1 ? Eigen::ColMajor : Eigen::RowMajor;
+  // Row-major: the solves work a row at a time (cholesky_solve.hpp); a single column is a
+  // column.
+  template <int Columns>
+  using RowsContiguous =
+      Eigen::Matrix<double, NU, Columns, Columns == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
   Eigen::Matrix<double, NU, 1 + NDX, Eigen::RowMajor> rhs_;  // [Qu Qux], solved in place
-  Eigen::Matrix<double, NU, NDX, kRowsContiguous> rhsK_;     // Qux on the free controls
-  const QPResult<NU>* last_qp_ = nullptr;                    // step()'s QP, for gains()
+  RowsContiguous<NDX> rhsK_;                                 // Qux on the free controls
+  // ... and its two halves (gainColumns), each on cache lines of its own.
+  alignas(64) RowsContiguous<NDX / 2> rhsFirstHalf_;
+  alignas(64) RowsContiguous<NDX - NDX / 2> rhsSecondHalf_;
+  alignas(64) const QPResult<NU>* last_qp_ = nullptr;  // step()'s QP, for gains()
   BoxQP<NU> box_qp_;
   KinkedQP<NU> kinked_qp_;
   GroupQP<NU> group_qp_;
