@@ -236,7 +236,7 @@ class BackwardPass {
     const auto& f = derivatives.knot(t);
     Knot& d = steps_[static_cast<std::size_t>(t)];
     const auto& Vx_next = Vx_[t + 1];
-    if constexpr (kWhole) Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_next);
+    if constexpr (kWhole) formQx(f, t);
     d.Qu.noalias() = f.L.Lu + f.Fu.transpose().lazyProduct(Vx_next);
     if constexpr (DynamicsDerivatives<Model>::kSecondOrderAvailable) {
       if (derivatives.secondOrder())
@@ -260,26 +260,42 @@ class BackwardPass {
   // non-finite value (overflowed_ set).
   bool valueAt(const TrajectoryDerivatives<Model>& derivatives, double mu, bool feasible,
                bool exact_loss, int t) {
-    const Knot& d = steps_[static_cast<std::size_t>(t)];
-    auto& Vx = Vx_[t];
-    auto& Vxx = Vxx_[t];
-    // The gradient of the step's model at k: Quu k + Qu, plus phi' on an exact loss's free
-    // controls (zero on the free controls when the subproblem is solved exactly).
-    Quuk_.noalias() = d.Quu * d.k + d.Qu;
-    if (exact_loss) Quuk_ += d.loss_slope;
-    Vx.noalias() = Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
-    // V_xx = Qxx + Qux^T K was formed before (K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly,
-    // because K is zero on the clamped controls and -Quu_FF^-1 Qux_F on the free ones, with the
-    // same regularised Quu; with an exact loss, Quu + its curvature on the free controls).
-    // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
-    Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
-    Vxx.diagonal().array() += mu;
-    if (!feasible) Vx.noalias() += Vxx * derivatives.gap(t);
-    if (!Vx.allFinite() || !Vxx.allFinite()) {
+    formVx(exact_loss, t);
+    symmetriseVxx(mu, t);
+    if (!feasible) addGapToVx(derivatives, t);
+    if (!Vx_[t].allFinite() || !Vxx_[t].allFinite()) {
       overflowed_ = true;
       return false;
     }
     return true;
+  }
+  // valueAt's three parts (the large-state loops also run them apart: valueGradientAt and the
+  // two after it). V_x = Qx + K^T (Quu k + Qu + phi') + Qux^T k:
+  void formVx(bool exact_loss, int t) {
+    const Knot& d = steps_[static_cast<std::size_t>(t)];
+    // The gradient of the step's model at k: Quu k + Qu, plus phi' on an exact loss's free
+    // controls (zero on the free controls when the subproblem is solved exactly).
+    Quuk_.noalias() = d.Quu * d.k + d.Qu;
+    if (exact_loss) Quuk_ += d.loss_slope;
+    Vx_[t].noalias() =
+        Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
+  }
+  // V_xx = Qxx + Qux^T K was formed before (K^T Quu K + K^T Qux + Qux^T K = Qux^T K, exactly,
+  // because K is zero on the clamped controls and -Quu_FF^-1 Qux_F on the free ones, with the
+  // same regularised Quu; with an exact loss, Quu + its curvature on the free controls).
+  // Symmetrise: round-off in the products above would otherwise accumulate over N knots.
+  void symmetriseVxx(double mu, int t) {
+    auto& Vxx = Vxx_[t];
+    Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+    Vxx.diagonal().array() += mu;
+  }
+  // V_x at the gap, + V_xx fbar (after the symmetrisation).
+  void addGapToVx(const TrajectoryDerivatives<Model>& derivatives, int t) {
+    Vx_[t].noalias() += Vxx_[t] * derivatives.gap(t);
+  }
+  // Qx = Lx + Fx^T V'_x.
+  void formQx(const typename TrajectoryDerivatives<Model>::Knot& f, int t) {
+    Qx_.noalias() = f.L.Lx + f.Fx.transpose().lazyProduct(Vx_[t + 1]);
   }
 
   // stepAt for the large-state loops, out of line (productsHalf says why); Qx apart from it.
@@ -289,30 +305,22 @@ class BackwardPass {
                                     StepSubproblem<Traits::NU, Traits::NDX>& subproblem, int t) {
     return stepAt<false>(problem, derivatives, U, mu, subproblem, t);
   }
-  // Qx = Lx + Fx^T V'_x: needed only by V_x, so beside the subproblem (the second thread's).
+  // Qx, needed only by V_x, so beside the subproblem (the second thread's).
   JETDDP_NOINLINE void stateGradientAt(const TrajectoryDerivatives<Model>& derivatives, int t) {
-    Qx_.noalias() =
-        derivatives.knot(t).L.Lx + derivatives.knot(t).Fx.transpose().lazyProduct(Vx_[t + 1]);
+    formQx(derivatives.knot(t), t);
   }
-  // valueAt for the large-state loops in three parts: V_x on the first thread while the second
-  // symmetrises V_xx, then (with gaps) V_x at the gap, which needs the symmetrised V_xx. Each
-  // entry is computed as in valueAt, so the bits are valueAt's. False on a non-finite value.
+  // valueAt for the large-state loops in its three parts: V_x on the first thread while the
+  // second symmetrises V_xx, then (with gaps) V_x at the gap. False on a non-finite value.
   JETDDP_NOINLINE bool valueGradientAt(bool exact_loss, int t) {
-    const Knot& d = steps_[static_cast<std::size_t>(t)];
-    Quuk_.noalias() = d.Quu * d.k + d.Qu;
-    if (exact_loss) Quuk_ += d.loss_slope;
-    Vx_[t].noalias() =
-        Qx_ + d.K.transpose().lazyProduct(Quuk_) + d.Qux.transpose().lazyProduct(d.k);
+    formVx(exact_loss, t);
     return Vx_[t].allFinite();
   }
   JETDDP_NOINLINE bool symmetricValueHessianAt(double mu, int t) {
-    auto& Vxx = Vxx_[t];
-    Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
-    Vxx.diagonal().array() += mu;
-    return Vxx.allFinite();
+    symmetriseVxx(mu, t);
+    return Vxx_[t].allFinite();
   }
   JETDDP_NOINLINE bool valueGradientAtGap(const TrajectoryDerivatives<Model>& derivatives, int t) {
-    Vx_[t].noalias() += Vxx_[t] * derivatives.gap(t);
+    addGapToVx(derivatives, t);
     return Vx_[t].allFinite();
   }
 
