@@ -161,8 +161,8 @@ class BackwardPass {
     multiply(VxxFx_, Vxx_next, f.Fx);
     multiply(VxxFu_, Vxx_next, f.Fu);
     sumProduct(Qxx_, f.L.Lxx, f.Fx.transpose(), VxxFx_);
-    sumProduct(d.Qux, f.L.Lux, f.Fu.transpose(), VxxFx_);
-    sumProduct(d.Quu, f.L.Luu, f.Fu.transpose(), VxxFu_);
+    f.L.assignLuxPlus(d.Qux, f.Fu.transpose().lazyProduct(VxxFx_));
+    f.L.assignLuuPlus(d.Quu, f.Fu.transpose().lazyProduct(VxxFu_));
   }
   // The same for the x columns and the u columns of one half (0: the first, 1: the second).
   // Out of line, like every function of the large-state loop: the loop on one thread and the
@@ -188,7 +188,7 @@ class BackwardPass {
       Qxx = f.L.Lxx.template middleCols<C>(B);
       Qxx.noalias() += f.Fx.transpose() * VxxFx;
       auto Qux = d.Qux.template middleCols<C>(B);
-      Qux = f.L.Lux.template middleCols<C>(B);
+      f.L.template luxColumns<B, C>(Qux);
       Qux.noalias() += f.Fu.transpose() * VxxFx;
     }
   }
@@ -200,7 +200,7 @@ class BackwardPass {
       auto VxxFu = VxxFu_.template middleCols<C>(B);
       VxxFu.noalias() = Vxx_[t + 1] * f.Fu.template middleCols<C>(B);
       auto Quu = d.Quu.template middleCols<C>(B);
-      Quu = f.L.Luu.template middleCols<C>(B);
+      f.L.template luuColumns<B, C>(Quu);
       Quu.noalias() += f.Fu.transpose() * VxxFu;
     }
   }

@@ -186,8 +186,8 @@ class SupportPolish {
       const auto& k = d.knot(static_cast<int>(t));
       const auto& L = k.L;
       const Control v = W[t] - U[t];
-      m += L.Lx.dot(dx) + L.Lu.dot(v) + 0.5 * dx.dot(L.Lxx * dx) + v.dot(L.Lux * dx) +
-           0.5 * v.dot(L.Luu * v) + 0.5 * mu_ * v.squaredNorm() + phi.value(W[t]);
+      m += L.Lx.dot(dx) + L.Lu.dot(v) + 0.5 * dx.dot(L.Lxx * dx) + v.dot(L.lux() * dx) +
+           0.5 * v.dot(L.luu() * v) + 0.5 * mu_ * v.squaredNorm() + phi.value(W[t]);
       dx = k.Fx * dx + k.Fu * v;
     }
     const auto& T = d.terminal();
@@ -210,8 +210,8 @@ class SupportPolish {
       const auto& k = d.knot(t);
       const Control du = w_[s] - U[s];
       const Control q =
-          k.L.Lu + k.L.Lux * dx_[s] + k.L.Luu * du + mu_ * du + k.Fu.transpose() * lambda;
-      lambda = k.L.Lx + k.L.Lxx * dx_[s] + k.L.Lux.transpose() * du + k.Fx.transpose() * lambda;
+          k.L.Lu + k.L.lux() * dx_[s] + k.L.luu() * du + mu_ * du + k.Fu.transpose() * lambda;
+      lambda = k.L.Lx + k.L.Lxx * dx_[s] + k.L.lux().transpose() * du + k.Fx.transpose() * lambda;
       for (int i = 0; i < NU; ++i) {
         const double w = w_[s][i], y = w - phi.center[i];
         const bool at_lower = bounded_ && w <= problem.lower[i];
@@ -311,9 +311,9 @@ class SupportPolish {
       const Eigen::Matrix<double, NU, NDX> FuV = k.Fu.transpose() * Vxx;
       Control Qu = g_[s] + k.Fu.transpose() * Vx;
       const Tangent Qx = k.Fx.transpose() * Vx;
-      Eigen::Matrix<double, NU, NU> Quu = k.L.Luu + FuV * k.Fu;
+      Eigen::Matrix<double, NU, NU> Quu = k.L.luu() + FuV * k.Fu;
       Quu.diagonal() += a_[s] + Control::Constant(mu_);
-      Eigen::Matrix<double, NU, NDX> Qux = k.L.Lux + FuV * k.Fx;
+      Eigen::Matrix<double, NU, NDX> Qux = k.L.lux() + FuV * k.Fx;
       const Eigen::Matrix<double, NDX, NDX> Qxx = k.L.Lxx + k.Fx.transpose() * Vxx * k.Fx;
       for (int i = 0; i < NU; ++i) {
         if (!held_[s][i]) continue;

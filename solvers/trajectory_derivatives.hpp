@@ -1,7 +1,8 @@
 // The derivatives a DDP iteration linearises with, at every knot of a trajectory:
 //
 //   x'_{t+1} = f(x_t, u_t),  Fx = df/ddx (NDX x NDX),  Fu = df/du (NDX x NU)   (Jets)
-//   L = dt-weighted running cost blocks of the stage (Lx, Lu, Lxx, Lux, Luu)
+//   L = dt-weighted running cost blocks of the stage (Lx, Lu, Lxx, Lux, Luu; a zero L_ux and
+//       the off-diagonal zeros of L_uu are not stored: core/knot_cost_blocks.hpp)
 //   terminal blocks at x_{N-1} (weight 1);  full DDP: the tensors f_zz (secondOrder)
 //   gaps  fbar_0 = x_0 (-) x0,  fbar_{t+1} = x_{t+1} (-) f(x_t, u_t)   (zero when feasible)
 //
@@ -27,6 +28,7 @@
 #include "autodiff/dynamics_derivatives.hpp"
 #include "core/cost_term.hpp"
 #include "core/error.hpp"
+#include "core/knot_cost_blocks.hpp"
 #include "core/knot_parallel.hpp"
 #include "core/model_traits.hpp"
 #include "core/shooting_problem.hpp"
@@ -43,11 +45,14 @@ class TrajectoryDerivatives {
   using Dynamics = DynamicsDerivatives<Model>;  // the Jet passes of the dynamics
   using Blocks = CostDerivatives<Traits::NX, Traits::NDX, Traits::NU>;  // one knot's cost blocks
 
+  // One knot's cost blocks as kept (core/knot_cost_blocks.hpp: compact or dense, by the sizes).
+  using StoredBlocks = KnotCostBlocks<Traits::NX, Traits::NDX, Traits::NU>;
+
   // One knot's derivatives.
   struct Knot {
     typename Traits::MatXX Fx;  // df/ddx
     typename Traits::MatXU Fu;  // df/du
-    Blocks L;                   // the running costs' blocks (times dt)
+    StoredBlocks L;             // the running costs' blocks (times dt)
   };
 
   // second_order: also the tensors f_zz of full DDP (InvalidInput for a model too large for them).
@@ -73,16 +78,17 @@ class TrajectoryDerivatives {
                      double dt, int t, const StateOf<Model>& x, const ControlOf<Model>& u, Knot& d,
                      StateOf<Model>& x_next) {
     Dynamics::firstOrder(problem.model, x, u, dt, x_next, d.Fx, d.Fu);
-    d.L.setZero();
-    for (std::size_t i = 0; i < stage.running.size(); ++i) {
-      const auto& term = stage.running[i];
-      if (static_cast<int>(i) == stage.exact_term)
-        term->sparsePart()->addSmoothDerivatives(t, x, u, dt, d.L);
-      else
-        term->addDerivatives(t, x, u, dt, d.L);
+    if constexpr (StoredBlocks::kCompact) {
+      // The terms add into dense blocks on this thread's stack, which stay in its cache; the
+      // knot keeps of them what is not zero (KnotCostBlocks says why).
+      Blocks L;
+      addRunning(stage, t, x, u, dt, L);
+      d.L.store(L);
+      return finite(d, L);
+    } else {
+      addRunning(stage, t, x, u, dt, d.L);
+      return finite(d, d.L);
     }
-    return d.Fx.allFinite() && d.Fu.allFinite() && d.L.Lxx.allFinite() && d.L.Luu.allFinite() &&
-           d.L.Lx.allFinite() && d.L.Lu.allFinite();
   }
 
   // The terminal blocks at x (terminal terms take u = 0, weight 1). False when not finite.
@@ -169,6 +175,23 @@ class TrajectoryDerivatives {
   }
 
  private:
+  // L = the stage's running blocks at knot t (times dt).
+  static void addRunning(const CostStageOf<Model>& stage, int t, const StateOf<Model>& x,
+                         const ControlOf<Model>& u, double dt, Blocks& L) {
+    L.setZero();
+    for (std::size_t i = 0; i < stage.running.size(); ++i) {
+      const auto& term = stage.running[i];
+      if (static_cast<int>(i) == stage.exact_term)
+        term->sparsePart()->addSmoothDerivatives(t, x, u, dt, L);
+      else
+        term->addDerivatives(t, x, u, dt, L);
+    }
+  }
+  static bool finite(const Knot& d, const Blocks& L) {
+    return d.Fx.allFinite() && d.Fu.allFinite() && L.Lxx.allFinite() && L.Luu.allFinite() &&
+           L.Lx.allFinite() && L.Lu.allFinite();
+  }
+
   // Knot t: writes knots_[t], gaps_[t + 1], tensors_[t] and finite_[t] only.
   void computeKnot(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
                    double dt, const TrajectoryOf<Model>& traj, bool feasible, int t) {

@@ -17,7 +17,8 @@ jetddp_add_test(test_core
   core/shooting_problem_test.cpp
   core/state_space_test.cpp
   core/rigid_body_state_space_test.cpp
-  core/data_files_test.cpp)
+  core/data_files_test.cpp
+  core/knot_cost_blocks_test.cpp)
 jetddp_add_test(test_losses
   losses/loss_derivatives_test.cpp
   losses/elementwise_loss_test.cpp)
