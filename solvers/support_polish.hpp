@@ -209,9 +209,10 @@ class SupportPolish {
       const std::size_t s = static_cast<std::size_t>(t);
       const auto& k = d.knot(t);
       const Control du = w_[s] - U[s];
+      const auto& Lux = k.L.lux();  // made dense once (a reference where the knot keeps it whole)
       const Control q =
-          k.L.Lu + k.L.lux() * dx_[s] + k.L.luu() * du + mu_ * du + k.Fu.transpose() * lambda;
-      lambda = k.L.Lx + k.L.Lxx * dx_[s] + k.L.lux().transpose() * du + k.Fx.transpose() * lambda;
+          k.L.Lu + Lux * dx_[s] + k.L.luu() * du + mu_ * du + k.Fu.transpose() * lambda;
+      lambda = k.L.Lx + k.L.Lxx * dx_[s] + Lux.transpose() * du + k.Fx.transpose() * lambda;
       for (int i = 0; i < NU; ++i) {
         const double w = w_[s][i], y = w - phi.center[i];
         const bool at_lower = bounded_ && w <= problem.lower[i];
