@@ -22,11 +22,13 @@
 // halves (the x columns [0, n/2), [n/2, n) and the u columns likewise), the same halves on any
 // number of threads: with two or more (threads, SolverOptions::threads), two threads compute
 // one half each between barriers; the subproblem runs on the first while the second forms
-// Q_x, and V_x on the first while the second symmetrises V_xx; K's columns
-// (StepSubproblem::gains) and V_xx's are split again. A column of a product
-// depends only on that column of its right factor, so the halves need no exchange until the
-// subproblem reads Q_uu and Q_ux whole. The split is fixed, so the bits do not depend on the
-// thread count.
+// Q_x (and scans the next knot's Jacobian patterns, below), and V_x on the first while the
+// second symmetrises V_xx; K's columns (StepSubproblem::gains) and V_xx's are split again. A
+// column of a product depends only on that column of its right factor, so the halves need no
+// exchange until the subproblem reads Q_uu and Q_ux whole. The split is fixed, so the bits do
+// not depend on the thread count. Where Fx and Fu are mostly zeros at a knot (found from their
+// values: the Valkyrie's double integrator), the first four products skip the zeros
+// (solvers/column_sparse_products.hpp: the same numbers, 8x faster for the Valkyrie).
 //
 //   jetddp::BackwardPass<Model> bp(problem.knots, options.threads);
 //   if (bp.run(problem, derivatives, traj.U, mu, feasible, subproblem, stage.exactLoss())) ...
@@ -40,6 +42,7 @@
 
 #include "core/inline.hpp"
 #include "core/knot_parallel.hpp"
+#include "solvers/column_sparse_products.hpp"
 #include "solvers/step_subproblem.hpp"
 #include "solvers/trajectory_derivatives.hpp"
 
@@ -60,7 +63,9 @@ class BackwardPass {
       : team_(kBlockedProducts ? std::min(2, resolvedKnotThreads(threads)) : 1),
         steps_(static_cast<std::size_t>(knots - 1)),
         Vx_(static_cast<std::size_t>(knots)),
-        Vxx_(static_cast<std::size_t>(knots)) {}
+        Vxx_(static_cast<std::size_t>(knots)),
+        patterns_(kBlockedProducts ? 2 : 0),
+        sparse_(kBlockedProducts ? 2 : 0) {}
 
   // Zero feedforward steps: the box QPs' warm start at the beginning of a solve.
   void resetSteps() {
@@ -90,6 +95,7 @@ class BackwardPass {
     for (int t = last - 1; t >= 0; --t) {
       if (!derivatives.awaitKnot(t)) return false;
       if constexpr (kBlockedProducts) {
+        scanPatterns(derivatives.knot(t), t);
         productsHalf(derivatives.knot(t), t, 0);
         productsHalf(derivatives.knot(t), t, 1);
         stateGradientAt(derivatives, t);
@@ -167,8 +173,26 @@ class BackwardPass {
   // The same for the x columns and the u columns of one half (0: the first, 1: the second).
   // Out of line, like every function of the large-state loop: the loop on one thread and the
   // loop on two then run the same compiled code, so the same bits (JETDDP_NOINLINE says why).
+  // With Fx and Fu column-sparse (the knot's patterns, scanned by scanPatterns) the sparse
+  // products (solvers/column_sparse_products.hpp; for the double integrator the same numbers).
   JETDDP_NOINLINE void productsHalf(const typename TrajectoryDerivatives<Model>::Knot& f, int t,
                                     int half) {
+    const auto& patterns = patterns_[static_cast<std::size_t>(t % 2)];
+    if (patterns.sparse()) {
+      auto& sparse = sparse_[static_cast<std::size_t>(half)];
+      Knot& d = steps_[static_cast<std::size_t>(t)];
+      const auto& Vxx_next = Vxx_[t + 1];
+      if (half == 0) {
+        sparse.template xColumns<0, NDX / 2>(patterns, Vxx_next, f.Fx, f.Fu, f.L, VxxFx_, Qxx_,
+                                             d.Qux);
+        sparse.template uColumns<0, NU / 2>(patterns, Vxx_next, f.Fu, f.L, VxxFu_, d.Quu);
+      } else {
+        sparse.template xColumns<NDX / 2, NDX - NDX / 2>(patterns, Vxx_next, f.Fx, f.Fu, f.L,
+                                                         VxxFx_, Qxx_, d.Qux);
+        sparse.template uColumns<NU / 2, NU - NU / 2>(patterns, Vxx_next, f.Fu, f.L, VxxFu_, d.Quu);
+      }
+      return;
+    }
     if (half == 0) {
       xColumns<0, NDX / 2>(f, t);
       uColumns<0, NU / 2>(f, t);
@@ -176,6 +200,11 @@ class BackwardPass {
       xColumns<NDX / 2, NDX - NDX / 2>(f, t);
       uColumns<NU / 2, NU - NU / 2>(f, t);
     }
+  }
+  // Knot t's Fx and Fu patterns, into the slot t % 2 (productsHalf reads knot t's while the
+  // second thread scans knot t - 1's into the other: the file header).
+  JETDDP_NOINLINE void scanPatterns(const typename TrajectoryDerivatives<Model>::Knot& f, int t) {
+    patterns_[static_cast<std::size_t>(t % 2)].scan(f.Fx, f.Fu);
   }
   // Columns [B, B + C) of V'_xx Fx, Qxx and Qux: each reads only those columns of Fx.
   template <int B, int C>
@@ -334,6 +363,7 @@ class BackwardPass {
                  StepSubproblem<Traits::NU, Traits::NDX>& subproblem, bool exact_loss) {
     const int last = problem.knots - 1;
     bool ok = true, gradient = true, hessian = true;
+    scanPatterns(derivatives.knot(last - 1), last - 1);
 #pragma omp parallel num_threads(team_) shared(ok, gradient, hessian)
     {
       const int id = omp_get_thread_num();
@@ -343,7 +373,10 @@ class BackwardPass {
         if (alone || id == 1) productsHalf(derivatives.knot(t), t, 1);
 #pragma omp barrier
         if (id == 0) ok = sharedStepAt(problem, derivatives, U, mu, subproblem, t);
-        if (alone || id == 1) stateGradientAt(derivatives, t);
+        if (alone || id == 1) {
+          stateGradientAt(derivatives, t);
+          if (t > 0) scanPatterns(derivatives.knot(t - 1), t - 1);
+        }
 #pragma omp barrier
         if (!ok) break;
         if (alone || id == 0) valueHessianHalf(subproblem, t, 0);
@@ -384,6 +417,9 @@ class BackwardPass {
   typename Traits::Tangent Qx_;
   typename Traits::MatXX Qxx_, VxxFx_;
   typename Traits::MatXU VxxFu_;
+  // Large states: the patterns of two knots (t % 2), and each half's sparse products.
+  std::vector<JacobianPatterns<NDX, NU>> patterns_;
+  std::vector<ColumnSparseProducts<NDX, NU>> sparse_;
   bool overflowed_ = false;
 };
 

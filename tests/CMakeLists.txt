@@ -35,6 +35,8 @@ jetddp_add_test(test_models
   costs/tree_costs_test.cpp)
 jetddp_add_test(test_solvers
   solvers/lqr_test.cpp
+  solvers/large_state_lqr_test.cpp
+  solvers/column_sparse_products_test.cpp
   solvers/cartpole_swingup_test.cpp
   solvers/fddp_infeasible_test.cpp
   solvers/solver_status_test.cpp
