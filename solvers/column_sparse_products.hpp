@@ -7,8 +7,8 @@
 // computed by column halves [B, B + C) as BackwardPass's dense blocked products are
 // (backward_pass.hpp), each half reading only its own columns of V'_xx Fx and V'_xx Fu.
 // Fx and Fu are stored by column (the rows of their nonzeros, up to 1/16 of the entries:
-// beyond that Eigen's blocked GEMM is faster, and JacobianPatterns::scan says so). With nnz(F_j) the nonzeros
-// of column j:
+// beyond that Eigen's blocked GEMM is faster, and JacobianPatterns::scan says so). With nnz(F_j)
+// the nonzeros of column j:
 //   (V'_xx F)(:, j)  = sum over the rows k of F_j of F(k, j) V'_xx(:, k)      (axpys)
 //   (F^T M)(i, j)    = sum over the rows k of F_i of F(k, i) M(k, j)
 // The second is a gather along M's column j; for the x products it runs on the transpose
@@ -75,7 +75,7 @@ class JacobianPatterns {
   // Up to 1/16 of Fx's entries nonzero (the file header).
   static constexpr int kCapX = NDX * NDX / 16;
   // Up to 1/16 of Fu's entries nonzero (at least one).
-  static constexpr int kCapU = NDX * NU / 16 > 0 ? NDX * NU / 16 : 1;
+  static constexpr int kCapU = NDX * NU / 16 > 0 ? NDX* NU / 16 : 1;
 
   // Fx's and Fu's patterns; false (and sparse() false) when either is too dense.
   bool scan(const Eigen::Matrix<double, NDX, NDX>& Fx, const Eigen::Matrix<double, NDX, NU>& Fu) {

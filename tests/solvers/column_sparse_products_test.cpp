@@ -59,9 +59,9 @@ void denseU(const Eigen::Matrix<double, NDX, NDX>& Vxx, const Eigen::Matrix<doub
 
 // Both halves, dense and sparse, for V'_xx = `Vxx` and the blocks L.
 template <int NDX, int NU, class Blocks>
-void bothWays(const Eigen::Matrix<double, NDX, NDX>& Vxx,
-              const Eigen::Matrix<double, NDX, NDX>& Fx, const Eigen::Matrix<double, NDX, NU>& Fu,
-              const Blocks& L, Products<NDX, NU>& dense, Products<NDX, NU>& sparse) {
+void bothWays(const Eigen::Matrix<double, NDX, NDX>& Vxx, const Eigen::Matrix<double, NDX, NDX>& Fx,
+              const Eigen::Matrix<double, NDX, NU>& Fu, const Blocks& L, Products<NDX, NU>& dense,
+              Products<NDX, NU>& sparse) {
   constexpr int HX = NDX / 2, HU = NU / 2;
   denseX<0, HX>(Vxx, Fx, Fu, L, dense);
   denseX<HX, NDX - HX>(Vxx, Fx, Fu, L, dense);
@@ -107,8 +107,8 @@ constexpr int kQ = 38, kX = 2 * kQ;
 // The double integrator's Fx = [I, dt I; 0, I], Fu = [0; dt I].
 void doubleIntegrator(Eigen::Matrix<double, kX, kX>& Fx, Eigen::Matrix<double, kX, kQ>& Fu) {
   Eigen::Matrix<double, kX, 1> x = Eigen::Matrix<double, kX, 1>::Zero(), x_next;
-  JointSpaceDoubleIntegrator<kQ>{}.linearize(x, Eigen::Matrix<double, kQ, 1>::Zero(), 0.05,
-                                             x_next, Fx, Fu);
+  JointSpaceDoubleIntegrator<kQ>{}.linearize(x, Eigen::Matrix<double, kQ, 1>::Zero(), 0.05, x_next,
+                                             Fx, Fu);
 }
 
 TEST(ColumnSparseProducts, DoubleIntegratorBitwiseAsDenseWithDenseCostBlocks) {
