@@ -14,6 +14,7 @@
 #include <chrono>
 #include <vector>
 
+#include "bench/satellite_window.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/satellite_tracking.hpp"
 #include "solvers/receding_horizon.hpp"
@@ -66,34 +67,26 @@ void cartpoleBalance(benchmark::State& state) {
 }
 
 void satelliteTracking(benchmark::State& state) {
-  jetddp::SatelliteTrackingSettings s;
-  const std::vector<jetddp::RigidBodyState> full = jetddp::satelliteReference(s, s.knots);
-  s.knots = 100;
-  jetddp::SatelliteTrackingTerms terms;
-  const jetddp::SatelliteProblem problem = jetddp::makeSatelliteTracking(s, nullptr, &terms);
+  SatelliteWindow w(100);
   jetddp::SolverOptions o = jetddp::satelliteTrackingSolverOptions();
-  jetddp::DdpSolver<jetddp::SatelliteModel> offline(problem, o);
-  offline.solve();
   o.max_iterations = static_cast<int>(state.range(0));
-  jetddp::RecedingHorizon<jetddp::SatelliteModel> mpc(problem, o);
-  const int last = static_cast<int>(full.size()) - 1;
+  jetddp::RecedingHorizon<jetddp::SatelliteModel> mpc(w.problem, o);
   std::vector<double> us;
   us.reserve(1 << 16);
-  jetddp::RigidBodyState x = problem.x0;
+  jetddp::RigidBodyState x = w.problem.x0;
   int k = 0;
-  mpc.start(offline.solution());
+  mpc.start(w.offline);
   for (auto _ : state) {
-    if (k == last) {  // the end of the reference: start over
+    if (k == w.last()) {  // the end of the reference: start over
       k = 0;
-      x = full.front();
-      mpc.start(offline.solution());
+      x = w.full.front();
+      mpc.start(w.offline);
     }
-    for (int j = 0; j < s.knots; ++j) terms.running->setReference(j, full[std::min(k + j, last)]);
-    terms.terminal->setReference(0, full[std::min(k + s.knots - 1, last)]);
+    w.moveTo(k);
     const auto t0 = Clock::now();
     const Eigen::Matrix<double, 18, 1> u = mpc.control(x);
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-    x = problem.model.step(x, u, problem.dt);
+    x = w.problem.model.step(x, u, w.problem.dt);
     ++k;
   }
   reportPercentiles(state, us);

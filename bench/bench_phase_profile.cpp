@@ -21,9 +21,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cstdlib>
-#include <cstring>
 
+#include "bench/threads_flag.hpp"
 #include "problems/cart_pole_swingup.hpp"
 #include "problems/quadrotor_flight.hpp"
 #include "problems/satellite_tracking.hpp"
@@ -131,16 +130,7 @@ BENCHMARK(quadrotor)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(valkyrie)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
-  // --threads N (ours) before Google Benchmark sees the rest.
-  int kept = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
-      g_threads = std::atoi(argv[++i]);
-      continue;
-    }
-    argv[kept++] = argv[i];
-  }
-  argc = kept;
+  g_threads = takeThreadsFlag(argc, argv, 0);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
