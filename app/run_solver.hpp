@@ -213,7 +213,7 @@ PreparedProblem preparedProblem(Problem problem, const typename Problem::State& 
     if (!solver.isNlopt()) {
       // A warm start (grid --warm-start, --init FILE) already lies in a basin: no smoothing.
       SolverOptions options =
-          !start.empty() || use_states_from_file ? warmStartOptions(s.options) : s.options;
+          !start.empty() || use_states_from_file ? warmStartOptions(p, s.options) : s.options;
       options.kind = solver.kind;
       const auto take = [&](auto& ddp) {
         ddp.setCallback(stopOnSignal(callback));

@@ -22,8 +22,9 @@
 // iteration in order (numbered on, time since the constrained solve began), whose cost column is
 // the augmented objective that iteration minimised and constraint_violation the violation after
 // it. The first inner solve runs SolverOptions as given (smoothing stages included), the later
-// ones warmStartOptions() of them, within warm_max_iterations each while the constraints are
-// violated (inexact inner solves, as ALTRO's) and to SolverOptions::max_iterations once they hold.
+// ones warmStartOptions() of them (for the augmented problem), within warm_max_iterations each
+// while the constraints are violated (inexact inner solves, as ALTRO's) and to
+// SolverOptions::max_iterations once they hold.
 //
 //   jetddp::AugmentedLagrangianSolver<Model> solver(problem, options);   // problem.constraints
 //   const jetddp::SolverResult& r = solver.solve();
@@ -63,7 +64,7 @@ class AugmentedLagrangianSolver {
         al_(validatedOptions(al)),
         augmented_(augment(problem_)),
         cold_(augmented_, options),
-        warm_(augmented_, warmStartOptions(options)) {
+        warm_(augmented_, warmStartOptions(augmented_, options)) {
     violations_.reserve(static_cast<std::size_t>(options.max_iterations) + 1);
     from_ = TrajectoryType(problem_.knots);
     std::size_t rows = 0;

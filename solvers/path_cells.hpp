@@ -3,8 +3,8 @@
 // with its whole solution (states, controls, gains, the trajectory.csv text).
 //
 // A cold cell (no initial controls) uses `options` as given (its smoothing continuation
-// included); a warm cell warmStartOptions(options): no smoothing, stationarity measured
-// against the cold start's gradient (solver_options.hpp).
+// included); a warm cell warmStartOptions(problem, options): no smoothing, stationarity measured
+// against the cold start's gradient (smoothing_continuation.hpp).
 //
 //   auto cells = jetddp::ddpPathCells<MyModel>(
 //       [](double lambda) { return makeMyProblem(lambda); }, options, goal);
@@ -47,7 +47,7 @@ PathCellSolver ddpPathCells(std::function<ShootingProblem<Model>(double lambda)>
             controls * NU);
     for (std::size_t t = 0; t < controls && !initial.empty(); ++t)
       for (int i = 0; i < NU; ++i) guess.U[t][i] = initial[t * NU + i];
-    const SolverOptions used = initial.empty() ? options : warmStartOptions(options);
+    const SolverOptions used = initial.empty() ? options : warmStartOptions(problem, options);
     DdpSolver<Model> solver(problem, used);
     const SolverResult& result = solver.solve(guess, false);
     RunLabels cell_labels = labels;

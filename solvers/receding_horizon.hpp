@@ -12,8 +12,9 @@
 //      reg_init spends the budget on damped steps, on the cart-pole carrying it over lets
 //      undamped steps overshoot: a per-problem choice);
 //   4. the first control of the solution is returned.
-// The cycles run with warmStartOptions(per_cycle): no smoothing continuation, each starts
-// from the last solution, already in its basin.
+// The cycles run with warmStartOptions(problem, per_cycle): no smoothing continuation (each
+// starts from the last solution, already in its basin), the loss model of a cold solve's last
+// stage.
 // No cycle allocates (tests/solvers/no_allocation_test.cpp). Tracking references move by
 // StateTrackingCost::setReference on a term the caller keeps a pointer to, between cycles.
 //
@@ -43,7 +44,7 @@ class RecedingHorizon {
   // carry_regularization: each cycle starts at the last one's regularisation.
   RecedingHorizon(const Problem& problem, const SolverOptions& per_cycle,
                   bool carry_regularization = false)
-      : solver_(problem, warmStartOptions(per_cycle)),
+      : solver_(problem, warmStartOptions(problem, per_cycle)),
         guess_(problem.knots),
         reg_init_(per_cycle.reg_init),
         carry_regularization_(carry_regularization) {}

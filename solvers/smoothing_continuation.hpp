@@ -156,4 +156,23 @@ buildCostStages(const ShootingProblem<Model>& problem, const SolverOptions& opti
   return stages;
 }
 
+// The options for a solve of `problem` that starts from a solution of it or of a nearby
+// problem (a warm start, a receding-horizon cycle, a lambda path's next cell, an
+// augmented-Lagrangian inner solve): no smoothing continuation, which would lead the guess out
+// of its basin again, the loss model of the cold solve's last stage, and the stationarity
+// measure relative to the gradient at zero controls (the cold start's). The last stage's
+// model: where the continuation runs before it (auto keeps every kinked loss exact there),
+// exact; where it does not (a tracking problem, a loss that nothing smooths), the options' own.
+// Why by the problem: the satellite's receding-horizon cycles took Huber exact (a kinked QP a
+// knot) where its cold solve, with no continuation, takes the box QP of the smooth model:
+// 40% more backward pass a cycle for a different model (docs/threads.md).
+template <class Model>
+SolverOptions warmStartOptions(const ShootingProblem<Model>& problem, SolverOptions options) {
+  if (options.loss_model == LossModel::Auto && buildCostStages(problem, options, false).size() > 1)
+    options.loss_model = LossModel::Exact;
+  options.smoothing_stages = 0;
+  options.stationarity_from_zero_controls = true;
+  return options;
+}
+
 }  // namespace jetddp

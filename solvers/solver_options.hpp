@@ -217,17 +217,4 @@ struct SolverOptions {
   }
 };
 
-// The options for a solve that starts from a solution of the same or a nearby problem (a
-// warm start, a receding-horizon cycle): no smoothing continuation, which would lead the
-// guess out of its basin again, the loss model of a cold solve's last stage (auto after
-// smoothing keeps every kinked loss exact there), and the stationarity measure relative to the
-// cold start's gradient.
-inline SolverOptions warmStartOptions(SolverOptions options) {
-  if (options.loss_model == LossModel::Auto && options.smoothing_stages > 0)
-    options.loss_model = LossModel::Exact;
-  options.smoothing_stages = 0;
-  options.stationarity_from_zero_controls = true;
-  return options;
-}
-
 }  // namespace jetddp

@@ -132,7 +132,7 @@ TEST(SmoothingContinuation, SmoothedLossesKeepTheirFarSlope) {
 // Warm starts skip the continuation and keep the last stage's exact loss model.
 TEST(SmoothingContinuation, WarmStartOptionsSkipIt) {
   const SolverOptions cold = cartPoleSwingUpSolverOptions();
-  const SolverOptions warm = warmStartOptions(cold);
+  const SolverOptions warm = warmStartOptions(problemOf(kSettings[0]), cold);
   EXPECT_EQ(warm.smoothing_stages, 0);
   EXPECT_EQ(warm.loss_model, LossModel::Exact);
   DdpSolver<CartPoleModel> first(problemOf(kSettings[0]), cold);

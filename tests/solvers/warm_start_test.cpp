@@ -235,5 +235,30 @@ TEST(RecedingHorizon, BalancesTheCartPoleAgainstAModelError) {
   EXPECT_LE(mpc.lastResult().iterations, 2);
 }
 
+// A warm start solves the cold solve's last stage: the cart-pole's continuation ends on the
+// exact kinked loss, and the satellite (a tracking problem, no continuation) keeps the smooth
+// Huber model and its box QP, which the warm options once turned exact.
+template <class Problem>
+void expectTheColdSolvesLastModel(const Problem& problem, const SolverOptions& cold,
+                                  StepSubproblemKind expected) {
+  const SolverOptions warm = warmStartOptions(problem, cold);
+  EXPECT_EQ(warm.smoothing_stages, 0);
+  EXPECT_TRUE(warm.stationarity_from_zero_controls);
+  const auto cold_stages = buildCostStages(problem, cold, true);
+  const auto warm_stages = buildCostStages(problem, warm, true);
+  ASSERT_EQ(warm_stages.size(), 1u);
+  EXPECT_EQ(cold_stages.back().subproblem, expected);
+  EXPECT_EQ(warm_stages.back().subproblem, expected);
+}
+
+TEST(WarmStart, OptionsKeepTheColdSolvesLastModel) {
+  expectTheColdSolvesLastModel(reference().problem, cartPoleSwingUpSolverOptions(),
+                               StepSubproblemKind::Kinked);
+  SatelliteTrackingSettings s;
+  s.knots = 100;
+  expectTheColdSolvesLastModel(makeSatelliteTracking(s), satelliteTrackingSolverOptions(),
+                               StepSubproblemKind::Box);
+}
+
 }  // namespace
 }  // namespace jetddp
