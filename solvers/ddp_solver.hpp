@@ -85,7 +85,7 @@ class DdpSolver {
         line_search_(problem_.knots, options_.threads, options_.thread_min_work_s),
         polish_(problem_.knots),
         polish_trial_(problem_.knots),
-        measure_(problem_.knots, options_.stationarity_absolute),
+        measure_(problem_.knots, options_.stationarity_absolute, options_.threads),
         support_(supportTrackerFor(problem_, clamp())),
         start_controls_(static_cast<std::size_t>(problem_.knots - 1)),
         zero_controls_(static_cast<std::size_t>(problem_.knots - 1), Control::Zero()),

@@ -17,9 +17,15 @@
 // near 1) and is never called converged.
 // The reference is taken from a rollout of U_ref in this class's own workspace (one knot's
 // derivatives, a trajectory), so it may be taken at any time: the solver's derivative buffers
-// are never touched.
+// are never touched. Where the solver's knot loop splits (threads >= 2 and work enough:
+// TrajectoryDerivatives::knotBlocks), the reference's knots are split the same way, each block
+// on its own thread into per-knot copies of what the recursion reads (Fx, Fu, Lx, Lu), and the
+// recursion then runs over them on the calling thread: the same numbers as one knot at a time,
+// bit for bit. Why: a warm start with gaps (every receding-horizon cycle) takes its reference
+// this way once per solve, a whole pass of derivatives that otherwise ran on one core beside
+// an iteration split over all (docs/threads.md, "The reference of a warm start").
 //
-//   jetddp::StationarityMeasure<Model> m(problem.knots, 1e-10);
+//   jetddp::StationarityMeasure<Model> m(problem.knots, 1e-10, options.threads);
 //   m.reset();                                             // a new solve
 //   double s = m.relative(problem, stage, derivatives, traj.U, bounded, initial_controls);
 #pragma once
@@ -28,6 +34,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/knot_parallel.hpp"
 #include "core/model_traits.hpp"
 #include "core/shooting_problem.hpp"
 #include "losses/kinked_loss.hpp"
@@ -45,8 +52,16 @@ class StationarityMeasure {
   // What it reads the costate's inputs from.
   using Derivatives = TrajectoryDerivatives<Model>;
 
-  // Buffers for knots; absolute: the projected gradient's own bound (SolverOptions).
-  StationarityMeasure(int knots, double absolute) : absolute_(absolute), reference_traj_(knots) {}
+  // Buffers for knots; absolute: the projected gradient's own bound (SolverOptions); threads as
+  // SolverOptions::threads (0: the cores available). With more than one thread the split
+  // reference pass's buffers (file header) are made here too: per knot Fx, Fu, Lx and Lu.
+  StationarityMeasure(int knots, double absolute, int threads = 1)
+      : absolute_(absolute), reference_traj_(knots) {
+    const int workers = std::min(resolvedKnotThreads(threads), std::max(1, knots - 1));
+    if (workers < 2) return;
+    inputs_.resize(static_cast<std::size_t>(knots - 1));
+    block_knots_.resize(static_cast<std::size_t>(workers));
+  }
 
   // Forgets the reference: the next relative() takes it anew.
   void reset() {
@@ -67,7 +82,9 @@ class StationarityMeasure {
                   bool bounded, const std::vector<ControlOf<Model>>& reference_controls) {
     gradient_norm_ = projectedGradientNorm(problem, stage, derivatives, U, bounded);
     if (gradient_norm_ <= absolute_) return 0.0;
-    if (!hasReference()) reference_ = gradientAt(problem, stage, reference_controls, bounded);
+    if (!hasReference())
+      reference_ =
+          gradientAt(problem, stage, reference_controls, bounded, derivatives.knotBlocks());
     return gradient_norm_ / reference_;
   }
   // |g|_inf of the last relative() (NaN before).
@@ -82,14 +99,23 @@ class StationarityMeasure {
   }
 
   // |g(U)|_inf at `controls` rolled out from x0, in this class's own workspace; infinity when
-  // a derivative is not finite.
+  // a derivative is not finite. blocks >= 2 (at most the threads it was made for): the knots'
+  // derivatives split into that many blocks (file header); the same value.
   double gradientAt(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
-                    const std::vector<ControlOf<Model>>& controls, bool bounded) {
+                    const std::vector<ControlOf<Model>>& controls, bool bounded, int blocks = 1) {
     reference_traj_.U = controls;  // same size: no allocation
     problem.rollout(reference_traj_);
     const int last = problem.knots - 1;
     const double dt = problem.dt;
     if (!Derivatives::atTerminal(problem, reference_traj_.X[last], terminal_)) return INFINITY;
+    blocks = std::min(blocks, static_cast<int>(block_knots_.size()));
+    if (blocks >= 2) {
+      computeInputs(problem, stage, controls, blocks);
+      return norm(problem, stage, terminal_, controls, bounded, [&](int t) -> const CostateInputs* {
+        const CostateInputs& in = inputs_[static_cast<std::size_t>(t)];
+        return in.finite ? &in : nullptr;
+      });
+    }
     return norm(problem, stage, terminal_, controls, bounded,
                 [&](int t) -> const typename Derivatives::Knot* {
                   const std::size_t k = static_cast<std::size_t>(t);
@@ -102,6 +128,45 @@ class StationarityMeasure {
   }
 
  private:
+  using Traits = ModelTraits<Model>;
+  // What the recursion reads of a knot, kept per knot by the split pass (the types of
+  // Derivatives::Knot's members, so that the recursion's products are the same code).
+  struct CostateInputs {
+    typename Traits::MatXX Fx;  // df/ddx
+    typename Traits::MatXU Fu;  // df/du
+    struct {
+      TangentOf<Model> Lx;  // dl/ddx
+      ControlOf<Model> Lu;  // dl/du
+    } L;
+    bool finite = true;  // the knot's derivatives are finite
+  };
+
+  // inputs_[t] for every knot of reference_traj_, in `blocks` blocks of knots, one per thread,
+  // each through its own scratch knot.
+  void computeInputs(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
+                     const std::vector<ControlOf<Model>>& controls, int blocks) {
+    const int n = problem.knots - 1;
+    const double dt = problem.dt;
+    // One block per call of the body ([b, b + 1) of `blocks`), so that block b knows its
+    // scratch knot; its knots are [b n / blocks, (b + 1) n / blocks).
+    forEachKnotBlock(blocks, blocks, [&](int b, int) {
+      typename Derivatives::Knot& d = block_knots_[static_cast<std::size_t>(b)];
+      const int begin = static_cast<int>(static_cast<long>(b) * n / blocks);
+      const int end = static_cast<int>(static_cast<long>(b + 1) * n / blocks);
+      for (int t = begin; t < end; ++t) {
+        const std::size_t k = static_cast<std::size_t>(t);
+        StateOf<Model> x_next;
+        CostateInputs& in = inputs_[k];
+        in.finite = Derivatives::atKnot(problem, stage, dt, t, reference_traj_.X[k], controls[k], d,
+                                        x_next);
+        in.Fx = d.Fx;
+        in.Fu = d.Fu;
+        in.L.Lx = d.L.Lx;
+        in.L.Lu = d.L.Lu;
+      }
+    });
+  }
+
   // The recursion above; knotAt(t) gives knot t's derivatives (nullptr: not finite).
   template <class KnotAt>
   double norm(const ShootingProblem<Model>& problem, const CostStageOf<Model>& stage,
@@ -170,6 +235,8 @@ class StationarityMeasure {
   double reference_ = NAN, gradient_norm_ = NAN;
   TrajectoryOf<Model> reference_traj_;  // U_ref's rollout
   typename Derivatives::Knot knot_;     // one knot of it at a time
+  std::vector<CostateInputs> inputs_;   // the split pass: per knot (empty on one thread)
+  std::vector<typename Derivatives::Knot> block_knots_;  // the split pass: per block, scratch
   typename Derivatives::Blocks terminal_;
   ControlOf<Model> gradient_, group_norms_, zero_residual_;
   TangentOf<Model> costate_, next_costate_;

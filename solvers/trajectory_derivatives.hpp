@@ -154,6 +154,8 @@ class TrajectoryDerivatives {
 
   // Whether the knot loop runs on several threads (after its first, timed run: KnotLoop).
   bool splitsKnots() const { return loop_.blocks() >= 2; }
+  // The blocks of knots the loop runs in (0 before its first run, 1 on one thread).
+  int knotBlocks() const { return loop_.blocks(); }
 
   // Knot t's derivatives (the last computation's).
   const Knot& knot(int t) const { return knots_[static_cast<std::size_t>(t)]; }

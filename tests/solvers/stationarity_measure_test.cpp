@@ -1,6 +1,7 @@
 // The stationarity measure (solvers/stationarity_measure.hpp): the projected gradient of J(U)
 // from the costate recursion against central differences of J, and its own-workspace pass at
-// any controls against the pass over a solver's derivative buffers, bit for bit.
+// any controls (one knot at a time, or split over threads) against the pass over a solver's
+// derivative buffers, bit for bit.
 #include "solvers/stationarity_measure.hpp"
 
 #include <gtest/gtest.h>
@@ -73,6 +74,12 @@ TEST(StationarityMeasure, ItsOwnPassEqualsThePassOverTheSolversBuffers) {
     const double from_buffers =
         measure.projectedGradientNorm(problem, stages.back(), derivatives, traj.U, true);
     EXPECT_EQ(measure.gradientAt(problem, stages.back(), U, true), from_buffers) << to_string(loss);
+    // Its knots split over threads (a measure made for 3): the same bits for 2 and 3 blocks,
+    // and for more blocks than it was made for (capped at 3).
+    StationarityMeasure<CartPoleModel> split(problem.knots, 0.0, 3);
+    for (int blocks : {2, 3, 8})
+      EXPECT_EQ(split.gradientAt(problem, stages.back(), U, true, blocks), from_buffers)
+          << to_string(loss) << ", " << blocks << " blocks";
     // Relative to itself at the same controls: exactly 1.
     measure.reset();
     EXPECT_EQ(measure.relative(problem, stages.back(), derivatives, traj.U, true, U), 1.0);
