@@ -2,6 +2,7 @@
 //
 //   forEachKnotBlock(n, p, body):  body(begin, end) for p contiguous blocks that cover [0, n)
 //   once, block b being [b n / p, (b + 1) n / p), each on its own thread;
+//   forEachIndexedKnotBlock(n, p, body):  the same as body(b, begin, end), for per-block scratch;
 //   KnotLoop: the same for a loop run every iteration, with p chosen from its measured work.
 //
 // The knots of a DDP iteration are independent in their derivatives (Fx, Fu, the cost blocks
@@ -52,9 +53,10 @@ inline int resolvedKnotThreads(int threads) {
   return threads > 0 ? threads : knotThreadsAvailable();
 }
 
-// Runs body(begin, end) over [0, n) in `blocks` contiguous blocks (fewer when n is smaller).
+// Runs body(b, begin, end) over [0, n) in `blocks` contiguous blocks b = 0, 1, ... (fewer when n
+// is smaller).
 template <class Body>
-void forEachKnotBlock(int n, int blocks, const Body& body) {
+void forEachIndexedKnotBlock(int n, int blocks, const Body& body) {
   blocks = std::max(1, std::min(blocks, n));
 #ifdef _OPENMP
   if (blocks > 1 && !omp_in_parallel()) {
@@ -64,7 +66,7 @@ void forEachKnotBlock(int n, int blocks, const Body& body) {
 #pragma omp parallel for schedule(static, 1) num_threads(blocks)
     for (int b = 0; b < blocks; ++b) {
       try {
-        body(static_cast<int>(static_cast<long>(b) * n / blocks),
+        body(b, static_cast<int>(static_cast<long>(b) * n / blocks),
              static_cast<int>(static_cast<long>(b + 1) * n / blocks));
       } catch (...) {
 #pragma omp critical(jetddp_knot_failure)
@@ -75,7 +77,13 @@ void forEachKnotBlock(int n, int blocks, const Body& body) {
     return;
   }
 #endif
-  body(0, n);
+  body(0, 0, n);
+}
+
+// Runs body(begin, end) over [0, n) in `blocks` contiguous blocks (fewer when n is smaller).
+template <class Body>
+void forEachKnotBlock(int n, int blocks, const Body& body) {
+  forEachIndexedKnotBlock(n, blocks, [&](int, int begin, int end) { body(begin, end); });
 }
 
 // One loop over the knots, run again and again (each iteration's derivatives): its first run is

@@ -23,7 +23,8 @@
 // recursion then runs over them on the calling thread: the same numbers as one knot at a time,
 // bit for bit. Why: a warm start with gaps (every receding-horizon cycle) takes its reference
 // this way once per solve, a whole pass of derivatives that otherwise ran on one core beside
-// an iteration split over all (docs/threads.md, "The reference of a warm start").
+// an iteration split over all (docs/threads.md, "Warm starts: the cold solve's model, and their
+// reference split").
 //
 //   jetddp::StationarityMeasure<Model> m(problem.knots, 1e-10, options.threads);
 //   m.reset();                                             // a new solve
@@ -147,12 +148,8 @@ class StationarityMeasure {
                      const std::vector<ControlOf<Model>>& controls, int blocks) {
     const int n = problem.knots - 1;
     const double dt = problem.dt;
-    // One block per call of the body ([b, b + 1) of `blocks`), so that block b knows its
-    // scratch knot; its knots are [b n / blocks, (b + 1) n / blocks).
-    forEachKnotBlock(blocks, blocks, [&](int b, int) {
+    forEachIndexedKnotBlock(n, blocks, [&](int b, int begin, int end) {
       typename Derivatives::Knot& d = block_knots_[static_cast<std::size_t>(b)];
-      const int begin = static_cast<int>(static_cast<long>(b) * n / blocks);
-      const int end = static_cast<int>(static_cast<long>(b + 1) * n / blocks);
       for (int t = begin; t < end; ++t) {
         const std::size_t k = static_cast<std::size_t>(t);
         StateOf<Model> x_next;
