@@ -15,6 +15,10 @@
 // Google Benchmark's median over --benchmark_repetitions is then a median of pairs:
 //
 //   build/bench/bench_thread_ratio --benchmark_repetitions=9 --benchmark_report_aggregates_only
+//     satelliteKnots  the ceiling: the satellite's knot derivatives alone (TrajectoryDerivatives::
+//                   compute along its 1400-knot start, no serial part), twenty pairs; what the
+//                   machine gives perfectly parallel work of this kind at that moment (0.5 on
+//                   two free cores), against which the solves' ratios are read
 //     satellite     the default solve (1400 knots), two pairs per repetition
 //     valkyrie      the default PseudoHuber reach (76 states, 21 knots), ten pairs
 //     satelliteMpc  the satellite's 100-knot window, 3 iterations a cycle, 200 cycles (p50s)
@@ -31,6 +35,8 @@
 #include "problems/valkyrie_reach.hpp"
 #include "solvers/ddp_solver.hpp"
 #include "solvers/receding_horizon.hpp"
+#include "solvers/smoothing_continuation.hpp"
+#include "solvers/trajectory_derivatives.hpp"
 
 namespace {
 
@@ -139,8 +145,51 @@ void satelliteMpc(benchmark::State& state) {
   reportPair(state, median(one_s), median(many_s));
 }
 
+// The satellite's knot derivatives along its start (zero controls rolled out) on 1 and N threads,
+// in pairs: every knot is independent, so this is the ratio a solve would reach with no serial
+// part at all. The two must give the same bits (every knot's Fx, Fu, Lx and Lu, checked after
+// the timed pairs).
+void satelliteKnots(benchmark::State& state) {
+  const auto problem = jetddp::makeSatelliteTracking();
+  const auto stages =
+      jetddp::buildCostStages(problem, jetddp::satelliteTrackingSolverOptions(), true);
+  jetddp::TrajectoryOf<jetddp::SatelliteModel> traj(problem.knots);
+  for (auto& u : traj.U) u.setZero();
+  problem.rollout(traj);
+  using Derivatives = jetddp::TrajectoryDerivatives<jetddp::SatelliteModel>;
+  Derivatives one(problem.knots, false, 1);
+  Derivatives many(problem.knots, false, g_threads);
+  bool finite = true;
+  const auto timed = [&](Derivatives& d) {
+    const auto start = Clock::now();
+    finite = d.compute(problem, stages.back(), traj, true) && finite;
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  timed(one);  // each loop times its first run to decide whether it splits (KnotLoop)
+  timed(many);
+  double one_s = 0.0, many_s = 0.0;
+  long pairs = 0;
+  for (auto _ : state) {
+    const bool one_first = pairs++ % 2 == 0;
+    const double a = timed(one_first ? one : many);
+    const double b = timed(one_first ? many : one);
+    one_s += one_first ? a : b;
+    many_s += one_first ? b : a;
+  }
+  for (int t = 0; t < problem.knots - 1; ++t) {
+    const auto &p = one.knot(t), &q = many.knot(t);
+    if (p.Fx != q.Fx || p.Fu != q.Fu || p.L.Lx != q.L.Lx || p.L.Lu != q.L.Lu) finite = false;
+  }
+  if (!finite) {
+    state.SkipWithError("1 and N threads gave different derivatives (or not finite ones)");
+    return;
+  }
+  if (pairs > 0) reportPair(state, one_s / pairs, many_s / pairs);
+}
+
 }  // namespace
 
+BENCHMARK(satelliteKnots)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
 BENCHMARK(satellite)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(valkyrie)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
 BENCHMARK(satelliteMpc)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
