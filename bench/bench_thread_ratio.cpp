@@ -159,10 +159,10 @@ void satelliteKnots(benchmark::State& state) {
   using Derivatives = jetddp::TrajectoryDerivatives<jetddp::SatelliteModel>;
   Derivatives one(problem.knots, false, 1);
   Derivatives many(problem.knots, false, g_threads);
-  bool finite = true;
+  bool same = true;  // every run finite, and 1 and N threads alike
   const auto timed = [&](Derivatives& d) {
     const auto start = Clock::now();
-    finite = d.compute(problem, stages.back(), traj, true) && finite;
+    same = d.compute(problem, stages.back(), traj, true) && same;
     return std::chrono::duration<double>(Clock::now() - start).count();
   };
   timed(one);  // each loop times its first run to decide whether it splits (KnotLoop)
@@ -178,9 +178,9 @@ void satelliteKnots(benchmark::State& state) {
   }
   for (int t = 0; t < problem.knots - 1; ++t) {
     const auto &p = one.knot(t), &q = many.knot(t);
-    if (p.Fx != q.Fx || p.Fu != q.Fu || p.L.Lx != q.L.Lx || p.L.Lu != q.L.Lu) finite = false;
+    if (p.Fx != q.Fx || p.Fu != q.Fu || p.L.Lx != q.L.Lx || p.L.Lu != q.L.Lu) same = false;
   }
-  if (!finite) {
+  if (!same) {
     state.SkipWithError("1 and N threads gave different derivatives (or not finite ones)");
     return;
   }
