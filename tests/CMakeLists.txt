@@ -43,6 +43,7 @@ jetddp_add_test(test_solvers
   solvers/solver_option_fields_test.cpp
   solvers/stationarity_measure_test.cpp
   solvers/box_qp_test.cpp
+  solvers/cholesky_solve_test.cpp
   solvers/kinked_qp_test.cpp
   solvers/piece_steps_test.cpp
   solvers/support_polish_test.cpp
